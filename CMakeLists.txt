@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.24)
+project(ratchet VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the engine's speed is a feature (bench/README.md).
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RATCHET_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(RATCHET_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(RATCHET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RATCHET_NATIVE "Tune for this CPU (-march=native); off keeps binaries portable" OFF)
+
+if(RATCHET_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(RATCHET_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+# Warnings are applied per target, PRIVATE, so that third-party headers are not held to them.
+function(ratchet_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+endfunction()
+
+set(RATCHET_VERSION ${PROJECT_VERSION})
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(GSL REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# Library boundaries (enforced by what each target links):
+#   models       header-only equations, no dependencies
+#   dem          the engine and the virtual lab: no YAML, no Ceres
+#   calibration  Ceres + Eigen + models; never dem
+#   ratchet_io   file formats (YAML scenes and materials, CSV) for the command-line program
+add_subdirectory(models)
+add_subdirectory(dem)
+add_subdirectory(calibration)
+add_subdirectory(app)
+
+if(RATCHET_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+if(RATCHET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,57 @@
+# ratchet — front door. `make demo` and `make test` do all set-up on a fresh Debian machine:
+# install the missing Debian packages (idempotent; sudo when not root), configure, build, run.
+#
+#   make demo      install, build, run the main job on the built-in default scene
+#   make test      install, build, run every test except those labelled `slow`
+#   make slow      the long verification runs (label `slow`)
+#   make bench     build and run the engine benchmark (bench/README.md)
+#   make build     configure and build only (Release, into build/)
+#   make dev       Debug build with AddressSanitizer + UndefinedBehaviorSanitizer into build-dev/
+
+BUILD_DIR ?= build
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_FLAGS ?=
+
+# Debian packages the build, the tests and the plots need.
+PACKAGES := cmake ninja-build g++ make pkg-config libceres-dev libeigen3-dev libgsl-dev libyaml-cpp-dev \
+            libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev gnuplot-nox
+
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: all deps configure build demo test slow bench dev clean
+
+all: build
+
+deps:
+	@missing=""; for p in $(PACKAGES); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing missing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+configure: deps
+	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) > /dev/null
+
+build: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+demo: build
+	./$(BUILD_DIR)/ratchet demo --out demo-out
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE slow
+
+slow: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -L slow
+
+bench: build
+	./$(BUILD_DIR)/bench/dem_bench
+
+dev: deps
+	cmake --preset dev > /dev/null && cmake --build build-dev -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD_DIR) build-dev

@@ -1,0 +1,53 @@
+// ratchet: calibrate constitutive models of unbound granular layers from cyclic loading, with a
+// 2D DEM virtual laboratory. One executable, one subcommand per job (DESIGN §9).
+#include <iostream>
+
+#include "app/commands.h"
+#include "app/io/diagnostics.h"
+
+namespace app {
+const char* Version() { return RATCHET_VERSION_STRING; }
+}  // namespace app
+
+namespace {
+
+// Registered subcommands, in the order `ratchet --help` lists them.
+void RegisterAll(CLI::App& cli) {
+  (void)cli;
+}
+
+int Fail(const std::string& reason, const std::string& details) {
+  std::cerr << "ratchet: error: " << reason << '\n';
+  if (!details.empty()) std::cerr << details << '\n';
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"ratchet " + std::string(app::Version()) +
+               ": calibrate resilient and permanent-deformation models of unbound granular "
+               "materials from cyclic loading (DEM virtual lab or laboratory records)"};
+  cli.set_version_flag("--version", std::string(app::Version()));
+  cli.require_subcommand(1);
+  RegisterAll(cli);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  } catch (const rio::InputError& e) {
+    const auto& ds = e.diagnostics();
+    std::string details;
+    for (std::size_t i = 1; i < ds.size(); ++i) details += (i > 1 ? "\n" : "") + ds[i].ToString();
+    const std::string reason = ds.empty() ? std::string(e.what()) : ds[0].ToString();
+    return Fail(ds.size() > 1 ? reason + " (and " + std::to_string(ds.size() - 1) + " more)" : reason,
+                details);
+  } catch (const app::CommandError& e) {
+    std::cerr << "ratchet: error: " << e.what() << '\n';
+    if (!e.details().empty()) std::cerr << e.details() << '\n';
+    return e.exit_code();
+  } catch (const std::exception& e) {
+    return Fail(e.what(), "");
+  }
+  return 0;
+}

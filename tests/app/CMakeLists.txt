@@ -1,0 +1,2 @@
+# Tests of the file formats and the command-line program.
+ratchet_add_test(NAME io_test SOURCES io_test.cc LIBS ratchet_io LABELS unit)

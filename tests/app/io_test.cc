@@ -1,0 +1,148 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "app/io/atomic_file.h"
+#include "app/io/csv.h"
+#include "app/io/yaml_reader.h"
+
+namespace rio {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string ErrorsOf(const std::string& text, void (*read)(YamlNode)) {
+  YamlFile f = YamlFile::FromString(text, "scene.yaml");
+  read(f.Root());
+  try {
+    f.ThrowIfErrors();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(YamlReader, ReadsValuesAndDefaults) {
+  YamlFile f = YamlFile::FromString("a: 1.5\nb: {c: 3}\nname: x\n", "s.yaml");
+  YamlNode r = f.Root();
+  EXPECT_DOUBLE_EQ(r.Double("a", 0.0), 1.5);
+  EXPECT_DOUBLE_EQ(r.Double("missing", 7.0), 7.0);
+  EXPECT_EQ(r.Child("b").Int("c", 0), 3);
+  EXPECT_EQ(r.String("name", ""), "x");
+  r.Child("b").Finish();
+  r.Finish();
+  EXPECT_NO_THROW(f.ThrowIfErrors());
+}
+
+TEST(YamlReader, UnknownKeyNamesLineKeyAndSuggestion) {
+  const std::string e = ErrorsOf("simulation:\n  time_stpe: 1\n", [](YamlNode r) {
+    YamlNode s = r.Child("simulation");
+    s.Double("time_step", 1.0);
+    s.Finish();
+    r.Finish();
+  });
+  EXPECT_THAT(e, HasSubstr("scene.yaml:2:3: simulation: unknown key 'time_stpe'"));
+  EXPECT_THAT(e, HasSubstr("did you mean 'time_step'?"));
+}
+
+TEST(YamlReader, RangeTypeAndMissingKeyAreAllReportedTogether) {
+  const std::string e = ErrorsOf("m:\n  friction: -0.3\n  kn: abc\n", [](YamlNode r) {
+    YamlNode m = r.Child("m");
+    m.Double("friction", 0.1, Range::AtLeast(0.0));
+    m.Double("kn", 1.0, Range::Positive());
+    m.RequiredDouble("density");
+    m.Finish();
+    r.Finish();
+  });
+  EXPECT_THAT(e, HasSubstr("scene.yaml:2:13: m.friction: must be >= 0, got -0.3"));
+  EXPECT_THAT(e, HasSubstr("scene.yaml:3:7: m.kn: expected a number, got 'abc'"));
+  EXPECT_THAT(e, HasSubstr("m: missing required key 'density'"));
+}
+
+TEST(YamlReader, EnumListsValidSpellings) {
+  const std::string e = ErrorsOf("integrator: gear6\n", [](YamlNode r) {
+    r.Enum("integrator", "gear5", {"gear5", "verlet"});
+    r.Finish();
+  });
+  EXPECT_THAT(e, HasSubstr("integrator: 'gear6' is not one of: gear5, verlet"));
+}
+
+TEST(YamlReader, DuplicateKeyIsAnError) {
+  const std::string e = ErrorsOf("a: 1\na: 2\n", [](YamlNode r) {
+    r.Double("a", 0);
+    r.Finish();
+  });
+  EXPECT_THAT(e, HasSubstr("duplicate key 'a'"));
+}
+
+TEST(YamlReader, SyntaxErrorCarriesFileName) {
+  EXPECT_THROW(
+      {
+        try {
+          YamlFile::FromString("a: [1, 2\n", "bad.yaml");
+        } catch (const InputError& e) {
+          EXPECT_THAT(e.what(), HasSubstr("bad.yaml:"));
+          throw;
+        }
+      },
+      InputError);
+}
+
+TEST(YamlReader, SequenceItemsCarryIndexedPaths) {
+  const std::string e = ErrorsOf("stages:\n  - {dt: 1}\n  - {dt: -1}\n", [](YamlNode r) {
+    for (const YamlNode& s : r.Child("stages").Items()) {
+      s.Double("dt", 0, Range::Positive());
+      s.Finish();
+    }
+    r.Finish();
+  });
+  EXPECT_THAT(e, HasSubstr("stages[1].dt: must be > 0, got -1"));
+}
+
+TEST(Csv, ReadsNumbersAndNamesBadCells) {
+  const CsvTable t = ParseCsv("# comment\nsigma3, sigma_d ,M_R\n1,2,3\n4,x,nan\n", "t.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  DiagnosticList d;
+  std::vector<double> s3 = NumericColumn(t, "sigma3", &d);
+  EXPECT_TRUE(d.empty());
+  EXPECT_EQ(s3, (std::vector<double>{1, 4}));
+  NumericColumn(t, "sigma_d", &d);
+  NumericColumn(t, "M_R", &d);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d.items()[0].ToString(), "t.csv:4:2: column 'sigma_d': not a number, got 'x'");
+  EXPECT_THAT(d.items()[1].ToString(), HasSubstr("t.csv:4:3: column 'M_R': must be a finite"));
+}
+
+TEST(Csv, MissingColumnAndRaggedRow) {
+  DiagnosticList d;
+  const CsvTable t = ParseCsv("a,b\n1,2\n", "t.csv");
+  EXPECT_FALSE(RequireColumns(t, {"a", "c"}, &d));
+  EXPECT_THAT(d.items()[0].ToString(), HasSubstr("t.csv:1: missing column 'c'"));
+  EXPECT_THROW(ParseCsv("a,b\n1,2\n3\n", "t.csv"), InputError);
+}
+
+TEST(Csv, FormatDoubleRoundTrips) {
+  for (double x : {0.1, 1.0 / 3.0, 6.02214076e23, -1e-300, 0.0}) {
+    const std::string s = FormatDouble(x);
+    EXPECT_EQ(std::stod(s), x) << s;
+  }
+  EXPECT_EQ(CsvLine({"a", "b,c", "d\"e"}), "a,\"b,c\",\"d\"\"e\"");
+  const CsvTable t = ParseCsv("h1,h2,h3\n" + CsvLine({"a", "b,c", "d\"e"}) + "\n", "q.csv");
+  EXPECT_EQ(t.rows[0][1], "b,c");
+  EXPECT_EQ(t.rows[0][2], "d\"e");
+}
+
+TEST(AtomicFile, WritesAndReplaces) {
+  const std::string path = ::testing::TempDir() + "/atomic_test.txt";
+  WriteFileAtomically(path, "first");
+  WriteFileAtomically(path, "second");
+  EXPECT_EQ(ReadWholeFile(path), "second");
+  std::remove(path.c_str());
+  EXPECT_THROW(WriteFileAtomically("/nonexistent-dir/x.txt", "x"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace rio

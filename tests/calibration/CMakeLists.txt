@@ -1,0 +1,1 @@
+# Tests for calibration/ (see tests/CMakeLists.txt for ratchet_add_test).

@@ -1,0 +1,1 @@
+# Tests for dem/ (see tests/CMakeLists.txt for ratchet_add_test).
