@@ -1,0 +1,36 @@
+// PNG plots through gnuplot (Debian's gnuplot-nox). The script and the data are kept beside the
+// picture (`<png>.gp`, `<png>.dat`) so that a user can restyle a figure without rerunning.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rio {
+
+struct PlotSeries {
+  std::string title;
+  std::vector<double> x;
+  std::vector<double> y;
+  std::string style = "points";  // gnuplot style: points, lines, linespoints
+  bool right_axis = false;       // plot against the y2 axis
+};
+
+struct PlotSpec {
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  std::string y2_label;  // used when a series has right_axis
+  bool log_x = false;
+  bool log_y = false;
+  int width = 900;   // [px]
+  int height = 600;  // [px]
+  std::vector<PlotSeries> series;
+};
+
+// Writes png_path. Throws std::runtime_error naming the file when gnuplot is missing or fails.
+void WritePlot(const PlotSpec& spec, const std::string& png_path);
+
+// True when a gnuplot executable is on PATH.
+bool GnuplotAvailable();
+
+}  // namespace rio
