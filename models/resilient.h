@@ -13,10 +13,11 @@
 
 #include <cmath>
 
+#include "models/units.h"
+
 namespace models {
 
-// Atmospheric pressure used by the MEPDG family [kPa] (NCHRP 1-37A).
-inline constexpr double kAtmosphericPressureKPa = 101.325;
+// kAtmosphericPressureKPa (101.325 kPa) and AtmosphericPressure(unit) are in models/units.h.
 
 // Bulk stress theta = sigma_d + 3 sigma_3 of a triaxial state.
 template <typename T>
