@@ -19,3 +19,4 @@ target_link_libraries(ratchet PRIVATE ratchet_io models CLI11::CLI11)
 ratchet_warnings(ratchet)
 # Put the program at build/ratchet, where README and DESIGN §9 say it is.
 set_target_properties(ratchet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_subdirectory(material)  # ratchet_material (issue 5)

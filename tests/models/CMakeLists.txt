@@ -1,1 +1,4 @@
-# Tests for models/ (see tests/CMakeLists.txt for ratchet_add_test).
+# Tests for models/, the material file, laboratory records and export (issue 5).
+# See tests/CMakeLists.txt for ratchet_add_test.
+ratchet_add_test(NAME material_file_test SOURCES material_file_test.cc
+                 LIBS ratchet_material LABELS unit)

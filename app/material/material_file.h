@@ -1,0 +1,164 @@
+// The material file (DESIGN §9): what `ratchet calibrate` and `ratchet lab` write and
+// `ratchet export` reads. YAML, read strictly (unknown keys, wrong types and coefficients a model
+// does not have are errors naming file:line:col and the key path), written atomically.
+//
+//   material:
+//     name: crushed limestone base
+//     source: data/lab/base_t307.csv          # lab records, scene or run directories
+//     poisson_ratio: {value: 0.35, stderr: 0.01}   # optional; kenlayer/design-modulus use it
+//   provenance:                                # optional when hand-written
+//     program: ratchet
+//     version: 0.1.0
+//     command: ratchet calibrate ... --model mepdg --units kPa --out m.yaml
+//     inputs: [data/lab/base_t307.csv]
+//     created: 2026-12-13T08:00:00Z
+//   models:
+//     mepdg:
+//       form: normalised                       # optional, default = first form in models/catalog.h
+//       k1: {value: 1100.5, stderr: 12.3}      # coefficient names: models/catalog.h
+//       k2: {value: 0.62, stderr: 0.02}
+//       k3: {value: -0.11, stderr: 0.03}
+//       units: kPa                             # kPa | MPa | psi | P0 (DEM, stresses / P0)
+//       pa: 101.325                            # constants the form needs (pa or eta), in `units`
+//       residual_space: log                    # log | linear
+//       r2: 0.987
+//       n_points: 15
+//       warnings: []
+//       stress_definitions:                    # optional; defaults below are written when empty
+//         theta: theta = sigma_d + 3 sigma3 (triaxial bulk stress at peak load)
+//         shear: tau_oct = sqrt(2)/3 sigma_d
+//       stress_range:                          # optional: what the data covered, in `units`
+//         sigma3: [20.7, 137.9]
+//         sigma_d: [18.6, 248.2]
+//         theta: [80.7, 662.0]
+//         tau_oct: [8.8, 117.0]
+//       covariance: [[...], [...], [...]]      # optional, coefficient order, row-major rows
+//   shakedown:                                 # optional (ratchet lab)
+//     range: A                                 # A | B | C
+//     eps_p_3000: 1.1e-3
+//     eps_p_5000: 1.12e-3
+//     criterion: Werkmeister 2001 ...
+//
+// A coefficient's `stderr` may be omitted (hand-entered or held fixed); it is then NaN.
+#pragma once
+
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "models/catalog.h"
+#include "models/units.h"
+
+namespace material {
+
+// A number with its standard error (NaN when unknown).
+struct Estimate {
+  double value = 0.0;
+  double std_error = std::numeric_limits<double>::quiet_NaN();
+};
+
+// The unit system a model's stresses and moduli are in. `dimensionless` is the DEM's units of P0
+// (spelt "P0" in files); otherwise `unit`.
+struct Units {
+  bool dimensionless = false;
+  models::StressUnit unit = models::StressUnit::kKPa;
+
+  static Units Of(models::StressUnit u) { return {false, u}; }
+  static Units P0() { return {true, models::StressUnit::kKPa}; }
+  std::string ToString() const;  // "kPa", "MPa", "psi", "P0"
+  static std::optional<Units> Parse(const std::string& s);
+  bool operator==(const Units& o) const {
+    return dimensionless == o.dimensionless && (dimensionless || unit == o.unit);
+  }
+};
+
+// [min, max] of one stress quantity over the data a model was fitted to.
+struct Interval {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+struct StressRange {
+  std::optional<Interval> sigma3;
+  std::optional<Interval> sigma_d;
+  std::optional<Interval> theta;
+  std::optional<Interval> tau_oct;
+  std::optional<Interval> dsigma;  // DEM: deviatoric amplitude in units of P0
+  bool empty() const { return !sigma3 && !sigma_d && !theta && !tau_oct && !dsigma; }
+};
+
+// Default wording of the stress definitions (DESIGN §5).
+inline constexpr const char* kDefaultThetaDefinition =
+    "theta = sigma_d + 3 sigma3 (triaxial bulk stress, compression positive)";
+inline constexpr const char* kDefaultShearDefinition = "tau_oct = sqrt(2)/3 sigma_d";
+
+// One fitted (or hand-entered) model.
+struct ModelEntry {
+  std::string model;  // catalogue name: "k-theta", "uzan", "mepdg", ...
+  std::string form;   // catalogue form: "normalised", "unnormalised", ...
+  // Coefficients in the form's parameter-block order, names as in models/catalog.h.
+  std::vector<std::pair<std::string, Estimate>> coefficients;
+  std::optional<Units> units;                // required unless the form says needs_units = false
+  std::map<std::string, double> constants;  // "pa", "eta", "eps_r": in `units`
+  std::string residual_space;               // "log" | "linear" | "" (not recorded)
+  std::optional<double> r2;
+  std::optional<long> n_points;
+  std::vector<std::string> warnings;
+  std::string theta_definition;  // empty: kDefaultThetaDefinition is written
+  std::string shear_definition;  // empty: kDefaultShearDefinition is written
+  StressRange stress_range;
+  std::vector<std::vector<double>> covariance;  // empty or p x p
+
+  // The coefficient values in parameter-block order (for models/ functions).
+  std::vector<double> Values() const;
+  // A coefficient by name; throws std::out_of_range naming it when absent.
+  const Estimate& Coefficient(const std::string& name) const;
+  double Constant(const std::string& name) const;  // throws std::out_of_range when absent
+  const models::FormInfo& Info() const;  // throws std::logic_error for a non-catalogue model
+};
+
+struct Provenance {
+  std::string program = "ratchet";
+  std::string version;   // app::Version() of the writer
+  std::string command;   // command line that produced the file
+  std::vector<std::string> inputs;
+  std::string created;   // UTC, ISO 8601
+};
+
+struct Shakedown {
+  std::string range;  // "A", "B" or "C"
+  double eps_p_3000 = 0.0;
+  double eps_p_5000 = 0.0;
+  std::string criterion;  // the thresholds used, in words
+};
+
+struct MaterialFile {
+  std::string name;
+  std::string source;
+  std::optional<Estimate> poisson_ratio;
+  std::optional<Provenance> provenance;
+  std::vector<ModelEntry> models;  // in file order; one entry per model name
+  std::optional<Shakedown> shakedown;
+
+  const ModelEntry* Find(const std::string& model) const;  // nullptr when absent
+};
+
+// Reads and validates a material file. Throws rio::InputError with every problem found:
+// missing or unknown keys, wrong types, unknown model or form, a coefficient the form does not
+// have or one it lacks, a missing unit or constant, non-finite numbers, a covariance of the
+// wrong shape.
+MaterialFile ReadMaterialFile(const std::string& path);
+// Same, from text reported under `name` (tests, built-in defaults).
+MaterialFile ParseMaterialFile(const std::string& text, const std::string& name);
+
+// The YAML text of a material file (numbers printed so they read back bit-identical; strings
+// always double-quoted). Does not validate: see WriteMaterialFile.
+std::string FormatMaterialFile(const MaterialFile& m);
+// Writes FormatMaterialFile(m) atomically (write to a temporary file, then rename), after
+// checking that ReadMaterialFile would accept it; throws std::invalid_argument (with every
+// problem) otherwise, and std::runtime_error when the file cannot be written.
+void WriteMaterialFile(const std::string& path, const MaterialFile& m);
+
+}  // namespace material
