@@ -39,11 +39,13 @@ find_package(CLI11 CONFIG REQUIRED)
 
 # Library boundaries (enforced by what each target links):
 #   models       header-only equations, no dependencies
-#   dem          the engine and the virtual lab: no YAML, no Ceres
+#   dem          the engine: no YAML, no Ceres
+#   dem_lab      the virtual biaxial lab on the engine (dem/lab): no YAML, no Ceres
 #   calibration  Ceres + Eigen + models; never dem
 #   ratchet_io   file formats (YAML scenes and materials, CSV) for the command-line program
 add_subdirectory(models)
 add_subdirectory(dem)
+add_subdirectory(dem/lab)
 add_subdirectory(calibration)
 add_subdirectory(app)
 

@@ -1,0 +1,9 @@
+# dem_lab: the virtual biaxial laboratory on top of the engine (paper Secs. II-IV). No YAML, no
+# Ceres: scenes arrive as BiaxialDef structs (app/scene_yaml.cc reads them from files).
+add_library(dem_lab
+  biaxial_def.cc
+  sample.cc
+  cycle_analysis.cc)
+target_include_directories(dem_lab PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dem_lab PUBLIC dem GSL::gsl)
+ratchet_warnings(dem_lab)

@@ -1,0 +1,116 @@
+#include "dem/lab/biaxial_def.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace lab {
+
+std::string ToString(NormalLawKind k) {
+  return k == NormalLawKind::kHooke ? "hooke" : "area";
+}
+std::string ToString(IntegratorKind k) {
+  return k == IntegratorKind::kVerlet ? "verlet" : "gear5";
+}
+std::string ToString(StageKind k) {
+  switch (k) {
+    case StageKind::kCompression: return "compression";
+    case StageKind::kCyclic: return "cyclic";
+    case StageKind::kHold: return "hold";
+  }
+  return "compression";
+}
+
+double BiaxialDef::MeanDiskMass() const {
+  return sample.density * sample.thickness * M_PI * sample.mean_radius * sample.mean_radius;
+}
+
+double BiaxialDef::CharacteristicTime() const { return std::sqrt(MeanDiskMass() / material.kn); }
+
+namespace {
+template <typename T>
+std::string Got(const std::string& key, const std::string& rule, T value) {
+  std::ostringstream s;
+  s << key << ": " << rule << ", got " << value;
+  return s.str();
+}
+}  // namespace
+
+std::vector<std::string> BiaxialDef::Validate() const {
+  std::vector<std::string> p;
+  auto require = [&](bool ok, const std::string& key, const std::string& rule, double v) {
+    if (!ok || std::isnan(v)) p.push_back(Got(key, rule, v));
+  };
+  if (sample.particle_file.empty()) {
+    require(sample.particles >= 2, "sample.particles", "must be >= 2", sample.particles);
+    require(sample.mean_radius > 0, "sample.mean_radius", "must be > 0", sample.mean_radius);
+    require(sample.radius_relative_std >= 0, "sample.radius_relative_std", "must be >= 0",
+            sample.radius_relative_std);
+    require(sample.radius_min > 0 && sample.radius_min <= 1.0, "sample.radius_min",
+            "must be in (0, 1] mean radii", sample.radius_min);
+    require(sample.radius_max >= 1.0, "sample.radius_max", "must be >= 1 mean radius",
+            sample.radius_max);
+    require(sample.initial_solid_fraction > 0 && sample.initial_solid_fraction <= 0.55,
+            "sample.initial_solid_fraction",
+            "must be in (0, 0.55] (random placement jams above)", sample.initial_solid_fraction);
+    require(sample.aspect_ratio > 0, "sample.aspect_ratio", "must be > 0", sample.aspect_ratio);
+  }
+  require(sample.density > 0, "sample.density", "must be > 0", sample.density);
+  require(sample.thickness > 0, "sample.thickness", "must be > 0", sample.thickness);
+  require(material.kn > 0, "material.kn", "must be > 0", material.kn);
+  require(material.kt_over_kn >= 0, "material.kt_over_kn", "must be >= 0", material.kt_over_kn);
+  require(material.friction >= 0, "material.friction", "must be >= 0", material.friction);
+  require(material.normal_damping_time >= 0, "material.normal_damping_time", "must be >= 0",
+          material.normal_damping_time);
+  require(material.tangential_damping_time >= 0, "material.tangential_damping_time",
+          "must be >= 0", material.tangential_damping_time);
+  require(material.wall_damping_time >= 0, "material.wall_damping_time", "must be >= 0",
+          material.wall_damping_time);
+  require(p0_over_kn > 0 && p0_over_kn <= 0.1, "loading.P0_over_kn", "must be in (0, 0.1]",
+          p0_over_kn);
+  require(numerics.dt > 0, "numerics.dt", "must be > 0", numerics.dt);
+  require(numerics.skin > 0, "numerics.skin", "must be > 0", numerics.skin);
+  // A mobile wall lighter than a grain would set the time step; one with a damping time shorter
+  // than a few steps would be integrated wrongly.
+  require(walls.mass >= 1.0, "walls.mass", "must be >= 1 mean-disk mass", walls.mass);
+  require(walls.damping_time >= 10.0 * numerics.dt, "walls.damping_time",
+          "must be >= 10 time steps", walls.damping_time);
+  if (stages.empty()) p.push_back("loading.stages: at least one stage is needed");
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    const StageDef& s = stages[i];
+    const std::string key = "loading.stages[" + std::to_string(i) + "]";
+    if (s.kind == StageKind::kCyclic) {
+      require(s.dsigma > 0 && s.dsigma < 10, key + ".dsigma", "must be in (0, 10)", s.dsigma);
+      require(s.period >= 100.0 * numerics.dt, key + ".period",
+              "must be >= 100 time steps [t_s]", s.period);
+      require(s.cycles >= 1, key + ".cycles", "must be >= 1", s.cycles);
+    } else if (s.kind == StageKind::kHold) {
+      require(s.duration > 0, key + ".duration", "must be > 0", s.duration);
+    } else {
+      require(s.until.max_time > 0, key + ".until.max_time", "must be > 0", s.until.max_time);
+      require(s.until.check_every >= numerics.dt, key + ".until.check_every",
+              "must be >= one time step", s.until.check_every);
+    }
+  }
+  require(output.samples_per_cycle >= 8, "output.samples_per_cycle", "must be >= 8",
+          output.samples_per_cycle);
+  require(output.sample_interval > 0, "output.sample_interval", "must be > 0",
+          output.sample_interval);
+  require(output.checkpoint_every_cycles >= 0, "output.checkpoint_every_cycles", "must be >= 0",
+          output.checkpoint_every_cycles);
+  return p;
+}
+
+BiaxialDef DefaultBiaxial() {
+  BiaxialDef d;
+  d.name = "default";
+  StageDef compress;
+  compress.kind = StageKind::kCompression;
+  compress.name = "compression";
+  StageDef cyclic;
+  cyclic.kind = StageKind::kCyclic;
+  cyclic.name = "cyclic";
+  d.stages = {compress, cyclic};
+  return d;
+}
+
+}  // namespace lab

@@ -1,0 +1,129 @@
+// The virtual biaxial test as plain data (Box2D-style Def structs): what the sample is, how the
+// grains interact, how the walls and the loading protocol are set up, and what is measured.
+// Paper Secs. II-IV; DESIGN §§1-3. Nothing here parses files: app/scene_yaml.cc fills these
+// from a scene YAML, and tests or sweeps build them directly. Validate() is the physics check.
+//
+// Units. Lengths [m], masses [kg], times [s] unless a field says "[t_s]". Disks are cylinders of
+// thickness `thickness` [m]; in 2D a stress is a force per length [N/m] like k_n, so P0/k_n is
+// the dimensionless pressure (paper: 1e-4 ... 1e-2). The 3D-equivalent stress of a 2D stress s
+// is s / thickness [Pa]. The characteristic time is t_s = sqrt(m_mean / k_n), m_mean the mass of
+// a disk of the mean radius (DESIGN §1: the paper's printed formula is a frequency).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lab {
+
+enum class NormalLawKind { kOverlapArea, kHooke };  // Eq. 3 (default) | f_n = k_n delta
+enum class IntegratorKind { kGear5, kVerlet };      // Eq. 10 with Gear-5 (default) | velocity Verlet
+
+std::string ToString(NormalLawKind k);
+std::string ToString(IntegratorKind k);
+
+struct SampleDef {
+  int particles = 400;                  // N
+  double mean_radius = 1.0e-3;          // [m]
+  double radius_relative_std = 0.2;     // std / mean of the Gaussian radii (DESIGN §1)
+  double radius_min = 0.5;              // truncation [mean radius]
+  double radius_max = 1.5;              // truncation [mean radius]
+  double initial_solid_fraction = 0.5;  // loose random placement; sizes the box
+  double aspect_ratio = 1.0;            // box width / height
+  double density = 2650.0;              // grain density [kg/m^3]
+  double thickness = 1.0;               // disk thickness [m]: m = density thickness pi R^2
+  std::string particle_file;            // CSV x, y, radius [m] (+ vx, vy, omega); replaces generation
+};
+
+struct MaterialDef {
+  NormalLawKind normal_law = NormalLawKind::kOverlapArea;
+  double kn = 2.0e6;                     // normal stiffness k_n [N/m] (Eq. 3)
+  double kt_over_kn = 0.33;              // tangential stiffness ratio k_t / k_n (Eq. 4)
+  double friction = 0.1;                 // Coulomb coefficient mu (Eq. 5)
+  double normal_damping_time = 400.0;    // 1 / gamma_n [t_s] (Eq. 8); 0 = no normal damping
+  double tangential_damping_time = 80.0;  // 1 / gamma_t [t_s] (Eq. 8); 0 = no tangential damping
+  double wall_damping_time = 400.0;      // 1 / gamma_b [t_s] (Eq. 9); 0 = none
+};
+
+struct NumericsDef {
+  IntegratorKind integrator = IntegratorKind::kGear5;
+  double dt = 0.05;     // time step [t_s]
+  double skin = 0.2;    // Verlet skin [mean radius]
+};
+
+// The two mobile walls (right: sigma_1, top: sigma_2) move under M_w x'' = F_target - F_grains -
+// c_w x'. The left and bottom walls are fixed.
+struct WallDef {
+  double mass = 20.0;           // M_w [mass of a mean disk]
+  double damping_time = 20.0;   // M_w / c_w [t_s]
+};
+
+// Criteria that end an equilibrium stage; all must hold (DESIGN §2).
+struct EquilibriumDef {
+  double kinetic_energy_ratio = 1.0e-6;  // E_kin / E_elastic
+  double wall_stress_error = 1.0e-3;     // |sigma_wall - target| / P0 for each mobile wall
+  double unbalanced_force = 1.0e-3;      // mean |net force on a grain| / mean contact force
+  double max_time = 1.0e6;               // give up after this long [t_s] (a warning is logged)
+  double check_every = 10.0;             // criteria are checked this often [t_s]
+};
+
+enum class StageKind { kCompression, kCyclic, kHold };
+std::string ToString(StageKind k);
+
+// One stage of the protocol: an ordered list of these is the test (STYLE Part 2 §2).
+struct StageDef {
+  StageKind kind = StageKind::kCompression;
+  std::string name;          // for logs; defaults to the kind
+  EquilibriumDef until;      // compression: isotropic sigma_1 = sigma_2 = P0 until equilibrium
+  double dsigma = 0.14;      // cyclic: amplitude Delta sigma [P0] of Eq. 11
+  double period = 2000.0;    // cyclic: t0 [t_s] of Eq. 11
+  int cycles = 40;           // cyclic: number of cycles
+  double duration = 100.0;   // hold: sigma_1 = sigma_2 = P0 for this long [t_s]
+};
+
+struct OutputDef {
+  int samples_per_cycle = 200;           // rows of timeseries.csv per loading cycle
+  double sample_interval = 10.0;         // rows during compression and holds [t_s]
+  int checkpoint_every_cycles = 5;       // checkpoint interval [cycles]; 0 = only at stage ends
+  bool particle_displacements = false;   // per-cycle particle displacement field (Fig. 4)
+  bool contact_displacements = false;    // contact material-point displacements (Fig. 3)
+  bool mobilised_angle_histogram = false;  // |f_t| / f_n histogram at the last cycle
+  int vtk_every_cycles = 0;              // VTK snapshot for ParaView every k cycles; 0 = none
+  bool plots = true;                     // PNG plots with gnuplot
+};
+
+// Post-processing of the per-cycle table (DESIGN §3).
+struct AnalysisDef {
+  double shakedown_rate = 1.0e-7;  // |d gamma / dN| below this is shakedown [1/cycle]
+  int min_steady_cycles = 5;       // a steady window needs at least this many cycles
+};
+
+struct BiaxialDef {
+  std::string name = "biaxial";
+  std::uint64_t seed = 1;
+  double p0_over_kn = 1.0e-4;  // confining pressure P0 / k_n
+  SampleDef sample;
+  MaterialDef material;
+  NumericsDef numerics;
+  WallDef walls;
+  std::vector<StageDef> stages;  // the protocol, in order
+  OutputDef output;
+  AnalysisDef analysis;
+
+  // Derived quantities, all from the fields above.
+  double MeanDiskMass() const;        // m_mean [kg]
+  double CharacteristicTime() const;  // t_s = sqrt(m_mean / k_n) [s]
+  double P0() const { return p0_over_kn * material.kn; }  // [N/m]
+  double P0Pascal() const { return P0() / sample.thickness; }  // 3D-equivalent [Pa]
+
+  // Physics and consistency checks (the shape of the input is checked by the reader). Each
+  // problem is "key.path: must ..., got x"; empty when the scene can run. dt is checked against
+  // the integrator's stability limit at the overlap P0 produces (lab/stability.h).
+  std::vector<std::string> Validate() const;
+};
+
+// The fast default scene of `ratchet demo` and data/scenes/default.yaml: N = 400, Fig. 1
+// parameters (Delta sigma = 0.14, P0 = 1e-4 k_n), a short t0.
+BiaxialDef DefaultBiaxial();
+
+}  // namespace lab

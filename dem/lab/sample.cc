@@ -1,0 +1,193 @@
+#include "dem/lab/sample.h"
+
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace lab {
+
+namespace {
+
+struct RngDeleter {
+  void operator()(gsl_rng* r) const { gsl_rng_free(r); }
+};
+using Rng = std::unique_ptr<gsl_rng, RngDeleter>;
+
+// Attempts per disk before random sequential addition gives up.
+constexpr int kPlacementAttemptsPerDisk = 200000;
+
+}  // namespace
+
+Sample GenerateSample(const SampleDef& def, std::uint64_t seed) {
+  Rng rng(gsl_rng_alloc(gsl_rng_mt19937));
+  gsl_rng_set(rng.get(), static_cast<unsigned long>(seed));
+
+  const double mean = def.mean_radius;
+  const double sd = def.radius_relative_std * mean;
+  std::vector<double> radii(static_cast<std::size_t>(def.particles));
+  for (double& r : radii) {
+    do {
+      r = mean + gsl_ran_gaussian(rng.get(), sd);
+    } while (r < def.radius_min * mean || r > def.radius_max * mean);
+  }
+  double solid_area = 0;
+  for (double r : radii) solid_area += M_PI * r * r;
+  Sample s;
+  const double box_area = solid_area / def.initial_solid_fraction;
+  s.height = std::sqrt(box_area / def.aspect_ratio);
+  s.width = def.aspect_ratio * s.height;
+
+  // Largest first: the big disks find room while the box is empty. Placement keeps the original
+  // draw order of equal radii (stable sort) so the result depends only on the seed.
+  std::vector<std::size_t> order(radii.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return radii[a] > radii[b];
+  });
+
+  // Uniform grid of cells no smaller than the largest diameter: a new disk only needs to be
+  // checked against the 3 x 3 cells around it.
+  const double r_max = *std::max_element(radii.begin(), radii.end());
+  const double cell = 2.0 * r_max;
+  const int nx = std::max(1, static_cast<int>(s.width / cell));
+  const int ny = std::max(1, static_cast<int>(s.height / cell));
+  const double cw = s.width / nx, ch = s.height / ny;
+  std::vector<std::vector<std::size_t>> grid(static_cast<std::size_t>(nx * ny));
+  std::vector<SampleDisk> placed;
+  placed.reserve(radii.size());
+
+  for (std::size_t k : order) {
+    const double r = radii[k];
+    bool ok = false;
+    for (int attempt = 0; attempt < kPlacementAttemptsPerDisk && !ok; ++attempt) {
+      const double x = r + gsl_rng_uniform(rng.get()) * (s.width - 2 * r);
+      const double y = r + gsl_rng_uniform(rng.get()) * (s.height - 2 * r);
+      const int cx = std::min(nx - 1, static_cast<int>(x / cw));
+      const int cy = std::min(ny - 1, static_cast<int>(y / ch));
+      ok = true;
+      for (int gy = std::max(0, cy - 1); gy <= std::min(ny - 1, cy + 1) && ok; ++gy) {
+        for (int gx = std::max(0, cx - 1); gx <= std::min(nx - 1, cx + 1) && ok; ++gx) {
+          for (std::size_t j : grid[static_cast<std::size_t>(gy * nx + gx)]) {
+            const double dx = placed[j].x - x, dy = placed[j].y - y;
+            const double d = placed[j].radius + r;
+            if (dx * dx + dy * dy < d * d) {
+              ok = false;
+              break;
+            }
+          }
+        }
+      }
+      if (ok) {
+        grid[static_cast<std::size_t>(cy * nx + cx)].push_back(placed.size());
+        placed.push_back({x, y, r});
+      }
+    }
+    if (!ok) {
+      std::ostringstream msg;
+      msg << "cannot place " << def.particles << " disks at solid fraction "
+          << def.initial_solid_fraction << " (placed " << placed.size()
+          << "); lower sample.initial_solid_fraction (random placement jams near 0.55)";
+      throw std::runtime_error(msg.str());
+    }
+  }
+  // Store in the order the radii were drawn, so particle ids follow the draw.
+  s.disks.resize(placed.size());
+  for (std::size_t p = 0; p < order.size(); ++p) s.disks[order[p]] = placed[p];
+  return s;
+}
+
+Sample ReadSampleFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open particle file");
+  std::string line;
+  int line_no = 0;
+  std::vector<std::string> header;
+  Sample s;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream ss(l);
+    while (std::getline(ss, cell, ',')) {
+      const auto a = cell.find_first_not_of(" \t\r");
+      const auto b = cell.find_last_not_of(" \t\r");
+      cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+    }
+    return cells;
+  };
+  int ix = -1, iy = -1, ir = -1, ivx = -1, ivy = -1, iw = -1;
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    std::vector<std::string> cells = split(line);
+    if (header.empty()) {
+      header = cells;
+      for (std::size_t c = 0; c < header.size(); ++c) {
+        const std::string& h = header[c];
+        const int ci = static_cast<int>(c);
+        if (h == "x") ix = ci;
+        else if (h == "y") iy = ci;
+        else if (h == "radius") ir = ci;
+        else if (h == "vx") ivx = ci;
+        else if (h == "vy") ivy = ci;
+        else if (h == "omega") iw = ci;
+        else throw std::runtime_error(path + ":" + std::to_string(line_no) + ": unknown column '" + h +
+                                      "' (expected x, y, radius [, vx, vy, omega])");
+      }
+      if (ix < 0 || iy < 0 || ir < 0) {
+        throw std::runtime_error(path + ":" + std::to_string(line_no) +
+                                 ": the header needs columns x, y, radius");
+      }
+      continue;
+    }
+    if (cells.size() != header.size()) {
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": row has " +
+                               std::to_string(cells.size()) + " cells, the header has " +
+                               std::to_string(header.size()));
+    }
+    auto number = [&](int c) {
+      if (c < 0) return 0.0;
+      const std::string& cell = cells[static_cast<std::size_t>(c)];
+      std::size_t used = 0;
+      double v = 0;
+      try {
+        v = std::stod(cell, &used);
+      } catch (...) {
+        used = 0;
+      }
+      if (cell.empty() || used != cell.size() || !std::isfinite(v)) {
+        throw std::runtime_error(path + ":" + std::to_string(line_no) + ":" + std::to_string(c + 1) +
+                                 ": column '" + header[static_cast<std::size_t>(c)] +
+                                 "': not a finite number, got '" + cell + "'");
+      }
+      return v;
+    };
+    SampleDisk d{number(ix), number(iy), number(ir), number(ivx), number(ivy), number(iw)};
+    if (d.radius <= 0) {
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ":" + std::to_string(ir + 1) +
+                               ": column 'radius': must be > 0, got " + cells[static_cast<std::size_t>(ir)]);
+    }
+    xmin = std::min(xmin, d.x - d.radius);
+    xmax = std::max(xmax, d.x + d.radius);
+    ymin = std::min(ymin, d.y - d.radius);
+    ymax = std::max(ymax, d.y + d.radius);
+    s.disks.push_back(d);
+  }
+  if (s.disks.empty()) throw std::runtime_error(path + ": no particles");
+  for (SampleDisk& d : s.disks) {
+    d.x -= xmin;
+    d.y -= ymin;
+  }
+  s.width = xmax - xmin;
+  s.height = ymax - ymin;
+  return s;
+}
+
+}  // namespace lab
