@@ -5,10 +5,6 @@
 #include "app/commands.h"
 #include "app/io/diagnostics.h"
 
-namespace app {
-const char* Version() { return RATCHET_VERSION_STRING; }
-}  // namespace app
-
 namespace {
 
 // Registered subcommands, in the order `ratchet --help` lists them.
