@@ -11,11 +11,26 @@ target_include_directories(ratchet_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ratchet_io PUBLIC yaml-cpp)
 ratchet_warnings(ratchet_io)
 
+# ratchet_app: the logic behind the subcommands that tests link directly (scene files, run
+# directories, the simulate driver). The built-in default scene is data/scenes/default.yaml,
+# embedded at build time so that the file and the program never disagree.
+file(READ ${PROJECT_SOURCE_DIR}/data/scenes/default.yaml RATCHET_DEFAULT_SCENE)
+configure_file(default_scene.cc.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cc @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/data/scenes/default.yaml)
+add_library(ratchet_app
+  version.cc
+  scene_yaml.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cc)
+target_include_directories(ratchet_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(ratchet_app PRIVATE RATCHET_VERSION_STRING="${RATCHET_VERSION}")
+target_link_libraries(ratchet_app PUBLIC ratchet_io dem_lab CLI11::CLI11)
+ratchet_warnings(ratchet_app)
+
 # The command-line program. Each subcommand lives in its own cmd_<name>.cc.
 add_executable(ratchet
   main.cc)
-target_compile_definitions(ratchet PRIVATE RATCHET_VERSION_STRING="${RATCHET_VERSION}")
-target_link_libraries(ratchet PRIVATE ratchet_io models CLI11::CLI11)
+target_link_libraries(ratchet PRIVATE ratchet_app ratchet_io models CLI11::CLI11)
 ratchet_warnings(ratchet)
 # Put the program at build/ratchet, where README and DESIGN §9 say it is.
 set_target_properties(ratchet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
