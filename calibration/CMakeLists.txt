@@ -1,3 +1,9 @@
-# calibration: Ceres-based fits. Links Ceres, Eigen and models; never dem.
-add_library(calibration INTERFACE)
-target_include_directories(calibration INTERFACE ${PROJECT_SOURCE_DIR})
+# calibration: Ceres-based fits. Links Ceres, Eigen and models; never dem, never YAML (file
+# formats belong to app/).
+add_library(calibration
+  curve_fit.cc
+  predictor_check.cc
+  resilient_fit.cc)
+target_include_directories(calibration PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(calibration PUBLIC Ceres::ceres Eigen3::Eigen models)
+ratchet_warnings(calibration)

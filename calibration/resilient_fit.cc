@@ -1,0 +1,360 @@
+#include "calibration/resilient_fit.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "calibration/predictor_check.h"
+#include "models/resilient.h"
+
+namespace calib {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct ModelInfo {
+  ResilientModel model;
+  const char* name;
+  std::vector<std::string> parameters;
+  const char* normaliser;
+};
+
+const std::vector<ModelInfo>& Table() {
+  static const std::vector<ModelInfo> table = {
+      {ResilientModel::kKTheta, "k-theta", {"k", "n"}, "eta"},
+      {ResilientModel::kUzan, "uzan", {"k", "n", "m"}, "eta"},
+      {ResilientModel::kUzanEqual, "uzan-equal", {"k", "n"}, "eta"},
+      {ResilientModel::kMepdg, "mepdg", {"k1", "k2", "k3"}, "pa"},
+      {ResilientModel::kNchrp128a, "nchrp-1-28a", {"k1", "k2", "k3", "k6", "k7"}, "pa"},
+      {ResilientModel::kWitczakUzan, "witczak-uzan", {"k1", "k2", "k3"}, "pa"},
+  };
+  return table;
+}
+
+const ModelInfo& Info(ResilientModel m) {
+  for (const ModelInfo& i : Table()) {
+    if (i.model == m) return i;
+  }
+  return Table().front();
+}
+
+// The model equation of models/resilient.h, dispatched at run time. N is the size of the
+// parameter block, so that a 2-parameter instantiation never indexes p[2] (dead code or not).
+template <int N, typename T>
+bool Evaluate(ResilientModel m, const T* p, const ResilientPoint& s, double eta, T* mr) {
+  if constexpr (N == 2) {
+    if (m == ResilientModel::kKTheta) {
+      *mr = models::KTheta(p, s.theta, eta);
+      return true;
+    }
+    if (m == ResilientModel::kUzanEqual) {
+      *mr = models::UzanEqualExponents(p, s.theta, s.sigma_d, eta);
+      return true;
+    }
+  } else if constexpr (N == 3) {
+    if (m == ResilientModel::kUzan) {
+      *mr = models::Uzan(p, s.theta, s.sigma_d, eta);
+      return true;
+    }
+    if (m == ResilientModel::kMepdg) {
+      *mr = models::Mepdg(p, s.theta, s.tau_oct, eta);
+      return true;
+    }
+    if (m == ResilientModel::kWitczakUzan) {
+      *mr = models::WitczakUzan(p, s.theta, s.tau_oct, eta);
+      return true;
+    }
+  } else if constexpr (N == 5) {
+    if (m == ResilientModel::kNchrp128a) {
+      // Outside theta - 3 k6 > 0 and tau_oct/p_a + k7 > 0 the powers are undefined: report a
+      // failed evaluation so that Ceres rejects the step (ceres/cost_function.h).
+      if (!(T(s.theta) - 3.0 * p[3] > T(0.0)) || !(T(s.tau_oct / eta) + p[4] > T(0.0))) {
+        return false;
+      }
+      *mr = models::Nchrp128a(p, s.theta, s.tau_oct, eta);
+      return true;
+    }
+  }
+  return false;
+}
+
+// (observed - model) in the chosen space; unit weights (noise level estimated from the fit).
+template <int N>
+struct ResilientResidual {
+  ResilientResidual(ResilientModel model, ResilientPoint point, double eta, ResidualSpace space)
+      : model_(model), point_(point), eta_(eta), space_(space) {}
+
+  template <typename T>
+  bool operator()(const T* const p, T* residual) const {
+    using std::log;
+    T mr;
+    if (!Evaluate<N>(model_, p, point_, eta_, &mr)) return false;
+    if (space_ == ResidualSpace::kLog) {
+      if (!(mr > T(0.0))) return false;
+      residual[0] = std::log(point_.M_R) - log(mr);
+    } else {
+      residual[0] = point_.M_R - mr;
+    }
+    return true;
+  }
+
+ private:
+  ResilientModel model_;
+  ResilientPoint point_;
+  double eta_;
+  ResidualSpace space_;
+};
+
+ceres::CostFunction* MakeCost(ResilientModel m,
+                              const ResilientPoint& s,
+                              double eta,
+                              ResidualSpace space) {
+  switch (Info(m).parameters.size()) {
+    case 2:
+      return new ceres::AutoDiffCostFunction<ResilientResidual<2>, 1, 2>(
+          new ResilientResidual<2>(m, s, eta, space));
+    case 3:
+      return new ceres::AutoDiffCostFunction<ResilientResidual<3>, 1, 3>(
+          new ResilientResidual<3>(m, s, eta, space));
+    default:
+      return new ceres::AutoDiffCostFunction<ResilientResidual<5>, 1, 5>(
+          new ResilientResidual<5>(m, s, eta, space));
+  }
+}
+
+// The log-predictors of each model (columns of the log-linear form), with their names.
+struct Predictors {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> columns;
+};
+
+Predictors LogPredictors(ResilientModel m, const std::vector<ResilientPoint>& pts, double eta) {
+  Predictors out;
+  auto add = [&](const std::string& name, auto f) {
+    std::vector<double> c;
+    for (const ResilientPoint& s : pts) c.push_back(f(s));
+    out.names.push_back(name);
+    out.columns.push_back(std::move(c));
+  };
+  auto ln_theta = [&](const ResilientPoint& s) { return std::log(s.theta / eta); };
+  switch (m) {
+    case ResilientModel::kKTheta: add("ln(theta)", ln_theta); break;
+    case ResilientModel::kUzan:
+      add("ln(theta)", ln_theta);
+      add("ln(sigma_d)", [&](const ResilientPoint& s) { return std::log(s.sigma_d / eta); });
+      break;
+    case ResilientModel::kUzanEqual:
+      add("ln(theta sigma_d)",
+          [&](const ResilientPoint& s) { return std::log(s.theta * s.sigma_d / (eta * eta)); });
+      break;
+    case ResilientModel::kMepdg:
+    case ResilientModel::kNchrp128a:
+      add("ln(theta)", ln_theta);
+      add("ln(tau_oct/pa + 1)",
+          [&](const ResilientPoint& s) { return std::log(s.tau_oct / eta + 1.0); });
+      break;
+    case ResilientModel::kWitczakUzan:
+      add("ln(theta)", ln_theta);
+      add("ln(tau_oct)", [&](const ResilientPoint& s) { return std::log(s.tau_oct / eta); });
+      break;
+  }
+  return out;
+}
+
+// Start values: least squares of ln M_R on the log-predictors (minimum-norm when collinear, so a
+// forced fit still starts somewhere sensible).
+std::vector<double> StartValues(ResilientModel m,
+                                const std::vector<ResilientPoint>& pts,
+                                double eta,
+                                const Predictors& pred) {
+  const int n = static_cast<int>(pts.size());
+  const int k = static_cast<int>(pred.columns.size());
+  Eigen::MatrixXd x(n, k + 1);
+  Eigen::VectorXd y(n);
+  for (int i = 0; i < n; ++i) {
+    x(i, 0) = 1.0;
+    for (int c = 0; c < k; ++c) x(i, c + 1) = pred.columns[c][i];
+    y(i) = std::log(pts[i].M_R);
+  }
+  const Eigen::VectorXd b = x.completeOrthogonalDecomposition().solve(y);
+  std::vector<double> p(b.data(), b.data() + b.size());
+  p[0] = std::exp(p[0]);
+  if (std::string(Info(m).normaliser) == "pa") p[0] /= eta;  // k1 p_a = exp(b0)
+  if (m == ResilientModel::kNchrp128a) {
+    p.push_back(0.0);  // k6
+    p.push_back(1.0);  // k7: the MEPDG model
+  }
+  return p;
+}
+
+bool UsesShearTerm(ResilientModel m) {
+  return m == ResilientModel::kUzan || m == ResilientModel::kMepdg ||
+         m == ResilientModel::kNchrp128a || m == ResilientModel::kWitczakUzan;
+}
+
+bool NeedsPositiveShear(ResilientModel m) {
+  return m == ResilientModel::kUzan || m == ResilientModel::kUzanEqual ||
+         m == ResilientModel::kWitczakUzan;
+}
+
+std::string Num(double x) {
+  std::ostringstream os;
+  os.precision(6);
+  os << x;
+  return os.str();
+}
+
+// Data the model cannot be evaluated on: refused even with force.
+std::string InvalidData(ResilientModel m, const std::vector<ResilientPoint>& pts, double eta) {
+  if (!(eta > 0.0) || !std::isfinite(eta)) {
+    return std::string(Info(m).normaliser) + " must be > 0, got " + Num(eta);
+  }
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const ResilientPoint& s = pts[i];
+    const std::string at = "point " + std::to_string(i + 1) + ": ";
+    for (double v : {s.sigma3, s.sigma_d, s.theta, s.tau_oct, s.M_R}) {
+      if (!std::isfinite(v)) return at + "non-finite value";
+    }
+    if (!(s.M_R > 0.0)) return at + "M_R must be > 0, got " + Num(s.M_R);
+    if (!(s.theta > 0.0)) return at + "theta must be > 0, got " + Num(s.theta);
+    if (s.sigma3 < 0.0) return at + "sigma3 must be >= 0, got " + Num(s.sigma3);
+    if (s.sigma_d < 0.0) return at + "sigma_d must be >= 0, got " + Num(s.sigma_d);
+    if (s.tau_oct < 0.0) return at + "tau_oct must be >= 0, got " + Num(s.tau_oct);
+    if (NeedsPositiveShear(m) && !(s.sigma_d > 0.0 && s.tau_oct > 0.0)) {
+      return at + ToString(m) + " needs sigma_d > 0 and tau_oct > 0";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+ResilientPoint TriaxialPoint(double sigma3, double sigma_d, double m_r) {
+  ResilientPoint p;
+  p.sigma3 = sigma3;
+  p.sigma_d = sigma_d;
+  p.theta = models::BulkStressTriaxial(sigma3, sigma_d);
+  p.tau_oct = models::OctahedralShearTriaxial(sigma_d);
+  p.M_R = m_r;
+  return p;
+}
+
+std::optional<ResilientModel> ResilientModelFromString(const std::string& s) {
+  for (const ModelInfo& i : Table()) {
+    if (s == i.name) return i.model;
+  }
+  return std::nullopt;
+}
+
+std::string ToString(ResilientModel m) { return Info(m).name; }
+
+const std::vector<ResilientModel>& AllResilientModels() {
+  static const std::vector<ResilientModel> all = [] {
+    std::vector<ResilientModel> v;
+    for (const ModelInfo& i : Table()) v.push_back(i.model);
+    return v;
+  }();
+  return all;
+}
+
+std::vector<std::string> ResilientParameterNames(ResilientModel m) { return Info(m).parameters; }
+
+std::string NormalisingStressName(ResilientModel m) { return Info(m).normaliser; }
+
+double PredictResilientModulus(ResilientModel m,
+                               const std::vector<double>& p,
+                               const ResilientPoint& point,
+                               double normalising_stress) {
+  double mr = kNaN;
+  bool ok = false;
+  switch (p.size()) {
+    case 2: ok = Evaluate<2>(m, p.data(), point, normalising_stress, &mr); break;
+    case 3: ok = Evaluate<3>(m, p.data(), point, normalising_stress, &mr); break;
+    case 5: ok = Evaluate<5>(m, p.data(), point, normalising_stress, &mr); break;
+    default: break;
+  }
+  return ok && p.size() == Info(m).parameters.size() ? mr : kNaN;
+}
+
+ResilientFitResult FitResilientModel(ResilientModel model,
+                                     const std::vector<ResilientPoint>& points,
+                                     double normalising_stress,
+                                     const ResilientFitOptions& options) {
+  ResilientFitResult out;
+  out.model = model;
+  out.normalising_stress = normalising_stress;
+  const std::vector<std::string> names = Info(model).parameters;
+  const int p = static_cast<int>(names.size());
+
+  auto refused_early = [&](const std::string& reason) {
+    out.fit.parameter_names = names;
+    out.fit.parameters.assign(p, kNaN);
+    out.fit.standard_errors.assign(p, kNaN);
+    out.fit.covariance.assign(static_cast<std::size_t>(p) * p, kNaN);
+    out.fit.fixed.assign(p, false);
+    out.fit.num_parameters = p;
+    out.fit.num_residuals = static_cast<int>(points.size());
+    out.fit.residual_space = options.space;
+    out.fit.r2 = kNaN;
+    out.fit.residual_variance = kNaN;
+    out.fit.accepted = false;
+    out.fit.refusal = reason;
+    return out;
+  };
+
+  const std::string invalid = InvalidData(model, points, normalising_stress);
+  if (!invalid.empty()) return refused_early(ToString(model) + ": " + invalid);
+  const int p_free = p - static_cast<int>(options.fit.fixed_parameters.size());
+  if (static_cast<int>(points.size()) <= p_free) {
+    return refused_early("too few points: " + std::to_string(points.size()) +
+                         " observations for " + std::to_string(p_free) +
+                         " free parameters of " + ToString(model) + " (need at least " +
+                         std::to_string(p_free + 1) + ")");
+  }
+
+  // Model-level identifiability checks (refusals that --force turns into warnings).
+  std::vector<std::string> reasons;
+  const Predictors pred = LogPredictors(model, points, normalising_stress);
+  if (UsesShearTerm(model)) {
+    std::vector<double> s3;
+    for (const ResilientPoint& s : points) s3.push_back(s.sigma3);
+    if (!Varies(s3)) {
+      reasons.push_back("collinear predictors: a single confining stress (sigma3 = " +
+                        Num(s3.front()) + ") cannot separate the theta and the " +
+                        (model == ResilientModel::kUzan ? "sigma_d" : "tau_oct") + " terms of " +
+                        ToString(model) + "; test at several confining stresses");
+    }
+  }
+  for (std::string r : CollinearityProblems(pred.names, pred.columns,
+                                            options.max_predictor_correlation)) {
+    reasons.push_back(std::move(r));
+  }
+  if (!reasons.empty() && !options.fit.force) {
+    ResilientFitResult r = refused_early(reasons.front());
+    for (std::size_t i = 1; i < reasons.size(); ++i) r.fit.warnings.push_back(reasons[i]);
+    return r;
+  }
+
+  CurveFitProblem problem(names, StartValues(model, points, normalising_stress, pred));
+  problem.set_residual_space(options.space);
+  for (const ResilientPoint& s : points) {
+    problem.AddObservation(MakeCost(model, s, normalising_stress, options.space),
+                           options.space == ResidualSpace::kLog ? std::log(s.M_R) : s.M_R);
+  }
+  CurveFitOptions fit_options = options.fit;
+  if (model == ResilientModel::kNchrp128a && fit_options.lower_bounds.empty() &&
+      fit_options.upper_bounds.empty()) {
+    // Defining constraints of the harmonized model (Andrei et al. 2004): k6 <= 0, k7 >= 1.
+    fit_options.lower_bounds.assign(p, std::nullopt);
+    fit_options.upper_bounds.assign(p, std::nullopt);
+    fit_options.upper_bounds[3] = 0.0;
+    fit_options.lower_bounds[4] = 1.0;
+  }
+  out.fit = problem.Solve(fit_options);
+  for (const std::string& r : reasons) Refuse(r, options.fit.force, &out.fit);
+  return out;
+}
+
+}  // namespace calib
