@@ -35,3 +35,4 @@ ratchet_warnings(ratchet)
 # Put the program at build/ratchet, where README and DESIGN §9 say it is.
 set_target_properties(ratchet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 add_subdirectory(material)  # ratchet_material (issue 5)
+add_subdirectory(lab)  # ratchet_lab (issue 5)

@@ -2,3 +2,7 @@
 # See tests/CMakeLists.txt for ratchet_add_test.
 ratchet_add_test(NAME material_file_test SOURCES material_file_test.cc
                  LIBS ratchet_material LABELS unit)
+ratchet_add_test(NAME models_test SOURCES models_test.cc
+                 LIBS models Ceres::ceres LABELS unit verification)
+ratchet_add_test(NAME coefficients_test SOURCES coefficients_test.cc
+                 LIBS models ratchet_lab LABELS unit verification)

@@ -1,0 +1,55 @@
+// Laboratory test protocols: the sequence tables of AASHTO T 307 (data/protocols/*.yaml), read
+// strictly and also built into the program so that `ratchet lab` needs no data directory.
+//
+// Each row: sequence number, confining pressure sigma3, maximum axial stress sigma_max, cyclic
+// axial stress sigma_cyclic (= the deviator M_R is computed from), contact stress, and the number
+// of load applications. Sequence 0 is conditioning and gives no M_R. The tables are written from
+// secondary sources and carry a note to check them against the standard's text.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "models/units.h"
+
+namespace lab {
+
+struct ProtocolSequence {
+  int sequence = 0;
+  double sigma3 = 0.0;         // confining pressure
+  double sigma_max = 0.0;      // maximum axial (deviator) stress
+  double sigma_cyclic = 0.0;   // cyclic deviator stress, 0.9 sigma_max
+  double sigma_contact = 0.0;  // seating stress, 0.1 sigma_max
+  long cycles = 0;             // load applications (conditioning: at least this many)
+  bool conditioning() const { return sequence == 0; }
+};
+
+struct Protocol {
+  std::string name;      // "AASHTO T 307 base/subbase"
+  std::string standard;  // "AASHTO T 307-99 Table 1"
+  std::string material;  // "base/subbase", "subgrade"
+  models::StressUnit unit = models::StressUnit::kKPa;
+  int last_cycles_averaged = 5;
+  double relative_tolerance = 0.05;  // a measured stress deviates when off by more than
+  double absolute_tolerance = 1.0;   // max(relative * value, absolute), in `unit`
+  std::vector<ProtocolSequence> sequences;      // in `unit`
+  std::vector<ProtocolSequence> psi_sequences;  // the same table as printed in psi (may be empty)
+
+  // The row of sequence `n`, or nullptr.
+  const ProtocolSequence* Find(int n) const;
+  // Sequences with an M_R (conditioning excluded), in `unit` converted to `to`.
+  std::vector<ProtocolSequence> TestSequences(models::StressUnit to) const;
+};
+
+// Reads a protocol file; throws rio::InputError with every problem (file:line:col: key).
+Protocol ReadProtocol(const std::string& path);
+Protocol ParseProtocol(const std::string& text, const std::string& name);
+
+// Built-in protocols: "t307-base" and "t307-subgrade" (the files in data/protocols, compiled in).
+std::vector<std::string> BuiltInProtocolNames();
+// A built-in protocol by name; throws rio::InputError listing the names for an unknown one.
+Protocol BuiltInProtocol(const std::string& name);
+// A built-in name or a path to a protocol file.
+Protocol LoadProtocol(const std::string& name_or_path);
+
+}  // namespace lab
