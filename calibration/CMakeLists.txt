@@ -2,6 +2,11 @@
 # formats belong to app/).
 add_library(calibration
   curve_fit.cc
+  hysteresis_fit.cc
+  linear_least_squares.cc
+  loop_series.cc
+  polynomial_fit.cc
+  power_law.cc
   predictor_check.cc
   resilient_fit.cc)
 target_include_directories(calibration PUBLIC ${PROJECT_SOURCE_DIR})

@@ -39,10 +39,12 @@ Eigen::MatrixXd FreeJacobian(ceres::Problem* problem, const std::vector<bool>& f
   for (int r = 0; r < crs.num_rows; ++r) {
     for (int k = crs.rows[r]; k < crs.rows[r + 1]; ++k) full(r, crs.cols[k]) = crs.values[k];
   }
-  // A constant block (all parameters fixed) is not in the Jacobian at all.
-  if (crs.num_cols == 0) return Eigen::MatrixXd(crs.num_rows, 0);
+  // A constant block (all parameters fixed) is not in the Jacobian at all; with a SubsetManifold
+  // Ceres already returns the Jacobian in the tangent space (free columns only).
   int free = 0;
   for (bool f : fixed) free += f ? 0 : 1;
+  if (crs.num_cols == 0) return Eigen::MatrixXd(crs.num_rows, 0);
+  if (crs.num_cols == free) return full;
   Eigen::MatrixXd j(crs.num_rows, free);
   int c = 0;
   for (std::size_t i = 0; i < fixed.size(); ++i) {

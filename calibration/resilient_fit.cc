@@ -1,10 +1,10 @@
 #include "calibration/resilient_fit.h"
 
-#include <Eigen/Dense>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
+#include "calibration/linear_least_squares.h"
 #include "calibration/predictor_check.h"
 #include "models/resilient.h"
 
@@ -169,17 +169,9 @@ std::vector<double> StartValues(ResilientModel m,
                                 const std::vector<ResilientPoint>& pts,
                                 double eta,
                                 const Predictors& pred) {
-  const int n = static_cast<int>(pts.size());
-  const int k = static_cast<int>(pred.columns.size());
-  Eigen::MatrixXd x(n, k + 1);
-  Eigen::VectorXd y(n);
-  for (int i = 0; i < n; ++i) {
-    x(i, 0) = 1.0;
-    for (int c = 0; c < k; ++c) x(i, c + 1) = pred.columns[c][i];
-    y(i) = std::log(pts[i].M_R);
-  }
-  const Eigen::VectorXd b = x.completeOrthogonalDecomposition().solve(y);
-  std::vector<double> p(b.data(), b.data() + b.size());
+  std::vector<double> ln_mr;
+  for (const ResilientPoint& s : pts) ln_mr.push_back(std::log(s.M_R));
+  std::vector<double> p = LinearLeastSquaresWithIntercept(pred.columns, ln_mr);
   p[0] = std::exp(p[0]);
   if (std::string(Info(m).normaliser) == "pa") p[0] /= eta;  // k1 p_a = exp(b0)
   if (m == ResilientModel::kNchrp128a) {
