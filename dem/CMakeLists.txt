@@ -1,3 +1,16 @@
-# dem: the DEM engine and the virtual lab. No YAML, no Ceres (library boundary).
-add_library(dem INTERFACE)
-target_include_directories(dem INTERFACE ${PROJECT_SOURCE_DIR})
+# dem: the DEM engine (paper Sec. II). Links nothing but the standard library (no YAML, no Ceres);
+# includes read "dem/...".
+add_library(dem STATIC
+  checkpoint.cc
+  contact_geometry.cc
+  contact_list.cc
+  contact_model.cc
+  integrator.cc
+  measurements.cc
+  neighbor_search.cc
+  particle_file.cc
+  stability.cc
+  world.cc)
+target_include_directories(dem PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(dem PUBLIC cxx_std_20)
+ratchet_warnings(dem)

@@ -3,7 +3,8 @@
 add_library(dem_lab
   biaxial_def.cc
   sample.cc
-  cycle_analysis.cc)
+  cycle_analysis.cc
+  biaxial_test.cc)
 target_include_directories(dem_lab PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dem_lab PUBLIC dem GSL::gsl)
 ratchet_warnings(dem_lab)

@@ -1,7 +1,10 @@
 #include "dem/lab/biaxial_def.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "dem/stability.h"
 
 namespace lab {
 
@@ -74,6 +77,24 @@ std::vector<std::string> BiaxialDef::Validate() const {
   require(walls.mass >= 1.0, "walls.mass", "must be >= 1 mean-disk mass", walls.mass);
   require(walls.damping_time >= 10.0 * numerics.dt, "walls.damping_time",
           "must be >= 10 time steps", walls.damping_time);
+  // Time step against the integrator's stability limit (dem/stability.h): the stiffest contact
+  // expected is a disk-wall contact (Eq. 9, linear k_n) or a tangential spring acting on
+  // translation and rotation (about 3 k_t on the translational mass of a disk), on the lightest
+  // disk the radius truncation allows.
+  if (sample.particle_file.empty() && material.kn > 0 && sample.density > 0 && numerics.dt > 0) {
+    const double m_min = MeanDiskMass() * sample.radius_min * sample.radius_min;
+    const double k_max = std::max(material.kn, 3.0 * material.kt_over_kn * material.kn);
+    const dem::IntegratorType type = numerics.integrator == IntegratorKind::kVerlet
+                                         ? dem::IntegratorType::kVelocityVerlet
+                                         : dem::IntegratorType::kGear5;
+    const double limit = dem::StableTimeStepBound(type, k_max, m_min) / CharacteristicTime();
+    if (numerics.dt > limit) {
+      std::ostringstream rule;
+      rule << "must be below the " << ToString(numerics.integrator)
+           << " stability limit " << limit << " t_s for the stiffest expected contact";
+      p.push_back(Got("numerics.dt", rule.str(), numerics.dt));
+    }
+  }
   if (stages.empty()) p.push_back("loading.stages: at least one stage is needed");
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const StageDef& s = stages[i];

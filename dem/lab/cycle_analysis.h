@@ -16,6 +16,7 @@ namespace lab {
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct CycleRecord {
+  int stage = 0;             // index of the cyclic stage in BiaxialDef::stages
   int cycle = 0;             // 1-based within the cyclic stage
   double t_end = 0;          // time at the end of the cycle [t_s], counted from the stage start
   double gamma_p = kNaN;     // permanent deviatoric strain at the end of the cycle

@@ -1,1 +1,5 @@
-# Tests for dem/ (see tests/CMakeLists.txt for ratchet_add_test).
+# Tests for dem/ (see tests/CMakeLists.txt for ratchet_add_test). One executable per file.
+ratchet_add_test(NAME dem_contact_geometry_test SOURCES contact_geometry_test.cc LIBS dem
+                 LABELS unit verification)
+ratchet_add_test(NAME dem_contact_law_test SOURCES contact_law_test.cc LIBS dem LABELS unit)
+ratchet_add_test(NAME dem_collision_test SOURCES collision_test.cc LIBS dem LABELS verification)

@@ -1,0 +1,198 @@
+// dem/force_kernels.h  (internal to dem/)
+// The hot loops: contact forces for pairs (Eqs. 1-8) and disk-wall contacts (Eq. 9), templated on
+// the configuration so that a scene pays only for what it uses: without friction the tangential
+// history is neither stored nor touched, without damping no velocity is read. The World picks
+// one instantiation at construction ("dispatch once").
+//
+// Forces are accumulated in contact-list order (sorted keys): a fixed order, hence bit-for-bit
+// deterministic, and independent of how many non-touching candidates the skin admits (adding
+// nothing to a sum changes nothing).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "dem/contact_geometry.h"
+#include "dem/contact_list.h"
+#include "dem/contact_model.h"
+#include "dem/walls.h"
+
+namespace dem::internal {
+
+struct KernelInput {
+  const double* __restrict x;
+  const double* __restrict y;
+  const double* __restrict vx;
+  const double* __restrict vy;
+  const double* __restrict omega;
+  const double* __restrict radius;
+  const double* __restrict mass;
+  const double* __restrict inv_mass;
+  // Step displacement of each DOF = u_scale * u*[k] (integrator.h).
+  const double* __restrict ux;
+  const double* __restrict uy;
+  const double* __restrict uphi;
+  double u_scale;
+  double* __restrict fx;
+  double* __restrict fy;
+  double* __restrict torque;
+  double k_n, k_t, mu, gamma_n, gamma_t;  // ContactModel, see contact_model.h for units
+  double mu_wall, gamma_wall;
+};
+
+struct KernelOutput {
+  double viscous_power = 0.0;  // [W/m] at this evaluation
+  double friction = 0.0;       // sliding work this step [J/m]
+};
+
+// Cundall-Strack scalar spring with the Coulomb cap (Eqs. 4-5), advanced once per step by the
+// relative tangential displacement du of the contact points. Returns the elastic tangential
+// force along t; updates *xi and the friction ledger; sets *sliding.
+inline double CundallStrack(
+    double du, double cap, double k_t, double* xi, double* friction, std::uint8_t* sliding) {
+  const double xi_old = *xi;
+  const double xi_trial = xi_old + du;  // Eq. 5 while |f_t| < mu f_n
+  double xi_new = xi_trial;
+  *sliding = 0;
+  if (k_t * std::abs(xi_trial) > cap) {  // sliding: the spring holds the cap, |f_t| = mu f_n
+    xi_new = std::copysign(cap / k_t, xi_trial);
+    *sliding = 1;
+    *friction += k_t * 0.5 * (xi_old + xi_new) * (xi_trial - xi_new);
+  }
+  *xi = xi_new;
+  return -k_t * xi_new;  // Eq. 4
+}
+
+template <NormalLaw kLaw, bool kFriction, bool kDamping>
+void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
+  const std::size_t nc = cl->size();
+  const std::uint32_t* __restrict ci = cl->i.data();
+  const std::uint32_t* __restrict cj = cl->j.data();
+  double* __restrict xi = kFriction ? cl->xi.data() : nullptr;
+  double* __restrict fn_out = cl->normal_force.data();
+  double* __restrict ft_out = cl->tangential_force.data();
+  std::uint8_t* __restrict sl_out = cl->sliding.data();
+  const double k_n = in.k_n, k_t = in.k_t, mu = in.mu, g_n = in.gamma_n, g_t = in.gamma_t;
+  const bool tangential_damping = kDamping && g_t > 0.0;
+  double visc = 0.0, fric = 0.0;
+  for (std::size_t c = 0; c < nc; ++c) {
+    const std::uint32_t i = ci[c], j = cj[c];
+    const double dx = in.x[i] - in.x[j], dy = in.y[i] - in.y[j];
+    const double r_i = in.radius[i], r_j = in.radius[j], r_sum = r_i + r_j;
+    const double d2 = dx * dx + dy * dy;
+    if (d2 >= r_sum * r_sum) {  // open: Cundall-Strack resets the spring
+      if constexpr (kFriction) {
+        fric += 0.5 * k_t * xi[c] * xi[c];
+        xi[c] = 0.0;
+      }
+      fn_out[c] = 0.0;
+      ft_out[c] = 0.0;
+      sl_out[c] = 0;
+      continue;
+    }
+    const double d = std::sqrt(d2), inv_d = 1.0 / d;
+    const double nx = dx * inv_d, ny = dy * inv_d;  // from j to i
+    const double delta = r_sum - d;
+    // Chord midpoint (contact_geometry.h): sagittas and branch lengths l_i + l_j = d.
+    const double s_i = delta * (2.0 * r_j - delta) * 0.5 * inv_d, s_j = delta - s_i;
+    const double l_i = r_i - s_i, l_j = r_j - s_j;
+    double f_el;
+    if constexpr (kLaw == NormalLaw::kHooke) {
+      f_el = k_n * delta;
+    } else {  // Eq. 3: f_n = k_n A / L_c, L_c = R_i + R_j
+      const double area = r_i * r_i * NormalisedSegmentArea(s_i / r_i) +
+                          r_j * r_j * NormalisedSegmentArea(s_j / r_j);
+      f_el = k_n * area / r_sum;
+    }
+    double f_n = f_el, f_t = 0.0, m_eff = 0.0, rvx = 0.0, rvy = 0.0;
+    if constexpr (kDamping) {  // Eq. 8, normal part; no tension
+      m_eff = 1.0 / (in.inv_mass[i] + in.inv_mass[j]);
+      rvx = in.vx[i] - in.vx[j];
+      rvy = in.vy[i] - in.vy[j];
+      const double v_n = rvx * nx + rvy * ny;
+      f_n = f_el - m_eff * g_n * v_n;
+      if (f_n < 0.0) f_n = 0.0;
+      visc -= (f_n - f_el) * v_n;
+    }
+    const double tx = -ny, ty = nx;
+    std::uint8_t sliding = 0;
+    if constexpr (kFriction) {  // Eqs. 4-6 in displacement form
+      const double du = in.u_scale * ((in.ux[i] - in.ux[j]) * tx + (in.uy[i] - in.uy[j]) * ty -
+                                      (l_i * in.uphi[i] + l_j * in.uphi[j]));
+      f_t = CundallStrack(du, mu * f_el, k_t, &xi[c], &fric, &sliding);
+    }
+    if (tangential_damping) {  // Eq. 8, tangential part (not capped: Eq. 5 caps f_t^e only)
+      const double v_t = rvx * tx + rvy * ty - (l_i * in.omega[i] + l_j * in.omega[j]);
+      f_t -= m_eff * g_t * v_t;
+      visc += m_eff * g_t * v_t * v_t;
+    }
+    const double fx = f_n * nx + f_t * tx, fy = f_n * ny + f_t * ty;
+    in.fx[i] += fx;
+    in.fy[i] += fy;
+    in.fx[j] -= fx;
+    in.fy[j] -= fy;
+    if (kFriction || tangential_damping) {  // Eq. 10: R_i x f = -l_i f_t, R_j x (-f) = -l_j f_t
+      in.torque[i] -= l_i * f_t;
+      in.torque[j] -= l_j * f_t;
+    }
+    fn_out[c] = f_n;
+    ft_out[c] = f_t;
+    sl_out[c] = sliding;
+  }
+  out->viscous_power += visc;
+  out->friction += fric;
+}
+
+// Disk-wall contacts, Eq. 9 (+ optional wall friction). Adds each wall's F_particles.
+template <bool kFriction, bool kDamping>
+void WallForces(const KernelInput& in,
+                std::vector<Wall>* walls,
+                ContactList* cl,
+                KernelOutput* out) {
+  const std::size_t nc = cl->size();
+  double visc = 0.0, fric = 0.0;
+  for (Wall& w : *walls) w.particle_force = 0.0;
+  for (std::size_t c = 0; c < nc; ++c) {
+    const std::uint32_t i = cl->i[c];
+    Wall& w = (*walls)[cl->j[c]];
+    const double nx = w.normal.x, ny = w.normal.y;
+    const double gap = in.x[i] * nx + in.y[i] * ny - w.s;
+    const double delta = in.radius[i] - gap;
+    if (delta <= 0.0) {
+      if constexpr (kFriction) {
+        fric += 0.5 * in.k_t * cl->xi[c] * cl->xi[c];
+        cl->xi[c] = 0.0;
+      }
+      cl->normal_force[c] = 0.0;
+      cl->tangential_force[c] = 0.0;
+      cl->sliding[c] = 0;
+      continue;
+    }
+    const double f_el = in.k_n * delta;
+    double f_n = f_el, f_t = 0.0;
+    if constexpr (kDamping) {
+      const double ddelta = w.v - (in.vx[i] * nx + in.vy[i] * ny);  // penetration rate
+      f_n = f_el + in.gamma_wall * in.mass[i] * ddelta;
+      if (f_n < 0.0) f_n = 0.0;
+      visc += (f_n - f_el) * ddelta;
+    }
+    std::uint8_t sliding = 0;
+    const double tx = -ny, ty = nx;
+    if constexpr (kFriction) {  // walls move along n only: no tangential wall displacement
+      const double du = in.u_scale * (in.ux[i] * tx + in.uy[i] * ty - gap * in.uphi[i]);
+      f_t = CundallStrack(du, in.mu_wall * f_el, in.k_t, &cl->xi[c], &fric, &sliding);
+      in.torque[i] -= gap * f_t;
+    }
+    in.fx[i] += f_n * nx + f_t * tx;
+    in.fy[i] += f_n * ny + f_t * ty;
+    w.particle_force += f_n;
+    cl->normal_force[c] = f_n;
+    cl->tangential_force[c] = f_t;
+    cl->sliding[c] = sliding;
+  }
+  out->viscous_power += visc;
+  out->friction += fric;
+}
+
+}  // namespace dem::internal

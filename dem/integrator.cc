@@ -1,0 +1,292 @@
+// dem/integrator.cc
+#include "dem/integrator.h"
+
+namespace dem {
+
+std::string_view ToString(IntegratorType t) {
+  return t == IntegratorType::kGear5 ? "gear5" : "verlet";
+}
+
+std::optional<IntegratorType> IntegratorTypeFromString(std::string_view s) {
+  if (s == "gear5") return IntegratorType::kGear5;
+  if (s == "verlet") return IntegratorType::kVelocityVerlet;
+  return std::nullopt;
+}
+
+void Integrator::Init(IntegratorType type, double gear_c0, std::size_t n) {
+  type_ = type;
+  c_[0] = gear_c0;
+  for (auto* v : StateArrays()) v->assign(n, 0.0);
+  if (type_ == IntegratorType::kGear5) {
+    for (auto* v : {&hx_, &hy_, &hphi_}) v->clear();
+  } else {
+    for (auto* v : {&bx_, &by_, &bphi_, &cx_, &cy_, &cphi_, &ex_, &ey_, &ephi_, &dx_, &dy_, &dphi_})
+      v->clear();
+  }
+}
+
+std::vector<std::vector<double>*> Integrator::StateArrays() {
+  return {&ax_,
+          &ay_,
+          &aphi_,
+          &bx_,
+          &by_,
+          &bphi_,
+          &cx_,
+          &cy_,
+          &cphi_,
+          &ex_,
+          &ey_,
+          &ephi_,
+          &dx_,
+          &dy_,
+          &dphi_,
+          &hx_,
+          &hy_,
+          &hphi_};
+}
+
+std::vector<const std::vector<double>*> Integrator::StateArrays() const {
+  return {&ax_,
+          &ay_,
+          &aphi_,
+          &bx_,
+          &by_,
+          &bphi_,
+          &cx_,
+          &cy_,
+          &cphi_,
+          &ex_,
+          &ey_,
+          &ephi_,
+          &dx_,
+          &dy_,
+          &dphi_,
+          &hx_,
+          &hy_,
+          &hphi_};
+}
+
+namespace {
+
+// Gear predictor on one DOF array: Taylor series to fifth order (unscaled derivatives).
+void GearPredict(double dt,
+                 std::size_t n,
+                 double* __restrict q,
+                 double* __restrict v,
+                 double* __restrict a,
+                 double* __restrict b,
+                 double* __restrict c,
+                 const double* __restrict e,
+                 double* __restrict disp) {
+  const double h2 = dt / 2, h3 = dt / 3, h4 = dt / 4, h5 = dt / 5;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dq = dt * (v[k] + h2 * (a[k] + h3 * (b[k] + h4 * (c[k] + h5 * e[k]))));
+    q[k] += dq;
+    disp[k] = dq;
+    v[k] += dt * (a[k] + h2 * (b[k] + h3 * (c[k] + h4 * e[k])));
+    a[k] += dt * (b[k] + h2 * (c[k] + h3 * e[k]));
+    b[k] += dt * (c[k] + h2 * e[k]);
+    c[k] += dt * e[k];
+  }
+}
+
+// Gear corrector: r_k += c_k (dt^2/2) da with r_k = dt^k x^(k) / k!.
+void GearCorrect(const double* cc,
+                 double dt,
+                 std::size_t n,
+                 const double* __restrict force,
+                 const double* __restrict inv_m,
+                 double* __restrict q,
+                 double* __restrict v,
+                 double* __restrict a,
+                 double* __restrict b,
+                 double* __restrict c,
+                 double* __restrict e) {
+  const double k0 = cc[0] * dt * dt / 2, k1 = cc[1] * dt / 2, k3 = cc[3] * 3.0 / dt,
+               k4 = cc[4] * 12.0 / (dt * dt), k5 = cc[5] * 60.0 / (dt * dt * dt);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double a_new = force[k] * inv_m[k];
+    const double da = a_new - a[k];
+    q[k] += k0 * da;
+    v[k] += k1 * da;
+    a[k] = a_new;
+    b[k] += k3 * da;
+    c[k] += k4 * da;
+    e[k] += k5 * da;
+  }
+}
+
+void VerletPredict(double dt,
+                   std::size_t n,
+                   double* __restrict q,
+                   double* __restrict v,
+                   const double* __restrict a,
+                   double* __restrict h) {
+  const double half = 0.5 * dt;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double vh = v[k] + half * a[k];
+    h[k] = vh;
+    q[k] += dt * vh;
+    v[k] = vh + half * a[k];  // velocity estimate at t + dt for velocity-dependent forces
+  }
+}
+
+void VerletCorrect(double dt,
+                   std::size_t n,
+                   const double* __restrict force,
+                   const double* __restrict inv_m,
+                   double* __restrict v,
+                   double* __restrict a,
+                   const double* __restrict h) {
+  const double half = 0.5 * dt;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double a_new = force[k] * inv_m[k];
+    a[k] = a_new;
+    v[k] = h[k] + half * a_new;
+  }
+}
+
+double WallAcceleration(const Wall& w) {
+  return (w.applied_force - w.particle_force - w.damping * w.v) / w.mass;
+}
+
+}  // namespace
+
+void Integrator::Predict(double dt, Particles* p, std::vector<Wall>* walls) {
+  const std::size_t n = p->size();
+  if (type_ == IntegratorType::kGear5) {
+    GearPredict(dt,
+                n,
+                p->x.data(),
+                p->vx.data(),
+                ax_.data(),
+                bx_.data(),
+                cx_.data(),
+                ex_.data(),
+                dx_.data());
+    GearPredict(dt,
+                n,
+                p->y.data(),
+                p->vy.data(),
+                ay_.data(),
+                by_.data(),
+                cy_.data(),
+                ey_.data(),
+                dy_.data());
+    GearPredict(dt,
+                n,
+                p->angle.data(),
+                p->omega.data(),
+                aphi_.data(),
+                bphi_.data(),
+                cphi_.data(),
+                ephi_.data(),
+                dphi_.data());
+  } else {
+    VerletPredict(dt, n, p->x.data(), p->vx.data(), ax_.data(), hx_.data());
+    VerletPredict(dt, n, p->y.data(), p->vy.data(), ay_.data(), hy_.data());
+    VerletPredict(dt, n, p->angle.data(), p->omega.data(), aphi_.data(), hphi_.data());
+  }
+  for (Wall& w : *walls) {
+    switch (w.motion) {
+      case WallMotion::kFixed:
+        w.step_displacement = 0.0;
+        break;
+      case WallMotion::kPrescribed:
+        w.step_displacement = w.v * dt;
+        w.s += w.step_displacement;
+        break;
+      case WallMotion::kMobile:
+        if (type_ == IntegratorType::kGear5) {
+          GearPredict(dt,
+                      1,
+                      &w.s,
+                      &w.v,
+                      &w.deriv[0],
+                      &w.deriv[1],
+                      &w.deriv[2],
+                      &w.deriv[3],
+                      &w.step_displacement);
+        } else {
+          VerletPredict(dt, 1, &w.s, &w.v, &w.deriv[0], &w.v_half);
+          w.step_displacement = w.v_half * dt;
+        }
+        break;
+    }
+  }
+}
+
+void Integrator::Correct(double dt, Particles* p, std::vector<Wall>* walls) {
+  const std::size_t n = p->size();
+  if (type_ == IntegratorType::kGear5) {
+    GearCorrect(c_,
+                dt,
+                n,
+                p->fx.data(),
+                p->inv_mass.data(),
+                p->x.data(),
+                p->vx.data(),
+                ax_.data(),
+                bx_.data(),
+                cx_.data(),
+                ex_.data());
+    GearCorrect(c_,
+                dt,
+                n,
+                p->fy.data(),
+                p->inv_mass.data(),
+                p->y.data(),
+                p->vy.data(),
+                ay_.data(),
+                by_.data(),
+                cy_.data(),
+                ey_.data());
+    GearCorrect(c_,
+                dt,
+                n,
+                p->torque.data(),
+                p->inv_inertia.data(),
+                p->angle.data(),
+                p->omega.data(),
+                aphi_.data(),
+                bphi_.data(),
+                cphi_.data(),
+                ephi_.data());
+  } else {
+    VerletCorrect(dt, n, p->fx.data(), p->inv_mass.data(), p->vx.data(), ax_.data(), hx_.data());
+    VerletCorrect(dt, n, p->fy.data(), p->inv_mass.data(), p->vy.data(), ay_.data(), hy_.data());
+    VerletCorrect(dt,
+                  n,
+                  p->torque.data(),
+                  p->inv_inertia.data(),
+                  p->omega.data(),
+                  aphi_.data(),
+                  hphi_.data());
+  }
+  for (Wall& w : *walls) {
+    if (w.motion != WallMotion::kMobile) continue;
+    // Force per unit mass, so that the generic correctors can be reused with inv_m = 1.
+    const double f = WallAcceleration(w);
+    const double one = 1.0;
+    if (type_ == IntegratorType::kGear5) {
+      GearCorrect(
+          c_, dt, 1, &f, &one, &w.s, &w.v, &w.deriv[0], &w.deriv[1], &w.deriv[2], &w.deriv[3]);
+    } else {
+      VerletCorrect(dt, 1, &f, &one, &w.v, &w.deriv[0], &w.v_half);
+    }
+  }
+}
+
+void Integrator::InitialAccelerations(const Particles& p, std::vector<Wall>* walls) {
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    ax_[k] = p.fx[k] * p.inv_mass[k];
+    ay_[k] = p.fy[k] * p.inv_mass[k];
+    aphi_[k] = p.torque[k] * p.inv_inertia[k];
+  }
+  for (Wall& w : *walls) {
+    if (w.motion == WallMotion::kMobile) w.deriv[0] = WallAcceleration(w);
+  }
+}
+
+}  // namespace dem

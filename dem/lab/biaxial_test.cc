@@ -1,0 +1,465 @@
+#include "dem/lab/biaxial_test.h"
+
+#include <algorithm>
+#include <cmath>
+#include <istream>
+#include <ostream>
+#include <sstream>
+#include <type_traits>
+
+#include "dem/lab/sample.h"
+
+namespace lab {
+
+// Per-cycle running sums (saved in checkpoints as plain bytes).
+struct BiaxialTest::CycleAccumulator {
+  dem::EnergyLedger ledger_start;
+  double stored_start = 0;      // total stored energy at the cycle start [J]
+  double area_start = 0;        // box area at the cycle start [m^2]
+  double a_h = 0;               // running closed integral of q d gamma
+  double q_prev = 0, gamma_prev = 0;
+  double sigma1_error = 0;      // running max |sigma_1 / P0 - 1|
+  double sliding_sum = 0;
+  double sliding_count = 0;
+  double eps1_peak = 0, eps2_peak = 0;
+};
+static_assert(std::is_trivially_copyable_v<CycleRecord>);
+static_assert(std::is_trivially_copyable_v<dem::EnergyLedger>);
+
+namespace {
+
+constexpr char kCheckpointMagic[8] = {'R', 'C', 'H', 'K', 'L', 'A', 'B', '1'};
+// A wall that has moved this far (relative to the initial box) has run away.
+constexpr double kRunawayShrink = 0.2;
+constexpr double kRunawayGrow = 5.0;
+
+std::int64_t Steps(double duration_ts, double dt_ts) {
+  return std::max<std::int64_t>(1, std::llround(duration_ts / dt_ts));
+}
+
+template <typename T>
+void Put(std::ostream& out, const T& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  out.write(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+template <typename T>
+void Get(std::istream& in, T* v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  in.read(reinterpret_cast<char*>(v), sizeof(T));
+  if (!in) throw std::runtime_error("checkpoint: truncated file");
+}
+void PutString(std::ostream& out, const std::string& s) {
+  Put(out, static_cast<std::uint64_t>(s.size()));
+  out.write(s.data(), static_cast<std::streamsize>(s.size()));
+}
+std::string GetString(std::istream& in) {
+  std::uint64_t n = 0;
+  Get(in, &n);
+  if (n > (1u << 20)) throw std::runtime_error("checkpoint: corrupt string");
+  std::string s(n, '\0');
+  in.read(s.data(), static_cast<std::streamsize>(n));
+  if (!in) throw std::runtime_error("checkpoint: truncated file");
+  return s;
+}
+
+}  // namespace
+
+BiaxialTest::BiaxialTest(const BiaxialDef& def) : def_(def), acc_(new CycleAccumulator) {
+  const Sample sample = def.sample.particle_file.empty()
+                            ? GenerateSample(def.sample, def.seed)
+                            : ReadSampleFile(def.sample.particle_file);
+  const double rho_area = def.sample.density * def.sample.thickness;  // [kg/m^2]
+  // The mean radius of a file sample is its own mean.
+  double mean_r = def.sample.mean_radius;
+  if (!def.sample.particle_file.empty()) {
+    mean_r = 0;
+    for (const SampleDisk& d : sample.disks) mean_r += d.radius;
+    mean_r /= static_cast<double>(sample.disks.size());
+  }
+  mean_mass_ = rho_area * M_PI * mean_r * mean_r;
+  const MaterialDef& m = def.material;
+  t_s_ = std::sqrt(mean_mass_ / m.kn);  // DESIGN §1
+  dt_ = def.numerics.dt * t_s_;
+  p0_ = def.p0_over_kn * m.kn;
+
+  dem::WorldDef w;
+  w.contact.normal_law = m.normal_law == NormalLawKind::kHooke ? dem::NormalLaw::kHooke
+                                                               : dem::NormalLaw::kOverlapArea;
+  w.contact.normal_stiffness = m.kn;
+  w.contact.tangential_stiffness = m.kt_over_kn * m.kn;
+  w.contact.friction_coefficient = m.friction;
+  w.contact.tangential_law = (m.friction > 0 && m.kt_over_kn > 0)
+                                 ? dem::TangentialLaw::kCundallStrack
+                                 : dem::TangentialLaw::kNone;
+  // Eq. 8 / Eq. 9 damping rates from the damping times in units of t_s (0 = none).
+  auto rate = [&](double time_ts) { return time_ts > 0 ? 1.0 / (time_ts * t_s_) : 0.0; };
+  w.contact.normal_damping = rate(m.normal_damping_time);
+  w.contact.tangential_damping = rate(m.tangential_damping_time);
+  w.contact.wall_damping = rate(m.wall_damping_time);
+  w.integrator = def.numerics.integrator == IntegratorKind::kVerlet
+                     ? dem::IntegratorType::kVelocityVerlet
+                     : dem::IntegratorType::kGear5;
+  w.time_step = dt_;
+  w.skin = def.numerics.skin * mean_r;
+  w.density = rho_area;
+
+  std::vector<dem::ParticleDef> particles;
+  particles.reserve(sample.disks.size());
+  solid_area_ = 0;
+  for (const SampleDisk& d : sample.disks) {
+    dem::ParticleDef p;
+    p.position = {d.x, d.y};
+    p.radius = d.radius;
+    p.velocity = {d.vx, d.vy};
+    p.angular_velocity = d.omega;
+    particles.push_back(p);
+    solid_area_ += M_PI * d.radius * d.radius;
+  }
+  std::vector<dem::WallDef> walls = dem::BoxWalls(0.0, sample.width, 0.0, sample.height);
+  // Right (1) and top (3) walls are stress-controlled: M_w s'' = F_target - F_grains - c_w s'.
+  const double wall_mass = def.walls.mass * mean_mass_;
+  for (int k : {1, 3}) {
+    walls[static_cast<std::size_t>(k)].motion = dem::WallMotion::kMobile;
+    walls[static_cast<std::size_t>(k)].mass = wall_mass;
+    walls[static_cast<std::size_t>(k)].damping = wall_mass / (def.walls.damping_time * t_s_);
+  }
+  world_ = std::make_unique<dem::World>(w, particles, walls);
+  initial_lx_ = l0x_ = sample.width;
+  initial_ly_ = l0y_ = sample.height;
+}
+
+BiaxialTest::~BiaxialTest() = default;
+
+double BiaxialTest::time() const { return world_->time() / t_s_; }
+
+// Box walls in BoxWalls order (left, right, bottom, top); s = x.n with n the inward normal.
+double BiaxialTest::Lx() const { return -world_->WallPosition(1) - world_->WallPosition(0); }
+double BiaxialTest::Ly() const { return -world_->WallPosition(3) - world_->WallPosition(2); }
+
+bool BiaxialTest::done() const { return stage_ >= static_cast<int>(def_.stages.size()); }
+
+std::int64_t BiaxialTest::steps_remaining() const {
+  std::int64_t n = 0;
+  for (int k = stage_; k < static_cast<int>(def_.stages.size()); ++k) {
+    const StageDef& s = def_.stages[static_cast<std::size_t>(k)];
+    std::int64_t total = 0;
+    if (s.kind == StageKind::kCyclic) total = Steps(s.period, def_.numerics.dt) * s.cycles;
+    if (s.kind == StageKind::kHold) total = Steps(s.duration, def_.numerics.dt);
+    n += k == stage_ ? std::max<std::int64_t>(0, total - stage_step_) : total;
+  }
+  return n;
+}
+
+void BiaxialTest::ApplyTargets(double sigma1, double sigma2) {
+  // F_applied = sigma_target * current wall length (walls.h: positive pushes inwards).
+  world_->SetAppliedForce(1, sigma1 * p0_ * Ly());
+  world_->SetAppliedForce(3, sigma2 * p0_ * Lx());
+}
+
+SampleRow BiaxialTest::Measure() const {
+  SampleRow r;
+  const double lx = Lx(), ly = Ly();
+  r.t = time();
+  r.stage = stage_;
+  r.sigma1 = 0.5 * (world_->WallForce(0) + world_->WallForce(1)) / (ly * p0_);
+  r.sigma2 = 0.5 * (world_->WallForce(2) + world_->WallForce(3)) / (lx * p0_);
+  r.eps1 = (l0x_ - lx) / l0x_;
+  r.eps2 = (l0y_ - ly) / l0y_;
+  r.gamma = r.eps2 - r.eps1;
+  std::size_t pairs = 0, sliding = 0;
+  world_->ForEachContact([&](const dem::ContactInfo& c) {
+    if (c.with_wall) return;
+    ++pairs;
+    if (c.sliding) ++sliding;
+  });
+  r.sliding_fraction = pairs ? static_cast<double>(sliding) / static_cast<double>(pairs) : 0.0;
+  r.coordination = 2.0 * static_cast<double>(pairs) / static_cast<double>(world_->num_particles());
+  r.solid_fraction = solid_area_ / (lx * ly);
+  r.kinetic_energy = world_->Stored().Kinetic();
+  return r;
+}
+
+void BiaxialTest::CheckHealth() const {
+  const double lx = Lx(), ly = Ly();
+  std::ostringstream why;
+  if (!std::isfinite(lx) || !std::isfinite(ly)) {
+    why << "wall position is not finite at t = " << time() << " t_s (step "
+        << world_->step_count() << ")";
+  } else if (lx < kRunawayShrink * initial_lx_ || ly < kRunawayShrink * initial_ly_ ||
+             lx > kRunawayGrow * initial_lx_ || ly > kRunawayGrow * initial_ly_) {
+    why << "runaway wall at t = " << time() << " t_s (step " << world_->step_count()
+        << "): box " << lx << " x " << ly << " m, initially " << initial_lx_ << " x "
+        << initial_ly_ << " m";
+  } else {
+    const auto& p = world_->particles();
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      if (!std::isfinite(p.x[k]) || !std::isfinite(p.y[k]) || !std::isfinite(p.vx[k]) ||
+          !std::isfinite(p.vy[k])) {
+        why << "particle " << p.id[k] << " has a non-finite position or velocity at t = "
+            << time() << " t_s (step " << world_->step_count() << ")";
+        break;
+      }
+    }
+  }
+  if (!why.str().empty()) throw RunError(why.str());
+}
+
+void BiaxialTest::TakeSample(BiaxialObserver* obs) {
+  CheckHealth();
+  if (!obs) return;
+  SampleRow r = Measure();
+  const StageDef& s = def_.stages[static_cast<std::size_t>(stage_)];
+  if (s.kind == StageKind::kCyclic && stage_step_ > 0) {
+    const std::int64_t spc = Steps(s.period, def_.numerics.dt);
+    r.cycle = static_cast<int>((stage_step_ - 1) / spc) + 1;
+    acc_->sliding_sum += r.sliding_fraction;
+    acc_->sliding_count += 1;
+  }
+  obs->OnSample(r);
+}
+
+bool BiaxialTest::Equilibrated(const EquilibriumDef& u, std::string* status) const {
+  const dem::StoredEnergy e = world_->Stored();
+  const double elastic = e.normal_elastic + e.tangential_elastic + e.wall_elastic;
+  const double ke_ratio = elastic > 0 ? e.Kinetic() / elastic : INFINITY;
+  const double err1 = std::fabs(world_->WallForce(1) / (Ly() * p0_) - 1.0);
+  const double err2 = std::fabs(world_->WallForce(3) / (Lx() * p0_) - 1.0);
+  // Unbalanced force: mean net force on a grain over the mean contact force.
+  const auto& p = world_->particles();
+  double net = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) net += std::hypot(p.fx[k], p.fy[k]);
+  net /= static_cast<double>(p.size());
+  double contact = 0;
+  std::size_t n = 0;
+  world_->ForEachContact([&](const dem::ContactInfo& c) {
+    contact += std::hypot(c.normal_force, c.tangential_force);
+    ++n;
+  });
+  const double unbalanced = n ? net / (contact / static_cast<double>(n)) : INFINITY;
+  std::ostringstream s;
+  s << "E_kin/E_el = " << ke_ratio << ", wall stress errors " << err1 << ", " << err2
+    << ", unbalanced force " << unbalanced;
+  *status = s.str();
+  return ke_ratio < u.kinetic_energy_ratio && err1 < u.wall_stress_error &&
+         err2 < u.wall_stress_error && unbalanced < u.unbalanced_force;
+}
+
+void BiaxialTest::EndStage(const std::string& how, BiaxialObserver* obs) {
+  StageEnd e;
+  e.stage = stage_;
+  e.t_start = static_cast<double>(stage_start_step_) * def_.numerics.dt;
+  e.t_end = time();
+  e.ended = how;
+  stage_ends_.push_back(e);
+  ++stage_;
+  stage_step_ = 0;
+  stage_start_step_ = world_->step_count();
+  if (obs) {
+    obs->OnStageEnd(*this, e);
+    obs->OnCheckpoint(*this);
+  }
+}
+
+bool BiaxialTest::RunCompression(const StageDef& s, BiaxialObserver* obs) {
+  const std::int64_t check = Steps(s.until.check_every, def_.numerics.dt);
+  const std::int64_t sample = Steps(def_.output.sample_interval, def_.numerics.dt);
+  const std::int64_t max_steps = Steps(s.until.max_time, def_.numerics.dt);
+  if (stage_step_ == 0) TakeSample(obs);
+  for (;;) {
+    ApplyTargets(1.0, 1.0);
+    world_->Step();
+    ++stage_step_;
+    if (stage_step_ % sample == 0) {
+      TakeSample(obs);
+      if (obs && !obs->KeepGoing()) return false;
+    }
+    if (stage_step_ % check == 0) {
+      std::string status;
+      if (Equilibrated(s.until, &status)) {
+        EndStage("equilibrium: " + status, obs);
+        return true;
+      }
+      if (stage_step_ >= max_steps) {
+        EndStage("max_time reached before equilibrium (warning): " + status, obs);
+        return true;
+      }
+    }
+  }
+}
+
+bool BiaxialTest::RunHold(const StageDef& s, BiaxialObserver* obs) {
+  const std::int64_t total = Steps(s.duration, def_.numerics.dt);
+  const std::int64_t sample = Steps(def_.output.sample_interval, def_.numerics.dt);
+  while (stage_step_ < total) {
+    ApplyTargets(1.0, 1.0);
+    world_->Step();
+    ++stage_step_;
+    if (stage_step_ % sample == 0 || stage_step_ == total) {
+      TakeSample(obs);
+      if (obs && !obs->KeepGoing()) return false;
+    }
+  }
+  EndStage("duration", obs);
+  return true;
+}
+
+bool BiaxialTest::RunCyclic(const StageDef& s, BiaxialObserver* obs) {
+  const std::int64_t spc = Steps(s.period, def_.numerics.dt);  // steps per cycle (t0)
+  const std::int64_t total = spc * s.cycles;
+  const std::int64_t stride = std::max<std::int64_t>(1, spc / def_.output.samples_per_cycle);
+  const std::int64_t peak = spc / 2;
+  if (!cyclic_started_) {
+    // L0: the box at the start of cyclic loading (DESIGN §2).
+    l0x_ = Lx();
+    l0y_ = Ly();
+    cyclic_started_ = true;
+  }
+  if (stage_step_ == 0) TakeSample(obs);
+  while (stage_step_ < total) {
+    const std::int64_t j = stage_step_ % spc;  // steps done in the current cycle
+    CycleAccumulator& a = *acc_;
+    if (j == 0) {
+      a = CycleAccumulator{};
+      a.ledger_start = world_->ledger();
+      a.stored_start = world_->Stored().Total();
+      a.area_start = Lx() * Ly();
+      const SampleRow m = Measure();
+      a.q_prev = m.sigma2 - m.sigma1;
+      a.gamma_prev = m.gamma;
+    }
+    // Eq. 11 at the end of the step: sigma_2 = P0 {1 + (dsigma/2) [1 - cos(2 pi t / t0)]}.
+    const double phase = static_cast<double>(j + 1) / static_cast<double>(spc);
+    ApplyTargets(1.0, 1.0 + 0.5 * s.dsigma * (1.0 - std::cos(2.0 * M_PI * phase)));
+    world_->Step();
+    ++stage_step_;
+    // Cheap per-step measures: the loop area by the trapezoidal rule and the sigma_1 error.
+    const double lx = Lx(), ly = Ly();
+    const double s1 = 0.5 * (world_->WallForce(0) + world_->WallForce(1)) / (ly * p0_);
+    const double s2 = 0.5 * (world_->WallForce(2) + world_->WallForce(3)) / (lx * p0_);
+    const double eps1 = (l0x_ - lx) / l0x_, eps2 = (l0y_ - ly) / l0y_;
+    const double q = s2 - s1, gamma = eps2 - eps1;
+    a.a_h += 0.5 * (q + a.q_prev) * (gamma - a.gamma_prev);
+    a.q_prev = q;
+    a.gamma_prev = gamma;
+    a.sigma1_error = std::max(a.sigma1_error, std::fabs(s1 - 1.0));
+    if (j + 1 == peak) {
+      a.eps1_peak = eps1;
+      a.eps2_peak = eps2;
+    }
+    if ((j + 1) % stride == 0 || j + 1 == spc) {
+      TakeSample(obs);
+      if (obs && !obs->KeepGoing()) return false;
+    }
+    if (j + 1 == spc) {
+      CycleRecord c;
+      c.stage = stage_;
+      c.cycle = static_cast<int>(stage_step_ / spc);
+      c.t_end = static_cast<double>(stage_step_) * def_.numerics.dt;
+      c.gamma_p = gamma;
+      FillResilient(a.eps1_peak, a.eps2_peak, eps1, eps2, s.dsigma, &c);
+      c.A_H_loop = a.a_h;
+      const dem::EnergyLedger& l = world_->ledger();
+      const dem::EnergyLedger& l0 = a.ledger_start;
+      c.dissipated_friction = l.friction - l0.friction;
+      c.dissipated_viscous = (l.Dissipated() - l.friction) - (l0.Dissipated() - l0.friction);
+      c.boundary_work =
+          (l.boundary_work + l.external_work) - (l0.boundary_work + l0.external_work);
+      c.stored_energy_change = world_->Stored().Total() - a.stored_start;
+      const double dissipated = c.dissipated_friction + c.dissipated_viscous;
+      c.dissipated_energy = dissipated / (p0_ * a.area_start);
+      c.energy_balance_error = (c.boundary_work - c.stored_energy_change - dissipated) /
+                               std::max(std::fabs(c.boundary_work), dissipated);
+      c.sliding_fraction = a.sliding_count > 0 ? a.sliding_sum / a.sliding_count : 0.0;
+      const SampleRow m = Measure();
+      c.coordination = m.coordination;
+      c.solid_fraction = m.solid_fraction;
+      c.sigma1_error = a.sigma1_error;
+      cycles_.push_back(c);
+      if (obs) obs->OnCycle(*this, c);
+      const int every = def_.output.checkpoint_every_cycles;
+      if (stage_step_ < total && every > 0 && c.cycle % every == 0 && obs) {
+        obs->OnCheckpoint(*this);
+      }
+    }
+  }
+  EndStage("cycles done", obs);
+  return true;
+}
+
+bool BiaxialTest::Run(BiaxialObserver* obs) {
+  while (!done()) {
+    const StageDef& s = def_.stages[static_cast<std::size_t>(stage_)];
+    bool finished = false;
+    switch (s.kind) {
+      case StageKind::kCompression: finished = RunCompression(s, obs); break;
+      case StageKind::kCyclic: finished = RunCyclic(s, obs); break;
+      case StageKind::kHold: finished = RunHold(s, obs); break;
+    }
+    if (!finished) return false;
+  }
+  return true;
+}
+
+void BiaxialTest::Save(std::ostream& out) const {
+  out.write(kCheckpointMagic, sizeof(kCheckpointMagic));
+  Put(out, stage_);
+  Put(out, stage_step_);
+  Put(out, stage_start_step_);
+  Put(out, cyclic_started_);
+  Put(out, l0x_);
+  Put(out, l0y_);
+  Put(out, static_cast<std::uint64_t>(cycles_.size()));
+  for (const CycleRecord& c : cycles_) Put(out, c);
+  Put(out, static_cast<std::uint64_t>(stage_ends_.size()));
+  for (const StageEnd& e : stage_ends_) {
+    Put(out, e.stage);
+    Put(out, e.t_start);
+    Put(out, e.t_end);
+    PutString(out, e.ended);
+  }
+  Put(out, *acc_);
+  world_->Save(out);
+}
+
+void BiaxialTest::Restore(std::istream& in) {
+  char magic[sizeof(kCheckpointMagic)];
+  in.read(magic, sizeof(magic));
+  if (!in || !std::equal(magic, magic + sizeof(magic), kCheckpointMagic)) {
+    throw std::runtime_error("checkpoint: not a ratchet biaxial-test checkpoint");
+  }
+  Get(in, &stage_);
+  Get(in, &stage_step_);
+  Get(in, &stage_start_step_);
+  Get(in, &cyclic_started_);
+  Get(in, &l0x_);
+  Get(in, &l0y_);
+  std::uint64_t n = 0;
+  Get(in, &n);
+  cycles_.resize(n);
+  for (CycleRecord& c : cycles_) Get(in, &c);
+  Get(in, &n);
+  stage_ends_.resize(n);
+  for (StageEnd& e : stage_ends_) {
+    Get(in, &e.stage);
+    Get(in, &e.t_start);
+    Get(in, &e.t_end);
+    e.ended = GetString(in);
+  }
+  Get(in, acc_.get());
+  world_->Restore(in);
+}
+
+std::uint64_t BiaxialTest::StateHash() const {
+  std::uint64_t h = world_->StateHash();
+  // Fold in the test's own counters (FNV-1a style).
+  auto mix = [&](std::uint64_t v) {
+    h ^= v;
+    h *= 1099511628211ull;
+  };
+  mix(static_cast<std::uint64_t>(stage_));
+  mix(static_cast<std::uint64_t>(stage_step_));
+  mix(cycles_.size());
+  return h;
+}
+
+}  // namespace lab

@@ -1,0 +1,124 @@
+// The virtual biaxial test (paper Secs. III-IV; DESIGN §§2-3): a sample of disks between four
+// walls, the right (sigma_1) and top (sigma_2) walls stress-controlled, run through an ordered
+// list of stages (isotropic compression to equilibrium, cyclic loading by Eq. 11, holds), with
+// the per-cycle measurements of DESIGN §3.
+//
+// All times count in whole steps, so that stage ends, samples, the peak of sigma_2 and cycle
+// ends fall on the same steps in an interrupted-and-resumed run as in a straight one: the
+// loading period is t0 = round(period / dt) steps, the peak is at t0 / 2 (integer division).
+//
+// Stress control: before every step the mobile walls get F_applied = sigma_target * L, L the
+// current length of the wall (walls.h). The measured wall stresses are the grains' forces on the
+// two opposite walls averaged, divided by the wall length: sigma_1 = (F_left + F_right) / (2 L_y).
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dem/lab/biaxial_def.h"
+#include "dem/lab/cycle_analysis.h"
+#include "dem/lab/timeseries.h"
+#include "dem/world.h"
+
+namespace lab {
+
+class BiaxialTest;
+
+struct StageEnd {
+  int stage = 0;
+  double t_start = 0;  // [t_s] since the start of the run
+  double t_end = 0;    // [t_s]
+  std::string ended;   // how the stage ended
+};
+
+// Receives what the test produces, in order. All callbacks are optional.
+class BiaxialObserver {
+ public:
+  virtual ~BiaxialObserver() = default;
+  virtual void OnSample(const SampleRow& /*row*/) {}
+  // A cycle has completed (its record is the last of test.cycles()).
+  virtual void OnCycle(const BiaxialTest& /*test*/, const CycleRecord& /*record*/) {}
+  virtual void OnStageEnd(const BiaxialTest& /*test*/, const StageEnd& /*end*/) {}
+  // The test is at a point where a checkpoint may be taken (test.Save() is valid here).
+  virtual void OnCheckpoint(const BiaxialTest& /*test*/) {}
+  // Called every sample; returning false stops Run() at once (it can be resumed from the last
+  // checkpoint, not from here).
+  virtual bool KeepGoing() { return true; }
+};
+
+// A run that cannot continue: NaN, a runaway wall, ... with what, where and when.
+class RunError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class BiaxialTest {
+ public:
+  // Builds the sample (generated from def.seed or read from def.sample.particle_file) and the
+  // engine. Throws std::runtime_error (sample) or dem::InputError (engine definition).
+  explicit BiaxialTest(const BiaxialDef& def);
+  ~BiaxialTest();
+
+  // Runs the remaining protocol. Returns true when every stage is done, false if the observer
+  // stopped it. Throws RunError when the run breaks down.
+  bool Run(BiaxialObserver* observer);
+  bool done() const;
+
+  const BiaxialDef& def() const { return def_; }
+  const dem::World& world() const { return *world_; }
+  const std::vector<CycleRecord>& cycles() const { return cycles_; }
+  const std::vector<StageEnd>& stage_ends() const { return stage_ends_; }
+  int current_stage() const { return stage_; }
+  double time() const;  // [t_s] since the start of the run
+  // Fraction of the protocol's steps done, with compression counted by its elapsed time.
+  std::int64_t steps_done() const { return world_->step_count(); }
+  // Steps the known part of the protocol still needs (cyclic stages and holds exactly;
+  // a compression stage under way counts 0).
+  std::int64_t steps_remaining() const;
+
+  // Sample state now (stresses, strains, contact statistics).
+  SampleRow Measure() const;
+  double t_s() const { return t_s_; }
+  double P0() const { return p0_; }  // [N/m]
+  // Box lengths now and at the start of cyclic loading (L0; the initial box before) [m].
+  double Lx() const;
+  double Ly() const;
+  double L0x() const { return l0x_; }
+  double L0y() const { return l0y_; }
+
+  // Checkpoint: the engine state and the test's own (stage, step counters, cycle accumulators,
+  // records). Restore requires a test built from the same definition.
+  void Save(std::ostream& out) const;
+  void Restore(std::istream& in);
+  std::uint64_t StateHash() const;
+
+ private:
+  struct CycleAccumulator;
+  void ApplyTargets(double sigma1, double sigma2);
+  bool RunCompression(const StageDef& s, BiaxialObserver* obs);
+  bool RunCyclic(const StageDef& s, BiaxialObserver* obs);
+  bool RunHold(const StageDef& s, BiaxialObserver* obs);
+  void EndStage(const std::string& how, BiaxialObserver* obs);
+  void TakeSample(BiaxialObserver* obs);
+  void CheckHealth() const;
+  bool Equilibrated(const EquilibriumDef& until, std::string* status) const;
+
+  BiaxialDef def_;
+  std::unique_ptr<dem::World> world_;
+  double t_s_ = 0, dt_ = 0, p0_ = 0, solid_area_ = 0, mean_mass_ = 0;
+  double initial_lx_ = 0, initial_ly_ = 0;
+  // --- state saved in checkpoints
+  int stage_ = 0;                  // stage under way
+  std::int64_t stage_step_ = 0;    // steps done in it
+  std::int64_t stage_start_step_ = 0;
+  bool cyclic_started_ = false;    // L0 taken
+  double l0x_ = 0, l0y_ = 0;
+  std::vector<CycleRecord> cycles_;
+  std::vector<StageEnd> stage_ends_;
+  std::unique_ptr<CycleAccumulator> acc_;
+};
+
+}  // namespace lab

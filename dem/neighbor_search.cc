@@ -1,0 +1,155 @@
+// dem/neighbor_search.cc
+#include "dem/neighbor_search.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dem {
+
+bool NeighborSearch::NeedsRebuild(const Particles& p, const std::vector<Wall>& walls) const {
+  if (x_ref_.size() != p.size() || s_ref_.size() != walls.size()) return true;
+  const std::size_t n = p.size();
+  const double* x = p.x.data();
+  const double* y = p.y.data();
+  const double* xr = x_ref_.data();
+  const double* yr = y_ref_.data();
+  double max2 = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dx = x[k] - xr[k], dy = y[k] - yr[k];
+    max2 = std::max(max2, dx * dx + dy * dy);
+  }
+  double max_wall = 0.0;
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    max_wall = std::max(max_wall, std::abs(walls[w].s - s_ref_[w]));
+  }
+  const double max_p = std::sqrt(max2);
+  return 2.0 * max_p > skin_ || max_p + max_wall > skin_;
+}
+
+void NeighborSearch::Rebuild(const Particles& p,
+                             const std::vector<Wall>& walls,
+                             bool with_pair_history,
+                             bool with_wall_history,
+                             ContactList* pairs,
+                             ContactList* wall_contacts) {
+  ++rebuild_count_;
+  const std::size_t n = p.size();
+  x_ref_ = p.x;
+  y_ref_ = p.y;
+  s_ref_.resize(walls.size());
+  for (std::size_t w = 0; w < walls.size(); ++w) s_ref_[w] = walls[w].s;
+
+  // --- pairs: cell grid of side >= 2 R_max + skin, so candidates lie in the 3x3 neighbourhood.
+  scratch_.clear();
+  if (n > 1) {
+    double r_max = 0.0, x0 = p.x[0], x1 = p.x[0], y0 = p.y[0], y1 = p.y[0];
+    for (std::size_t k = 0; k < n; ++k) {
+      r_max = std::max(r_max, p.radius[k]);
+      x0 = std::min(x0, p.x[k]);
+      x1 = std::max(x1, p.x[k]);
+      y0 = std::min(y0, p.y[k]);
+      y1 = std::max(y1, p.y[k]);
+    }
+    const double cell = 2.0 * r_max + skin_;
+    // Cap the grid at ~4 cells per particle so that a few far-flung disks cannot blow it up.
+    const double max_cells = 4.0 * static_cast<double>(n) + 16.0;
+    double nxd = std::floor((x1 - x0) / cell) + 1.0, nyd = std::floor((y1 - y0) / cell) + 1.0;
+    double cell_x = cell, cell_y = cell;
+    if (nxd * nyd > max_cells) {
+      const double scale = std::sqrt(nxd * nyd / max_cells);
+      nxd = std::max(1.0, std::floor(nxd / scale));
+      nyd = std::max(1.0, std::floor(nyd / scale));
+      cell_x = std::max(cell, (x1 - x0) / nxd * (1.0 + 1e-12));
+      cell_y = std::max(cell, (y1 - y0) / nyd * (1.0 + 1e-12));
+      nxd = std::floor((x1 - x0) / cell_x) + 1.0;
+      nyd = std::floor((y1 - y0) / cell_y) + 1.0;
+    }
+    const std::int64_t nx = static_cast<std::int64_t>(nxd), ny = static_cast<std::int64_t>(nyd);
+    const std::size_t ncell = static_cast<std::size_t>(nx * ny);
+    cell_start_.assign(ncell + 1, 0);
+    cell_of_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::int64_t cx =
+          std::min<std::int64_t>(nx - 1, static_cast<std::int64_t>((p.x[k] - x0) / cell_x));
+      const std::int64_t cy =
+          std::min<std::int64_t>(ny - 1, static_cast<std::int64_t>((p.y[k] - y0) / cell_y));
+      cell_of_[k] = static_cast<std::uint32_t>(cy * nx + cx);
+      ++cell_start_[cell_of_[k] + 1];
+    }
+    for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+    cell_items_.resize(n);
+    {
+      std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+      for (std::size_t k = 0; k < n; ++k)
+        cell_items_[fill[cell_of_[k]]++] = static_cast<std::uint32_t>(k);
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+      const std::int64_t c = cell_of_[a];
+      const std::int64_t cx = c % nx, cy = c / nx;
+      const double xa = p.x[a], ya = p.y[a], ra = p.radius[a] + skin_;
+      for (std::int64_t oy = std::max<std::int64_t>(0, cy - 1); oy <= std::min(ny - 1, cy + 1);
+           ++oy) {
+        for (std::int64_t ox = std::max<std::int64_t>(0, cx - 1); ox <= std::min(nx - 1, cx + 1);
+             ++ox) {
+          const std::size_t cc = static_cast<std::size_t>(oy * nx + ox);
+          for (std::uint32_t q = cell_start_[cc]; q < cell_start_[cc + 1]; ++q) {
+            const std::uint32_t b = cell_items_[q];
+            if (b <= a) continue;
+            if (p.inv_mass[a] == 0.0 && p.inv_mass[b] == 0.0) continue;  // two fixed disks
+            const double dx = xa - p.x[b], dy = ya - p.y[b], reach = ra + p.radius[b];
+            if (dx * dx + dy * dy >= reach * reach) continue;
+            std::uint32_t i = static_cast<std::uint32_t>(a), j = b;
+            if (p.id[i] > p.id[j]) std::swap(i, j);
+            scratch_.push_back({PairKey(p.id[i], p.id[j]), i, j});
+          }
+        }
+      }
+    }
+    std::sort(scratch_.begin(), scratch_.end(), [](const Candidate& l, const Candidate& r) {
+      return l.key < r.key;
+    });
+  }
+  {
+    ContactList next;
+    next.Resize(scratch_.size(), false);
+    for (std::size_t c = 0; c < scratch_.size(); ++c) {
+      next.key[c] = scratch_[c].key;
+      next.i[c] = scratch_[c].i;
+      next.j[c] = scratch_[c].j;
+    }
+    if (with_pair_history) CarryOverHistory(pairs->key, pairs->xi, next.key, &next.xi);
+    *pairs = std::move(next);
+  }
+
+  // --- walls: every disk against every wall (few walls).
+  scratch_.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (p.inv_mass[k] == 0.0) continue;
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      const double gap = p.x[k] * walls[w].normal.x + p.y[k] * walls[w].normal.y - walls[w].s;
+      if (gap < p.radius[k] + skin_) {
+        scratch_.push_back({PairKey(p.id[k], static_cast<std::uint32_t>(w)),
+                            static_cast<std::uint32_t>(k),
+                            static_cast<std::uint32_t>(w)});
+      }
+    }
+  }
+  std::sort(scratch_.begin(), scratch_.end(), [](const Candidate& l, const Candidate& r) {
+    return l.key < r.key;
+  });
+  {
+    ContactList next;
+    next.Resize(scratch_.size(), false);
+    for (std::size_t c = 0; c < scratch_.size(); ++c) {
+      next.key[c] = scratch_[c].key;
+      next.i[c] = scratch_[c].i;
+      next.j[c] = scratch_[c].j;
+    }
+    if (with_wall_history) {
+      CarryOverHistory(wall_contacts->key, wall_contacts->xi, next.key, &next.xi);
+    }
+    *wall_contacts = std::move(next);
+  }
+}
+
+}  // namespace dem

@@ -1,0 +1,63 @@
+// dem/stability.cc
+#include "dem/stability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dem/contact_geometry.h"
+#include "dem/world.h"
+
+namespace dem {
+
+double CharacteristicTime(double mean_mass, double k_n) { return std::sqrt(mean_mass / k_n); }
+
+double CriticalOmegaDt(IntegratorType type) {
+  return type == IntegratorType::kGear5 ? kGear5CriticalOmegaDt : kVerletCriticalOmegaDt;
+}
+
+double StableTimeStepBound(IntegratorType type, double k_max, double m_min) {
+  return CriticalOmegaDt(type) / std::sqrt(4.0 * k_max / m_min);
+}
+
+StabilityEstimate EstimateStability(const World& world) {
+  const Particles& p = world.particles();
+  const ContactModel& c = world.def().contact;
+  const bool friction = c.HasFriction() || c.HasWallFriction();
+  StabilityEstimate est;
+  std::vector<double> row(p.size(), 0.0);  // Gershgorin row sums
+  double w2_contact = 0.0;
+  world.ForEachContact([&](const ContactInfo& ci) {
+    const double im_i = p.inv_mass[ci.i];
+    double k_tan;
+    if (ci.with_wall || c.normal_law == NormalLaw::kHooke) {
+      k_tan = c.normal_stiffness;
+    } else {
+      const LensGeometry g = ComputeLens(p.radius[ci.i], p.radius[ci.j], ci.overlap);
+      k_tan = c.normal_stiffness * 2.0 * g.half_chord / (p.radius[ci.i] + p.radius[ci.j]);
+    }
+    est.max_stiffness = std::max(est.max_stiffness, k_tan);
+    const double im_j = ci.with_wall ? 0.0 : p.inv_mass[ci.j];
+    w2_contact = std::max(w2_contact, k_tan * (im_i + im_j));
+    double k_row = k_tan;
+    if (friction) {
+      const double ii_i = p.inv_inertia[ci.i], ii_j = ci.with_wall ? 0.0 : p.inv_inertia[ci.j];
+      const double l_i = Length(ci.branch_i), l_j = Length(ci.branch_j);
+      w2_contact = std::max(
+          w2_contact, c.tangential_stiffness * (im_i + im_j + l_i * l_i * ii_i + l_j * l_j * ii_j));
+      k_row += c.tangential_stiffness;
+    }
+    row[ci.i] += k_row * (im_i + std::sqrt(im_i * im_j));
+    if (!ci.with_wall) row[ci.j] += k_row * (im_j + std::sqrt(im_i * im_j));
+  });
+  double w2_net = w2_contact;
+  for (double r : row) w2_net = std::max(w2_net, r);
+  est.omega_contact = std::sqrt(w2_contact);
+  est.omega_network = std::sqrt(w2_net);
+  est.dt_limit = w2_net > 0 ? CriticalOmegaDt(world.def().integrator) / est.omega_network
+                            : std::numeric_limits<double>::infinity();
+  est.stable = world.def().time_step < est.dt_limit;
+  return est;
+}
+
+}  // namespace dem

@@ -1,0 +1,436 @@
+// dem/world.cc
+#include "dem/world.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "dem/contact_geometry.h"
+#include "dem/force_kernels.h"
+#include "dem/input_error.h"
+
+namespace dem {
+
+std::string_view ToString(WallMotion m) {
+  switch (m) {
+    case WallMotion::kFixed:
+      return "fixed";
+    case WallMotion::kPrescribed:
+      return "prescribed";
+    case WallMotion::kMobile:
+      return "mobile";
+  }
+  return "?";
+}
+
+namespace {
+template <typename T>
+void Check(bool ok,
+           const std::string& field,
+           T value,
+           const char* constraint,
+           std::vector<std::string>* out) {
+  if (ok) return;
+  std::ostringstream s;
+  s << field << " = " << value << ", violated constraint: " << constraint;
+  out->push_back(s.str());
+}
+}  // namespace
+
+void WorldDef::Validate(std::vector<std::string>* d) const {
+  contact.Validate(d);
+  Check(std::isfinite(time_step) && time_step > 0, "WorldDef::time_step", time_step, "> 0", d);
+  Check(std::isfinite(skin) && skin > 0, "WorldDef::skin", skin, "> 0", d);
+  Check(std::isfinite(density) && density > 0, "WorldDef::density", density, "> 0", d);
+  Check(global_damping >= 0, "WorldDef::global_damping", global_damping, ">= 0", d);
+  Check(gear_c0 > 0 && gear_c0 < 1, "WorldDef::gear_c0", gear_c0, "in (0, 1)", d);
+}
+
+std::vector<WallDef> BoxWalls(double x0, double x1, double y0, double y1) {
+  std::vector<WallDef> w(4);
+  w[0].normal = {1, 0};
+  w[0].position = x0;
+  w[1].normal = {-1, 0};
+  w[1].position = -x1;
+  w[2].normal = {0, 1};
+  w[2].position = y0;
+  w[3].normal = {0, -1};
+  w[3].position = -y1;
+  return w;
+}
+
+World::World(const WorldDef& def,
+             const std::vector<ParticleDef>& particles,
+             const std::vector<WallDef>& walls)
+    : def_(def), neighbors_(def.skin) {
+  std::vector<std::string> diag;
+  def_.Validate(&diag);
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const ParticleDef& p = particles[k];
+    const std::string f = "particles[" + std::to_string(k) + "]";
+    Check(std::isfinite(p.radius) && p.radius > 0, f + ".radius", p.radius, "> 0", &diag);
+    Check(std::isfinite(p.position.x) && std::isfinite(p.position.y),
+          f + ".position",
+          "non-finite",
+          "finite",
+          &diag);
+  }
+  if (particles.size() >= std::numeric_limits<std::uint32_t>::max()) {
+    diag.push_back("too many particles for 32-bit ids");
+  }
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const WallDef& w = walls[k];
+    const std::string f = "walls[" + std::to_string(k) + "]";
+    Check(Length(w.normal) > 0, f + ".normal", "zero", "non-zero", &diag);
+    if (w.motion == WallMotion::kMobile) {
+      Check(
+          std::isfinite(w.mass) && w.mass > 0, f + ".mass", w.mass, "> 0 for a mobile wall", &diag);
+      Check(w.damping >= 0, f + ".damping", w.damping, ">= 0", &diag);
+    }
+  }
+  if (!diag.empty()) throw InputError(diag);
+
+  const std::size_t n = particles.size();
+  particles_.Resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const ParticleDef& d = particles[k];
+    const double rho = d.density > 0 ? d.density : def_.density;
+    const double m = rho * M_PI * d.radius * d.radius;  // unit thickness
+    particles_.id[k] = static_cast<std::uint32_t>(k);
+    particles_.x[k] = d.position.x;
+    particles_.y[k] = d.position.y;
+    particles_.angle[k] = d.angle;
+    particles_.radius[k] = d.radius;
+    particles_.mass[k] = m;
+    if (!d.fixed) {
+      particles_.vx[k] = d.velocity.x;
+      particles_.vy[k] = d.velocity.y;
+      particles_.inv_mass[k] = 1.0 / m;
+      if (!d.fixed_rotation) {
+        particles_.omega[k] = d.angular_velocity;
+        particles_.inv_inertia[k] = 2.0 / (m * d.radius * d.radius);  // I = m R^2 / 2
+      }
+    }
+  }
+  walls_.resize(walls.size());
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const WallDef& d = walls[k];
+    Wall& w = walls_[k];
+    const double l = Length(d.normal);
+    w.normal = {d.normal.x / l, d.normal.y / l};
+    w.motion = d.motion;
+    w.mass = d.mass;
+    w.damping = d.damping;
+    w.applied_force = d.applied_force;
+    w.s = d.position;
+    w.v = d.motion == WallMotion::kFixed ? 0.0 : d.velocity;
+  }
+  integrator_.Init(def_.integrator, def_.gear_c0, n);
+  x_old_.resize(n);
+  y_old_.resize(n);
+
+  // Pick the kernels once.
+  const ContactModel& c = def_.contact;
+  const bool fr = c.HasFriction(), dm = c.HasDamping();
+  if (c.normal_law == NormalLaw::kHooke) {
+    pair_kernel_ = fr ? (dm ? &PairKernelImpl<NormalLaw::kHooke, true, true>
+                            : &PairKernelImpl<NormalLaw::kHooke, true, false>)
+                      : (dm ? &PairKernelImpl<NormalLaw::kHooke, false, true>
+                            : &PairKernelImpl<NormalLaw::kHooke, false, false>);
+  } else {
+    pair_kernel_ = fr ? (dm ? &PairKernelImpl<NormalLaw::kOverlapArea, true, true>
+                            : &PairKernelImpl<NormalLaw::kOverlapArea, true, false>)
+                      : (dm ? &PairKernelImpl<NormalLaw::kOverlapArea, false, true>
+                            : &PairKernelImpl<NormalLaw::kOverlapArea, false, false>);
+  }
+  const bool wfr = c.HasWallFriction(), wdm = c.wall_damping > 0;
+  wall_kernel_ = wfr ? (wdm ? &WallKernelImpl<true, true> : &WallKernelImpl<true, false>)
+                     : (wdm ? &WallKernelImpl<false, true> : &WallKernelImpl<false, false>);
+
+  neighbors_.Rebuild(particles_, walls_, fr, wfr, &pairs_, &wall_contacts_);
+  // Initial evaluation: the step displacement is zero, so no spring moves.
+  EvaluateForces(false);
+  integrator_.InitialAccelerations(particles_, &walls_);
+  ledger_ = EnergyLedger{};
+}
+
+namespace {
+internal::KernelInput MakeKernelInput(const WorldDef& def, Particles* p, const Integrator& integ) {
+  internal::KernelInput in;
+  in.x = p->x.data();
+  in.y = p->y.data();
+  in.vx = p->vx.data();
+  in.vy = p->vy.data();
+  in.omega = p->omega.data();
+  in.radius = p->radius.data();
+  in.mass = p->mass.data();
+  in.inv_mass = p->inv_mass.data();
+  in.ux = integ.disp_x();
+  in.uy = integ.disp_y();
+  in.uphi = integ.disp_phi();
+  in.u_scale = integ.disp_scale(def.time_step);
+  in.fx = p->fx.data();
+  in.fy = p->fy.data();
+  in.torque = p->torque.data();
+  const ContactModel& c = def.contact;
+  in.k_n = c.normal_stiffness;
+  in.k_t = c.tangential_stiffness;
+  in.mu = c.friction_coefficient;
+  in.gamma_n = c.normal_damping;
+  in.gamma_t = c.tangential_damping;
+  in.mu_wall = c.wall_friction_coefficient;
+  in.gamma_wall = c.wall_damping;
+  return in;
+}
+}  // namespace
+
+template <NormalLaw L, bool F, bool D>
+void World::PairKernelImpl(World* w, double* visc, double* fric) {
+  const internal::KernelInput in = MakeKernelInput(w->def_, &w->particles_, w->integrator_);
+  internal::KernelOutput out;
+  internal::PairForces<L, F, D>(in, &w->pairs_, &out);
+  *visc = out.viscous_power;
+  *fric = out.friction;
+}
+
+template <bool F, bool D>
+void World::WallKernelImpl(World* w, double* visc, double* fric) {
+  const internal::KernelInput in = MakeKernelInput(w->def_, &w->particles_, w->integrator_);
+  internal::KernelOutput out;
+  internal::WallForces<F, D>(in, &w->walls_, &w->wall_contacts_, &out);
+  *visc = out.viscous_power;
+  *fric = out.friction;
+}
+
+// ClearForces + body forces + ContactForces; updates the "power of this evaluation" members and
+// the friction ledger.
+void World::EvaluateForces(bool /*rebuild_allowed*/) {
+  const std::size_t n = particles_.size();
+  Particles& p = particles_;
+  const double gx = def_.gravity.x, gy = def_.gravity.y, drag = def_.global_damping;
+  double drag_power = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double m = p.inv_mass[k] > 0 ? p.mass[k] : 0.0;
+    p.fx[k] = p.ext_fx[k] + m * (gx - drag * p.vx[k]);
+    p.fy[k] = p.ext_fy[k] + m * (gy - drag * p.vy[k]);
+    p.torque[k] = 0.0;
+    drag_power += drag * m * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]);
+  }
+  double visc_pairs = 0, fric_pairs = 0, visc_walls = 0, fric_walls = 0;
+  pair_kernel_(this, &visc_pairs, &fric_pairs);
+  wall_kernel_(this, &visc_walls, &fric_walls);
+  double dashpots = 0.0;
+  for (const Wall& w : walls_) {
+    if (w.motion == WallMotion::kMobile) dashpots += w.damping * w.v * w.v;
+  }
+  power_viscous_contacts_ = visc_pairs;
+  power_viscous_walls_ = visc_walls;
+  power_wall_dashpots_ = dashpots;
+  power_drag_ = drag_power;
+  ledger_.friction += fric_pairs + fric_walls;
+}
+
+void World::Step() {
+  const double dt = def_.time_step;
+  // Boundary-work bookkeeping needs the wall state at the start of the step.
+  double wall_s_old[8], wall_f_old[8];
+  std::vector<double> s_old_big, f_old_big;
+  double* s_old = wall_s_old;
+  double* f_old = wall_f_old;
+  if (walls_.size() > 8) {
+    s_old_big.resize(walls_.size());
+    f_old_big.resize(walls_.size());
+    s_old = s_old_big.data();
+    f_old = f_old_big.data();
+  }
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    s_old[k] = walls_[k].s;
+    f_old[k] = walls_[k].particle_force;
+  }
+  if (has_external_) {
+    x_old_ = particles_.x;
+    y_old_ = particles_.y;
+  }
+  const double p_visc_c = power_viscous_contacts_, p_visc_w = power_viscous_walls_,
+               p_dash = power_wall_dashpots_, p_drag = power_drag_;
+
+  // 1. Predict (Gear: Taylor; Verlet: kick + drift).
+  integrator_.Predict(dt, &particles_, &walls_);
+  // 2. Neighbour list, only when some disk or wall may have used up the skin.
+  if (neighbors_.NeedsRebuild(particles_, walls_)) {
+    neighbors_.Rebuild(particles_,
+                       walls_,
+                       def_.contact.HasFriction(),
+                       def_.contact.HasWallFriction(),
+                       &pairs_,
+                       &wall_contacts_);
+  }
+  // 3-4. Forces at the predicted state (tangential springs advance here, once).
+  EvaluateForces(true);
+  // 5. Correct disks and mobile walls.
+  integrator_.Correct(dt, &particles_, &walls_);
+
+  // 6. Energy ledger (energy.h).
+  const double half = 0.5 * dt;
+  ledger_.viscous_contacts += half * (p_visc_c + power_viscous_contacts_);
+  ledger_.viscous_walls += half * (p_visc_w + power_viscous_walls_);
+  ledger_.wall_dashpots += half * (p_dash + power_wall_dashpots_);
+  ledger_.drag += half * (p_drag + power_drag_);
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    const Wall& w = walls_[k];
+    if (w.motion == WallMotion::kMobile) {
+      ledger_.boundary_work += w.applied_force * (w.s - s_old[k]);
+    } else if (w.motion == WallMotion::kPrescribed) {
+      ledger_.boundary_work += 0.5 * (f_old[k] + w.particle_force) * (w.s - s_old[k]);
+    }
+  }
+  if (has_external_) {
+    const Particles& p = particles_;
+    double work = 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      work += p.ext_fx[k] * (p.x[k] - x_old_[k]) + p.ext_fy[k] * (p.y[k] - y_old_[k]);
+    }
+    ledger_.external_work += work;
+  }
+  time_ += dt;
+  ++step_;
+}
+
+double World::WallLength(std::size_t k) const {
+  if (walls_.size() < 4) return std::numeric_limits<double>::quiet_NaN();
+  const auto is = [&](std::size_t w, double nx, double ny) {
+    return walls_[w].normal.x == nx && walls_[w].normal.y == ny;
+  };
+  if (!(is(0, 1, 0) && is(1, -1, 0) && is(2, 0, 1) && is(3, 0, -1))) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  if (k == 0 || k == 1) return -walls_[3].s - walls_[2].s;
+  if (k == 2 || k == 3) return -walls_[1].s - walls_[0].s;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+void World::SetExternalForce(std::size_t slot, Vec2 force) {
+  particles_.ext_fx[slot] = force.x;
+  particles_.ext_fy[slot] = force.y;
+  has_external_ = true;
+}
+
+StoredEnergy World::Stored() const {
+  StoredEnergy e;
+  const Particles& p = particles_;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p.inv_mass[k] > 0) {
+      e.kinetic_translational += 0.5 * p.mass[k] * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]);
+      e.gravitational -= p.mass[k] * (def_.gravity.x * p.x[k] + def_.gravity.y * p.y[k]);
+    }
+    if (p.inv_inertia[k] > 0)
+      e.kinetic_rotational += 0.5 * p.omega[k] * p.omega[k] / p.inv_inertia[k];
+  }
+  for (const Wall& w : walls_) {
+    if (w.motion == WallMotion::kMobile) e.wall_kinetic += 0.5 * w.mass * w.v * w.v;
+  }
+  const ContactModel& c = def_.contact;
+  for (std::size_t q = 0; q < pairs_.size(); ++q) {
+    const std::uint32_t i = pairs_.i[q], j = pairs_.j[q];
+    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+    const double delta = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
+    if (delta > 0) {
+      if (c.normal_law == NormalLaw::kHooke) {
+        e.normal_elastic += 0.5 * c.normal_stiffness * delta * delta;
+      } else {
+        e.normal_elastic += c.normal_stiffness / (p.radius[i] + p.radius[j]) *
+                            LensAreaIntegral(p.radius[i], p.radius[j], delta);
+      }
+    }
+    if (!pairs_.xi.empty()) {
+      e.tangential_elastic += 0.5 * c.tangential_stiffness * pairs_.xi[q] * pairs_.xi[q];
+    }
+  }
+  for (std::size_t q = 0; q < wall_contacts_.size(); ++q) {
+    const std::uint32_t i = wall_contacts_.i[q];
+    const Wall& w = walls_[wall_contacts_.j[q]];
+    const double delta = p.radius[i] - (p.x[i] * w.normal.x + p.y[i] * w.normal.y - w.s);
+    if (delta > 0) e.wall_elastic += 0.5 * c.normal_stiffness * delta * delta;
+    if (!wall_contacts_.xi.empty()) {
+      e.tangential_elastic +=
+          0.5 * c.tangential_stiffness * wall_contacts_.xi[q] * wall_contacts_.xi[q];
+    }
+  }
+  return e;
+}
+
+void World::ForEachContact(const std::function<void(const ContactInfo&)>& visit) const {
+  const Particles& p = particles_;
+  const ContactModel& c = def_.contact;
+  for (std::size_t q = 0; q < pairs_.size(); ++q) {
+    const std::uint32_t i = pairs_.i[q], j = pairs_.j[q];
+    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    const double r_i = p.radius[i], r_j = p.radius[j], delta = r_i + r_j - d;
+    if (delta <= 0) continue;
+    ContactInfo info;
+    info.i = i;
+    info.j = j;
+    info.id_i = p.id[i];
+    info.id_j = p.id[j];
+    info.normal = {dx / d, dy / d};
+    const LensSagittas s = ComputeSagittas(r_i, r_j, delta, d);
+    const double l_i = r_i - s.s_i, l_j = r_j - s.s_j;
+    info.branch_i = -l_i * info.normal;
+    info.branch_j = l_j * info.normal;
+    info.point = Vec2{p.x[i], p.y[i]} + info.branch_i;
+    info.overlap = delta;
+    info.elastic_normal_force =
+        c.normal_law == NormalLaw::kHooke
+            ? c.normal_stiffness * delta
+            : c.normal_stiffness * LensArea(r_i, r_j, delta, d) / (r_i + r_j);
+    info.normal_force = pairs_.normal_force[q];
+    info.tangential_force = pairs_.tangential_force[q];
+    info.sliding = pairs_.sliding[q] != 0;
+    if (!pairs_.xi.empty()) {
+      info.tangential_displacement = pairs_.xi[q];
+      const double cap = c.friction_coefficient * info.elastic_normal_force;
+      info.mobilised =
+          info.sliding ? 1.0 : std::min(1.0, c.tangential_stiffness * std::abs(pairs_.xi[q]) / cap);
+    }
+    visit(info);
+  }
+  for (std::size_t q = 0; q < wall_contacts_.size(); ++q) {
+    const std::uint32_t i = wall_contacts_.i[q];
+    const Wall& w = walls_[wall_contacts_.j[q]];
+    const double gap = p.x[i] * w.normal.x + p.y[i] * w.normal.y - w.s;
+    const double delta = p.radius[i] - gap;
+    if (delta <= 0) continue;
+    ContactInfo info;
+    info.with_wall = true;
+    info.i = i;
+    info.j = wall_contacts_.j[q];
+    info.id_i = p.id[i];
+    info.id_j = info.j;
+    info.normal = w.normal;
+    info.branch_i = -gap * w.normal;
+    info.point = Vec2{p.x[i], p.y[i]} + info.branch_i;
+    info.overlap = delta;
+    info.elastic_normal_force = c.normal_stiffness * delta;
+    info.normal_force = wall_contacts_.normal_force[q];
+    info.tangential_force = wall_contacts_.tangential_force[q];
+    info.sliding = wall_contacts_.sliding[q] != 0;
+    if (!wall_contacts_.xi.empty()) {
+      info.tangential_displacement = wall_contacts_.xi[q];
+      const double cap = c.wall_friction_coefficient * info.elastic_normal_force;
+      info.mobilised =
+          info.sliding
+              ? 1.0
+              : std::min(1.0, c.tangential_stiffness * std::abs(wall_contacts_.xi[q]) / cap);
+    }
+    visit(info);
+  }
+}
+
+std::vector<ContactInfo> World::Contacts() const {
+  std::vector<ContactInfo> out;
+  ForEachContact([&](const ContactInfo& c) { out.push_back(c); });
+  return out;
+}
+
+}  // namespace dem

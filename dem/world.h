@@ -1,0 +1,172 @@
+// dem/world.h
+// The DEM engine: disks, walls, contacts and the time step (paper Sec. II).
+//
+// Build a scene (N disks in a box with two stress-controlled walls):
+//
+//   dem::WorldDef def;                       // contact model, integrator, dt, skin, density
+//   def.contact.normal_law = dem::NormalLaw::kOverlapArea;
+//   def.time_step = 0.02 * dem::CharacteristicTime(mean_mass, def.contact.normal_stiffness);
+//   std::vector<dem::WallDef> walls = dem::BoxWalls(0, Lx, 0, Ly);   // left right bottom top
+//   walls[1].motion = walls[3].motion = dem::WallMotion::kMobile;     // right and top
+//   walls[1].mass = walls[3].mass = M;  walls[1].damping = walls[3].damping = c;
+//   dem::World world(def, particle_defs, walls);
+//   for (...) {
+//     world.SetAppliedForce(3, p0 * world.WallLength(3));   // stress x current length
+//     world.Step();
+//   }
+//   world.wall(3).s, world.wall(3).v, world.WallForce(3);  world.Stored(), world.ledger();
+//
+// Step() stages (one function, read top to bottom in world.cc):
+//   Predict -> [Rebuild neighbours if the skin is used up] -> ClearForces (+ gravity, drag,
+//   external) -> ContactForces (pairs, walls; tangential history advances exactly once) ->
+//   Correct (disks and mobile walls) -> energy ledger -> time += dt.
+//
+// Forces, wall forces and contact records reported between steps are those of the last force
+// evaluation (for Gear-5: at the predicted state of the step just taken).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "dem/contact_list.h"
+#include "dem/contact_model.h"
+#include "dem/energy.h"
+#include "dem/integrator.h"
+#include "dem/neighbor_search.h"
+#include "dem/particles.h"
+#include "dem/vec2.h"
+#include "dem/walls.h"
+
+namespace dem {
+
+struct WorldDef {
+  ContactModel contact;
+  IntegratorType integrator = IntegratorType::kGear5;
+  double gear_c0 = kGearC0Standard;  // Gear corrector c0: 3/16 or 3/20 (integrator.h)
+  double time_step = 0.0;            // dt [s], > 0; check it with stability.h
+  double skin = 0.0;                 // Verlet skin [m], > 0; ~0.1-0.4 of the mean radius
+  double density = 1.0;              // default mass per area of the disks [kg/m^2], > 0
+  Vec2 gravity;                      // [m/s^2]; the paper uses none
+  // Global viscous drag f = -global_damping m v on every disk [1/s], >= 0 (translation only).
+  double global_damping = 0.0;
+
+  void Validate(std::vector<std::string>* diagnostics) const;
+};
+
+// Four axis-aligned walls of the box [x0, x1] x [y0, y1], fixed, in the order
+// left (n = +x), right (n = -x), bottom (n = +y), top (n = -y). For a wall with inward normal n,
+// s = x.n on its plane, so the right wall has s = -x1 and the top wall s = -y1.
+std::vector<WallDef> BoxWalls(double x0, double x1, double y0, double y1);
+
+// One contact, as reported by World::ForEachContact.
+struct ContactInfo {
+  bool with_wall = false;
+  std::uint32_t i = 0, j = 0;            // disk slots; j is the wall index when with_wall
+  std::uint32_t id_i = 0, id_j = 0;      // stable ids (id_j = wall index for walls)
+  Vec2 normal;                           // n, from j to i (for walls: the inward wall normal)
+  Vec2 point;                            // contact point: chord midpoint (wall: on the wall plane)
+  Vec2 branch_i, branch_j;               // centre -> contact point (branch_j = 0 for walls)
+  double overlap = 0.0;                  // delta [m]
+  double normal_force = 0.0;             // total f_n on i along n, >= 0 [N]
+  double elastic_normal_force = 0.0;     // f_n^e at the current positions [N]
+  double tangential_force = 0.0;         // total f_t on i along t = perp(n) [N]
+  double tangential_displacement = 0.0;  // xi [m] (0 without friction)
+  bool sliding = false;                  // |f_t^e| = mu f_n^e in the last evaluation
+  // |f_t^e| / (mu f_n^e) in [0, 1] ("mobilised friction"); 0 when frictionless.
+  double mobilised = 0.0;
+  Vec2 Force() const { return normal_force * normal + tangential_force * Perp(normal); }
+};
+
+class World {
+ public:
+  // Validates the definition (throws InputError listing every problem) and performs the initial
+  // force evaluation so that the integrators start from consistent accelerations.
+  World(const WorldDef& def,
+        const std::vector<ParticleDef>& particles,
+        const std::vector<WallDef>& walls);
+
+  void Step();
+  void Run(std::int64_t steps) {
+    for (std::int64_t k = 0; k < steps; ++k) Step();
+  }
+
+  // --- state
+  double time() const { return time_; }  // [s]
+  std::int64_t step_count() const { return step_; }
+  const WorldDef& def() const { return def_; }
+  const Particles& particles() const { return particles_; }
+  std::size_t num_particles() const { return particles_.size(); }
+
+  // --- walls
+  std::size_t num_walls() const { return walls_.size(); }
+  const Wall& wall(std::size_t k) const { return walls_[k]; }
+  double WallPosition(std::size_t k) const { return walls_[k].s; }  // s [m]
+  double WallVelocity(std::size_t k) const { return walls_[k].v; }  // s' [m/s]
+  // F_particles: force the disks exert on wall k, positive outwards (compression) [N].
+  double WallForce(std::size_t k) const { return walls_[k].particle_force; }
+  // F_applied of a mobile wall [N], held constant over the next step(s) (walls.h for the sign).
+  void SetAppliedForce(std::size_t k, double force) { walls_[k].applied_force = force; }
+  // Velocity of a prescribed wall [m/s].
+  void SetWallVelocity(std::size_t k, double velocity) { walls_[k].v = velocity; }
+  // Length of the segment of wall k inside the box formed by the other walls of BoxWalls()
+  // (axis-aligned walls only; for walls 0..3 in BoxWalls order) [m].
+  double WallLength(std::size_t k) const;
+
+  // --- per-particle external force [N], constant until changed; its work is in the ledger.
+  void SetExternalForce(std::size_t slot, Vec2 force);
+
+  // --- energies
+  const EnergyLedger& ledger() const { return ledger_; }
+  StoredEnergy Stored() const;
+
+  // --- contacts (touching ones only; candidates within the skin that do not touch are skipped)
+  void ForEachContact(const std::function<void(const ContactInfo&)>& visit) const;
+  std::vector<ContactInfo> Contacts() const;
+  const ContactList& pair_candidates() const { return pairs_; }
+  const ContactList& wall_candidates() const { return wall_contacts_; }
+  std::int64_t neighbor_rebuilds() const { return neighbors_.rebuild_count(); }
+
+  // --- checkpoint (checkpoint.cc): the entire dynamic state, binary. Restore() requires a World
+  // built from the same WorldDef, particles (count, radii, masses) and walls; it checks a
+  // fingerprint of those and throws InputError on mismatch. Continuing a restored run is
+  // bit-identical to the uninterrupted run.
+  void Save(std::ostream& out) const;
+  void Restore(std::istream& in);
+  // 64-bit FNV-1a hash of the physical state (positions, velocities, Gear derivatives, walls,
+  // non-zero tangential springs, time, step, ledger); independent of the skin.
+  std::uint64_t StateHash() const;
+
+ private:
+  void EvaluateForces(bool rebuild_allowed);
+  std::uint64_t ConfigFingerprint() const;
+
+  WorldDef def_;
+  Particles particles_;
+  std::vector<Wall> walls_;
+  Integrator integrator_;
+  NeighborSearch neighbors_;
+  ContactList pairs_, wall_contacts_;
+  EnergyLedger ledger_;
+  double time_ = 0.0;
+  std::int64_t step_ = 0;
+  bool has_external_ = false;
+  // Powers of the previous force evaluation (trapezoidal ledger) [W/m].
+  double power_viscous_contacts_ = 0.0, power_viscous_walls_ = 0.0, power_wall_dashpots_ = 0.0,
+         power_drag_ = 0.0;
+  // Scratch for the step.
+  std::vector<double> x_old_, y_old_;
+
+  struct KernelOutputs;
+  using PairKernel = void (*)(World*, double* visc, double* fric);
+  PairKernel pair_kernel_ = nullptr;
+  PairKernel wall_kernel_ = nullptr;
+  template <NormalLaw L, bool F, bool D>
+  static void PairKernelImpl(World* w, double* visc, double* fric);
+  template <bool F, bool D>
+  static void WallKernelImpl(World* w, double* visc, double* fric);
+};
+
+}  // namespace dem
