@@ -6,3 +6,4 @@ ratchet_add_test(NAME models_test SOURCES models_test.cc
                  LIBS models Ceres::ceres LABELS unit verification)
 ratchet_add_test(NAME coefficients_test SOURCES coefficients_test.cc
                  LIBS models ratchet_lab LABELS unit verification)
+ratchet_add_test(NAME export_test SOURCES export_test.cc LIBS ratchet_export LABELS unit)
