@@ -164,6 +164,31 @@ std::string CurveFitResult::BriefReport() const {
   return os.str();
 }
 
+CurveFitResult RefusedFit(const std::vector<std::string>& parameter_names,
+                          int num_residuals,
+                          ResidualSpace space,
+                          const std::string& reason,
+                          std::vector<std::string> warnings) {
+  CurveFitResult r;
+  const std::size_t p = parameter_names.size();
+  r.parameter_names = parameter_names;
+  r.parameters.assign(p, kNaN);
+  r.standard_errors.assign(p, kNaN);
+  r.covariance.assign(p * p, kNaN);
+  r.fixed.assign(p, false);
+  r.num_parameters = static_cast<int>(p);
+  r.num_free_parameters = static_cast<int>(p);
+  r.num_residuals = num_residuals;
+  r.residual_space = space;
+  r.r2 = kNaN;
+  r.residual_variance = kNaN;
+  r.condition_number = kNaN;
+  r.accepted = false;
+  r.refusal = reason;
+  r.warnings = std::move(warnings);
+  return r;
+}
+
 void Refuse(const std::string& reason, bool force, CurveFitResult* result) {
   if (force) {
     result->warnings.push_back("forced: " + reason);

@@ -129,6 +129,14 @@ class CurveFitProblem {
   ResidualSpace residual_space_ = ResidualSpace::kLinear;
 };
 
+// A result that carries no numbers (NaN parameters, errors, R^2), refused for `reason`: for
+// checks made before any solve (invalid data, too few points, collinear predictors).
+CurveFitResult RefusedFit(const std::vector<std::string>& parameter_names,
+                          int num_residuals,
+                          ResidualSpace space,
+                          const std::string& reason,
+                          std::vector<std::string> warnings = {});
+
 // The refusal rule, for the built-in guard and the model-level ones: without `force` the fit is
 // marked refused (accepted = false, `refusal` = reason; the first reason is kept); with `force`
 // the reason is appended to `warnings` ("forced: <reason>") and acceptance is unchanged.

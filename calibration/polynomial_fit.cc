@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <set>
 
 #include "calibration/linear_least_squares.h"
@@ -16,36 +15,14 @@ struct QuadraticResidual {
   QuadraticResidual(double x, double y, ResidualSpace space) : x_(x), y_(y), space_(space) {}
   template <typename T>
   bool operator()(const T* const p, T* r) const {
-    using std::log;
-    const T f = models::Quadratic(p, x_);
-    if (space_ == ResidualSpace::kLog) {
-      if (!(f > T(0.0))) return false;
-      r[0] = std::log(y_) - log(f);
-    } else {
-      r[0] = y_ - f;
-    }
-    return true;
+    return SpaceResidual(space_, y_, models::Quadratic(p, x_), r);
   }
   double x_, y_;
   ResidualSpace space_;
 };
 
 CurveFitResult Refused(int n, ResidualSpace space, const std::string& reason) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  CurveFitResult r;
-  r.parameter_names = {"a", "b", "c"};
-  r.parameters.assign(3, kNaN);
-  r.standard_errors.assign(3, kNaN);
-  r.covariance.assign(9, kNaN);
-  r.fixed.assign(3, false);
-  r.num_parameters = 3;
-  r.num_free_parameters = 3;
-  r.num_residuals = n;
-  r.residual_space = space;
-  r.r2 = kNaN;
-  r.residual_variance = kNaN;
-  r.refusal = reason;
-  return r;
+  return RefusedFit({"a", "b", "c"}, n, space, reason);
 }
 
 }  // namespace
@@ -81,7 +58,7 @@ CurveFitResult FitQuadratic(const std::vector<double>& x,
   for (int i = 0; i < n; ++i) {
     problem.AddObservation(new ceres::AutoDiffCostFunction<QuadraticResidual, 1, 3>(
                                new QuadraticResidual(x[i], y[i], options.space)),
-                           options.space == ResidualSpace::kLog ? std::log(y[i]) : y[i]);
+                           InSpace(options.space, y[i]));
   }
   return problem.Solve(options.fit);
 }

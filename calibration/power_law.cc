@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 #include "calibration/linear_least_squares.h"
@@ -20,15 +19,7 @@ struct PowerLawResidual {
       : x_(x), y_(y), space_(space) {}
   template <typename T>
   bool operator()(const T* const p, T* r) const {
-    using std::log;
-    const T f = PowerLaw(p, x_.data(), K);
-    if (space_ == ResidualSpace::kLog) {
-      if (!(f > T(0.0))) return false;
-      r[0] = std::log(y_) - log(f);
-    } else {
-      r[0] = y_ - f;
-    }
-    return true;
+    return SpaceResidual(space_, y_, PowerLaw(p, x_.data(), K), r);
   }
   std::array<double, K> x_;
   double y_;
@@ -57,23 +48,7 @@ CurveFitResult Refused(const std::vector<PowerLawPredictor>& predictors,
                        ResidualSpace space,
                        const std::string& reason,
                        std::vector<std::string> warnings = {}) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  CurveFitResult r;
-  r.parameter_names = Names(predictors);
-  const std::size_t p = r.parameter_names.size();
-  r.parameters.assign(p, kNaN);
-  r.standard_errors.assign(p, kNaN);
-  r.covariance.assign(p * p, kNaN);
-  r.fixed.assign(p, false);
-  r.num_parameters = static_cast<int>(p);
-  r.num_free_parameters = static_cast<int>(p);
-  r.num_residuals = n;
-  r.residual_space = space;
-  r.r2 = kNaN;
-  r.residual_variance = kNaN;
-  r.refusal = reason;
-  r.warnings = std::move(warnings);
-  return r;
+  return RefusedFit(Names(predictors), n, space, reason, std::move(warnings));
 }
 
 std::string Num(double x) {
@@ -152,7 +127,7 @@ CurveFitResult FitPowerLaw(const std::vector<PowerLawPredictor>& predictors,
       case 3: cost = MakeCost<3>(predictors, i, y[i], options.space); break;
       default: cost = MakeCost<4>(predictors, i, y[i], options.space); break;
     }
-    problem.AddObservation(cost, options.space == ResidualSpace::kLog ? ln_y[i] : y[i]);
+    problem.AddObservation(cost, InSpace(options.space, y[i]));
   }
   CurveFitResult r = problem.Solve(options.fit);
   for (const std::string& reason : reasons) Refuse(reason, options.fit.force, &r);

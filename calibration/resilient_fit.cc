@@ -88,16 +88,9 @@ struct ResilientResidual {
 
   template <typename T>
   bool operator()(const T* const p, T* residual) const {
-    using std::log;
     T mr;
     if (!Evaluate<N>(model_, p, point_, eta_, &mr)) return false;
-    if (space_ == ResidualSpace::kLog) {
-      if (!(mr > T(0.0))) return false;
-      residual[0] = std::log(point_.M_R) - log(mr);
-    } else {
-      residual[0] = point_.M_R - mr;
-    }
-    return true;
+    return SpaceResidual(space_, point_.M_R, mr, residual);
   }
 
  private:
@@ -281,18 +274,7 @@ ResilientFitResult FitResilientModel(ResilientModel model,
   const int p = static_cast<int>(names.size());
 
   auto refused_early = [&](const std::string& reason) {
-    out.fit.parameter_names = names;
-    out.fit.parameters.assign(p, kNaN);
-    out.fit.standard_errors.assign(p, kNaN);
-    out.fit.covariance.assign(static_cast<std::size_t>(p) * p, kNaN);
-    out.fit.fixed.assign(p, false);
-    out.fit.num_parameters = p;
-    out.fit.num_residuals = static_cast<int>(points.size());
-    out.fit.residual_space = options.space;
-    out.fit.r2 = kNaN;
-    out.fit.residual_variance = kNaN;
-    out.fit.accepted = false;
-    out.fit.refusal = reason;
+    out.fit = RefusedFit(names, static_cast<int>(points.size()), options.space, reason);
     return out;
   };
 
@@ -333,7 +315,7 @@ ResilientFitResult FitResilientModel(ResilientModel model,
   problem.set_residual_space(options.space);
   for (const ResilientPoint& s : points) {
     problem.AddObservation(MakeCost(model, s, normalising_stress, options.space),
-                           options.space == ResidualSpace::kLog ? std::log(s.M_R) : s.M_R);
+                           InSpace(options.space, s.M_R));
   }
   CurveFitOptions fit_options = options.fit;
   if (model == ResilientModel::kNchrp128a && fit_options.lower_bounds.empty() &&
