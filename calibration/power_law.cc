@@ -39,7 +39,7 @@ ceres::CostFunction* MakeCost(const std::vector<PowerLawPredictor>& pred,
 
 std::vector<std::string> Names(const std::vector<PowerLawPredictor>& predictors) {
   std::vector<std::string> names = {"C"};
-  for (const PowerLawPredictor& p : predictors) names.push_back("a_" + p.name);
+  for (const PowerLawPredictor& p : predictors) names.push_back("exp_" + p.name);
   return names;
 }
 
@@ -50,6 +50,8 @@ CurveFitResult Refused(const std::vector<PowerLawPredictor>& predictors,
                        std::vector<std::string> warnings = {}) {
   return RefusedFit(Names(predictors), n, space, reason, std::move(warnings));
 }
+
+std::string Label(const PowerLawPredictor& p) { return p.label.empty() ? p.name : p.label; }
 
 std::string Num(double x) {
   std::ostringstream os;
@@ -83,7 +85,7 @@ CurveFitResult FitPowerLaw(const std::vector<PowerLawPredictor>& predictors,
         return Refused(predictors,
                        n,
                        options.space,
-                       at + p.name + " must be > 0, got " + Num(p.values[i]));
+                       at + Label(p) + " must be > 0, got " + Num(p.values[i]));
       }
     }
   }
@@ -98,7 +100,7 @@ CurveFitResult FitPowerLaw(const std::vector<PowerLawPredictor>& predictors,
   std::vector<std::string> names;
   std::vector<std::vector<double>> logs;
   for (const PowerLawPredictor& p : predictors) {
-    names.push_back("ln(" + p.name + ")");
+    names.push_back("ln(" + Label(p) + ")");
     std::vector<double> c;
     for (double v : p.values) c.push_back(std::log(v));
     logs.push_back(std::move(c));
@@ -137,7 +139,7 @@ CurveFitResult FitPowerLaw(const std::vector<PowerLawPredictor>& predictors,
 CurveFitResult FitStrainRateLaw(const std::vector<StrainRatePoint>& points,
                                 const PowerLawFitOptions& options) {
   std::vector<PowerLawPredictor> all = {
-      {"P0_over_kn", {}}, {"dsigma", {}}, {"mu", {}}, {"kt_over_kn", {}}};
+      {"p0", {}, "P0/k_n"}, {"dsigma", {}, "dsigma"}, {"mu", {}, "mu"}, {"kt", {}, "k_t/k_n"}};
   std::vector<double> rate;
   for (const StrainRatePoint& p : points) {
     all[0].values.push_back(p.P0_over_kn);
@@ -152,7 +154,7 @@ CurveFitResult FitStrainRateLaw(const std::vector<StrainRatePoint>& points,
     if (Varies(p.values)) {
       varying.push_back(std::move(p));
     } else if (!p.values.empty()) {
-      notes.push_back(p.name + " = " + Num(p.values.front()) +
+      notes.push_back(Label(p) + " = " + Num(p.values.front()) +
                       " in every run: its exponent is not fitted and is absorbed into C");
     }
   }
@@ -160,7 +162,7 @@ CurveFitResult FitStrainRateLaw(const std::vector<StrainRatePoint>& points,
     return Refused(varying,
                    static_cast<int>(points.size()),
                    options.space,
-                   "no predictor of the strain-rate law (P0_over_kn, dsigma, mu, kt_over_kn) "
+                   "no predictor of the strain-rate law (P0/k_n, dsigma, mu, k_t/k_n) "
                    "varies across the runs",
                    notes);
   }

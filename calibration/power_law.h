@@ -10,7 +10,8 @@
 // In log space (the default) ln y = ln C + sum a_i ln x_i is linear, so the fit is exact linear
 // least squares in (ln C, a_i) and the start values are already the solution; C itself is the
 // fitted parameter, so its standard error is that of C (delta method through Ceres' Jacobian).
-// Parameter names: "C", then "a_<predictor name>".
+// Parameter names: "C", then "exp_<predictor name>" (models/catalog.h: exp_p0, exp_dsigma,
+// exp_mu, exp_kt for the strain-rate law).
 //
 // Guard: y > 0 and x_i > 0 (refused even with force); a predictor that does not vary, or
 // |correlation| of two ln x_i above max_predictor_correlation, is refused (force: warning).
@@ -25,10 +26,12 @@
 
 namespace calib {
 
-// One predictor column (all > 0) and its name ("P0_over_kn", "dsigma", "mu", "kt_over_kn").
+// One predictor column (all > 0), its name in coefficient names ("p0" -> "exp_p0") and, for
+// messages, what it is ("P0/k_n"; the name when empty).
 struct PowerLawPredictor {
   std::string name;
   std::vector<double> values;
+  std::string label;
 };
 
 struct PowerLawFitOptions {
@@ -54,7 +57,8 @@ CurveFitResult FitPowerLaw(const std::vector<PowerLawPredictor>& predictors,
 // Eq. 27 over runs: the predictors that vary across the runs get a free exponent; a predictor
 // that is the same in every run cannot be separated from C, so it is left out of the law and a
 // note saying so ("mu = 0.1 in every run: its exponent is not fitted and is absorbed into C") is
-// added to the result's warnings. Refused when no predictor varies.
+// added to the result's warnings. Refused when no predictor varies. Predictor names: p0 (P0/k_n),
+// dsigma, mu, kt (k_t/k_n).
 struct StrainRatePoint {
   double P0_over_kn = 0.0;  // confining pressure over normal stiffness [-]
   double dsigma = 0.0;      // deviator amplitude, units of P0 [-]

@@ -38,10 +38,10 @@ TEST(FitStrainRateLaw, RecoversEq27ExponentsExactlyWithoutNoise) {
   const CurveFitResult r = FitStrainRateLaw(Grid(0.0, 1), {});
   ASSERT_TRUE(r.accepted) << r.refusal;
   EXPECT_NEAR(r.Value("C"), 0.05, 1e-8 * 0.05);
-  EXPECT_NEAR(r.Value("a_P0_over_kn"), 1.0, 1e-8);
-  EXPECT_NEAR(r.Value("a_dsigma"), 3.0, 1e-8);
-  EXPECT_NEAR(r.Value("a_mu"), -2.0, 1e-8);
-  EXPECT_NEAR(r.Value("a_kt_over_kn"), -0.3, 1e-8);
+  EXPECT_NEAR(r.Value("exp_p0"), 1.0, 1e-8);
+  EXPECT_NEAR(r.Value("exp_dsigma"), 3.0, 1e-8);
+  EXPECT_NEAR(r.Value("exp_mu"), -2.0, 1e-8);
+  EXPECT_NEAR(r.Value("exp_kt"), -0.3, 1e-8);
   EXPECT_EQ(r.residual_space, ResidualSpace::kLog);
   EXPECT_EQ(r.num_residuals, 81);
 }
@@ -60,7 +60,7 @@ TEST(FitStrainRateLaw, LeavesOutAConstantPredictorAndSaysSo) {
   const CurveFitResult r = FitStrainRateLaw(Grid(0.0, 1, /*vary_mu=*/false), {});
   ASSERT_TRUE(r.accepted) << r.refusal;
   EXPECT_EQ(r.parameter_names,
-            (std::vector<std::string>{"C", "a_P0_over_kn", "a_dsigma", "a_kt_over_kn"}));
+            (std::vector<std::string>{"C", "exp_p0", "exp_dsigma", "exp_kt"}));
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_THAT(r.warnings[0], HasSubstr("mu = 0.1 in every run"));
   EXPECT_NEAR(r.Value("C"), 0.05 * std::pow(0.1, -2.0), 1e-8 * 5.0);  // mu^-2 absorbed
@@ -73,7 +73,7 @@ TEST(FitPowerLaw, FitsASinglePredictorLaw) {
   for (double x : ds.values) y.push_back(2e-3 * std::pow(x, 3.0));
   const CurveFitResult r = FitPowerLaw({ds}, y, {});
   ASSERT_TRUE(r.accepted) << r.refusal;
-  EXPECT_NEAR(r.Value("a_dsigma"), 3.0, 1e-9);
+  EXPECT_NEAR(r.Value("exp_dsigma"), 3.0, 1e-9);
 }
 
 TEST(FitPowerLaw, RefusesANonPositiveRate) {
