@@ -10,6 +10,7 @@ namespace {
 // Registered subcommands, in the order `ratchet --help` lists them.
 void RegisterAll(CLI::App& cli) {
   (void)cli;
+  app::RegisterExport(cli);
 }
 
 int Fail(const std::string& reason, const std::string& details) {
