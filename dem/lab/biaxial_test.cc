@@ -1,6 +1,8 @@
 #include "dem/lab/biaxial_test.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <istream>
 #include <ostream>
@@ -275,7 +277,9 @@ bool BiaxialTest::RunCompression(const StageDef& s, BiaxialObserver* obs) {
     }
     if (stage_step_ % check == 0) {
       std::string status;
-      if (Equilibrated(s.until, &status)) {
+      const bool eq = Equilibrated(s.until, &status);
+      if (std::getenv("RATCHET_DEBUG_EQ")) std::fprintf(stderr, "t=%g %s\n", time(), status.c_str());
+      if (eq) {
         EndStage("equilibrium: " + status, obs);
         return true;
       }

@@ -3,3 +3,5 @@ ratchet_add_test(NAME dem_contact_geometry_test SOURCES contact_geometry_test.cc
                  LABELS unit verification)
 ratchet_add_test(NAME dem_contact_law_test SOURCES contact_law_test.cc LIBS dem LABELS unit)
 ratchet_add_test(NAME dem_collision_test SOURCES collision_test.cc LIBS dem LABELS verification)
+ratchet_add_test(NAME dem_integrator_test SOURCES integrator_test.cc LIBS dem LABELS verification)
+ratchet_add_test(NAME dem_friction_test SOURCES friction_test.cc LIBS dem LABELS verification)
