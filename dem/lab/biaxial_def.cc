@@ -72,17 +72,20 @@ std::vector<std::string> BiaxialDef::Validate() const {
           p0_over_kn);
   require(numerics.dt > 0, "numerics.dt", "must be > 0", numerics.dt);
   require(numerics.skin > 0, "numerics.skin", "must be > 0", numerics.skin);
-  // A mobile wall lighter than a grain would set the time step; one with a damping time shorter
-  // than a few steps would be integrated wrongly.
-  require(walls.mass >= 1.0, "walls.mass", "must be >= 1 mean-disk mass", walls.mass);
+  // A wall with a damping time shorter than a few steps would be integrated wrongly (its
+  // stiffness against the packing enters the time-step check below).
+  require(walls.mass > 0, "walls.mass", "must be > 0", walls.mass);
   require(walls.damping_time >= 10.0 * numerics.dt, "walls.damping_time",
           "must be >= 10 time steps", walls.damping_time);
   // Time step against the integrator's stability limit (dem/stability.h): the stiffest contact
   // expected is a disk-wall contact (Eq. 9, linear k_n) or a tangential spring acting on
   // translation and rotation (about 3 k_t on the translational mass of a disk), on the lightest
-  // disk the radius truncation allows.
-  if (sample.particle_file.empty() && material.kn > 0 && sample.density > 0 && numerics.dt > 0) {
-    const double m_min = MeanDiskMass() * sample.radius_min * sample.radius_min;
+  // disk the radius truncation allows; a mobile wall carries about one linear k_n contact per
+  // mean diameter, so it acts like a body of `walls.mass` mean-disk masses on one k_n.
+  if (sample.particle_file.empty() && material.kn > 0 && sample.density > 0 && numerics.dt > 0 &&
+      walls.mass > 0) {
+    const double m_min = MeanDiskMass() * std::min(sample.radius_min * sample.radius_min,
+                                                   walls.mass);
     const double k_max = std::max(material.kn, 3.0 * material.kt_over_kn * material.kn);
     const dem::IntegratorType type = numerics.integrator == IntegratorKind::kVerlet
                                          ? dem::IntegratorType::kVelocityVerlet

@@ -52,17 +52,19 @@ struct NumericsDef {
 };
 
 // The two mobile walls (right: sigma_1, top: sigma_2) move under M_w x'' = F_target - F_grains -
-// c_w x'. The left and bottom walls are fixed.
+// c_w x'. The left and bottom walls are fixed. The wall mass scales with the wall's length, so
+// that the wall-on-packing frequency (about sqrt(k_n / mass m_mean)) does not grow with N:
+// M_w = mass * m_mean * L / (2 r_mean), L the initial length of the wall.
 struct WallDef {
-  double mass = 20.0;           // M_w [mass of a mean disk]
-  double damping_time = 20.0;   // M_w / c_w [t_s]
+  double mass = 0.5;             // [mean-disk masses per mean diameter of wall length]
+  double damping_time = 100.0;   // M_w / c_w [t_s]
 };
 
 // Criteria that end an equilibrium stage; all must hold (DESIGN §2).
 struct EquilibriumDef {
-  double kinetic_energy_ratio = 1.0e-6;  // E_kin / E_elastic
-  double wall_stress_error = 1.0e-3;     // |sigma_wall - target| / P0 for each mobile wall
-  double unbalanced_force = 1.0e-3;      // mean |net force on a grain| / mean contact force
+  double kinetic_energy_ratio = 1.0e-4;  // E_kin / E_elastic
+  double wall_stress_error = 2.0e-3;     // |sigma_wall - target| / P0 for each mobile wall
+  double unbalanced_force = 2.0e-3;      // mean |net force on a grain| / mean contact force
   double max_time = 1.0e6;               // give up after this long [t_s] (a warning is logged)
   double check_every = 10.0;             // criteria are checked this often [t_s]
 };

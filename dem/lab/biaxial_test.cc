@@ -1,8 +1,6 @@
 #include "dem/lab/biaxial_test.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <istream>
 #include <ostream>
@@ -21,6 +19,7 @@ struct BiaxialTest::CycleAccumulator {
   double a_h = 0;               // running closed integral of q d gamma
   double q_prev = 0, gamma_prev = 0;
   double sigma1_error = 0;      // running max |sigma_1 / P0 - 1|
+  double sigma1_sq = 0;         // running sum of (sigma_1 / P0 - 1)^2 over the steps
   double sliding_sum = 0;
   double sliding_count = 0;
   double eps1_peak = 0, eps2_peak = 0;
@@ -119,8 +118,10 @@ BiaxialTest::BiaxialTest(const BiaxialDef& def) : def_(def), acc_(new CycleAccum
   }
   std::vector<dem::WallDef> walls = dem::BoxWalls(0.0, sample.width, 0.0, sample.height);
   // Right (1) and top (3) walls are stress-controlled: M_w s'' = F_target - F_grains - c_w s'.
-  const double wall_mass = def.walls.mass * mean_mass_;
+  // Wall 1 (right) spans the height, wall 3 (top) the width: M_w = mass m_mean L / (2 r_mean).
   for (int k : {1, 3}) {
+    const double length = k == 1 ? sample.height : sample.width;
+    const double wall_mass = def.walls.mass * mean_mass_ * length / (2.0 * mean_r);
     walls[static_cast<std::size_t>(k)].motion = dem::WallMotion::kMobile;
     walls[static_cast<std::size_t>(k)].mass = wall_mass;
     walls[static_cast<std::size_t>(k)].damping = wall_mass / (def.walls.damping_time * t_s_);
@@ -277,9 +278,7 @@ bool BiaxialTest::RunCompression(const StageDef& s, BiaxialObserver* obs) {
     }
     if (stage_step_ % check == 0) {
       std::string status;
-      const bool eq = Equilibrated(s.until, &status);
-      if (std::getenv("RATCHET_DEBUG_EQ")) std::fprintf(stderr, "t=%g %s\n", time(), status.c_str());
-      if (eq) {
+      if (Equilibrated(s.until, &status)) {
         EndStage("equilibrium: " + status, obs);
         return true;
       }
@@ -346,6 +345,7 @@ bool BiaxialTest::RunCyclic(const StageDef& s, BiaxialObserver* obs) {
     a.q_prev = q;
     a.gamma_prev = gamma;
     a.sigma1_error = std::max(a.sigma1_error, std::fabs(s1 - 1.0));
+    a.sigma1_sq += (s1 - 1.0) * (s1 - 1.0);
     if (j + 1 == peak) {
       a.eps1_peak = eps1;
       a.eps2_peak = eps2;
@@ -378,6 +378,7 @@ bool BiaxialTest::RunCyclic(const StageDef& s, BiaxialObserver* obs) {
       c.coordination = m.coordination;
       c.solid_fraction = m.solid_fraction;
       c.sigma1_error = a.sigma1_error;
+      c.sigma1_rms_error = std::sqrt(a.sigma1_sq / static_cast<double>(spc));
       cycles_.push_back(c);
       if (obs) obs->OnCycle(*this, c);
       const int every = def_.output.checkpoint_every_cycles;

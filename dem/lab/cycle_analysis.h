@@ -38,6 +38,7 @@ struct CycleRecord {
   double coordination = kNaN;          // at the end of the cycle
   double solid_fraction = kNaN;        // at the end of the cycle
   double sigma1_error = kNaN;          // max over the cycle of |sigma_1 / P0 - 1|
+  double sigma1_rms_error = kNaN;      // root mean square over the cycle of sigma_1 / P0 - 1
 };
 
 // Resilient response of one cycle from the strains at the peak of sigma_2 and at the end of the

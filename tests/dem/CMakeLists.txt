@@ -5,3 +5,10 @@ ratchet_add_test(NAME dem_contact_law_test SOURCES contact_law_test.cc LIBS dem 
 ratchet_add_test(NAME dem_collision_test SOURCES collision_test.cc LIBS dem LABELS verification)
 ratchet_add_test(NAME dem_integrator_test SOURCES integrator_test.cc LIBS dem LABELS verification)
 ratchet_add_test(NAME dem_friction_test SOURCES friction_test.cc LIBS dem LABELS verification)
+ratchet_add_test(NAME dem_walls_test SOURCES walls_test.cc LIBS dem LABELS verification)
+ratchet_add_test(NAME dem_energy_balance_test SOURCES energy_balance_test.cc LIBS dem
+                 LABELS verification)
+ratchet_add_test(NAME dem_checkpoint_test SOURCES checkpoint_test.cc LIBS dem LABELS unit)
+ratchet_add_test(NAME dem_particle_file_test SOURCES particle_file_test.cc LIBS dem LABELS unit)
+ratchet_add_test(NAME dem_measurements_test SOURCES measurements_test.cc LIBS dem
+                 LABELS verification)

@@ -137,9 +137,9 @@ TEST(Symmetry, RelabellingTheDisksGivesTheSameMotion) {
 
 TEST(FrameIndependence, RotatingTheSceneRotatesEveryResult) {
   const double theta = 0.7;
-  testing::PackingScene s = testing::MakeLatticePacking(16, 7, 0.3);
-  // Pre-compress: walls moved in by 3 %.
-  s.walls = BoxWalls(0.03 * s.width, 0.97 * s.width, 0.03 * s.height, 0.97 * s.height);
+  testing::PackingScene s = testing::MakeLatticePacking(25, 7, 0.5);
+  // Pre-compress: walls moved in by 5 %.
+  s.walls = BoxWalls(0.05 * s.width, 0.95 * s.width, 0.05 * s.height, 0.95 * s.height);
   testing::PackingScene r = s;
   for (ParticleDef& p : r.particles) {
     p.position = Rotate(p.position, theta);
@@ -151,7 +151,7 @@ TEST(FrameIndependence, RotatingTheSceneRotatesEveryResult) {
     World a(def, s.particles, s.walls), b(def, r.particles, r.walls);
     a.Run(3000);
     b.Run(3000);
-    ASSERT_GT(a.Contacts().size(), 10u);
+    ASSERT_GE(a.Contacts().size(), 12u);
     for (std::size_t k = 0; k < s.particles.size(); ++k) {
       const Vec2 xa = Rotate({a.particles().x[k], a.particles().y[k]}, theta);
       const Vec2 va = Rotate({a.particles().vx[k], a.particles().vy[k]}, theta);

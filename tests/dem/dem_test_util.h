@@ -41,7 +41,7 @@ class Rng {
   std::uint64_t s_;
 };
 
-// n disks with radii uniform in [0.4, 0.6] on a jittered square lattice of spacing 1.0 (so they
+// n disks with radii uniform in [0.35, 0.47] on a jittered square lattice of spacing 1.0 (so they
 // start slightly apart or barely touching), random velocities of order v0 and spins, inside a
 // box of four walls hugging the lattice. Lattice side = ceil(sqrt(n)).
 struct PackingScene {
@@ -58,7 +58,7 @@ inline PackingScene MakeLatticePacking(int n,
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   for (int k = 0; k < n; ++k) {
     ParticleDef p;
-    p.radius = rng.Uniform(0.4, 0.6) * spacing;
+    p.radius = rng.Uniform(0.35, 0.47) * spacing;
     p.position = {spacing * (0.5 + k % side) + rng.Uniform(-0.02, 0.02) * spacing,
                   spacing * (0.5 + k / side) + rng.Uniform(-0.02, 0.02) * spacing};
     p.velocity = {rng.Uniform(-v0, v0), rng.Uniform(-v0, v0)};

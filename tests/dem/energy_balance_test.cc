@@ -1,0 +1,72 @@
+// tests/dem/energy_balance_test.cc
+// Energy accounting (energy.h) on a small packing compressed by two stress-controlled walls
+// (mobile, F_applied = P x current wall length, set every step), with friction, Eq. 8 and Eq. 9
+// damping, wall dashpots and global drag all on:
+//   boundary work = (stored(t) - stored(0)) + dissipated
+// holds to the integrators' accuracy, and the residual shrinks with dt.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dem/world.h"
+#include "tests/dem/dem_test_util.h"
+
+namespace dem {
+namespace {
+
+struct Balance {
+  double boundary_work, stored_change, dissipated, friction, residual;
+};
+
+Balance Compress(IntegratorType it, double dt, double duration, NormalLaw law) {
+  testing::PackingScene s = testing::MakeLatticePacking(36, 3, 0.2);
+  s.walls[1].motion = s.walls[3].motion = WallMotion::kMobile;  // right and top
+  s.walls[1].mass = s.walls[3].mass = 5.0;
+  s.walls[1].damping = s.walls[3].damping = 50.0;
+  WorldDef def = testing::FrictionalDef(it, dt);
+  def.contact.normal_law = law;
+  def.global_damping = 0.5;
+  World w(def, s.particles, s.walls);
+  const double e0 = w.Stored().Total();
+  const double pressure = 20.0;  // [N/m], P / k_n = 2e-3
+  const int steps = static_cast<int>(std::lround(duration / dt));
+  for (int k = 0; k < steps; ++k) {
+    w.SetAppliedForce(1, pressure * w.WallLength(1));
+    w.SetAppliedForce(3, pressure * w.WallLength(3));
+    w.Step();
+  }
+  Balance b;
+  b.boundary_work = w.ledger().boundary_work;
+  b.stored_change = w.Stored().Total() - e0;
+  b.dissipated = w.ledger().Dissipated();
+  b.friction = w.ledger().friction;
+  b.residual = b.boundary_work - b.stored_change - b.dissipated;
+  return b;
+}
+
+TEST(EnergyBalance, BoundaryWorkEqualsStoredChangePlusDissipation) {
+  for (NormalLaw law : {NormalLaw::kOverlapArea, NormalLaw::kHooke}) {
+    for (IntegratorType it : {IntegratorType::kGear5, IntegratorType::kVelocityVerlet}) {
+      const Balance coarse = Compress(it, 4e-4, 1.0, law);
+      const Balance fine = Compress(it, 2e-4, 1.0, law);
+      const std::string what = std::string(ToString(it)) + "/" + std::string(ToString(law));
+      // All channels are active, so a missing or double-counted term would show.
+      EXPECT_GT(fine.boundary_work, 0.0) << what;
+      EXPECT_GT(fine.friction, 0.01 * fine.dissipated) << what;
+      EXPECT_GT(fine.stored_change, 0.01 * fine.boundary_work) << what;
+      // Residual far inside the 1 % the virtual lab needs per cycle (measured 3e-5 ... 1.3e-4).
+      EXPECT_LT(std::abs(fine.residual), 2e-4 * fine.boundary_work)
+          << what << ": W = " << fine.boundary_work << ", dE = " << fine.stored_change
+          << ", D = " << fine.dissipated;
+      // Convergence: the ledger itself is second order (trapezoidal powers), but the trajectory
+      // crosses non-smooth events (contact onset with the Eq. 8 dashpot jump, Coulomb cap
+      // switching, Hooke's kink at delta = 0), and halving dt changes a chaotic trajectory; the
+      // measured residual ratios for dt -> dt/2 are 2.2 ... 3.8. Require a clear decrease.
+      EXPECT_GT(std::abs(coarse.residual), 1.8 * std::abs(fine.residual))
+          << what << ": residuals " << coarse.residual << " -> " << fine.residual;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dem
