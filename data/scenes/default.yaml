@@ -26,13 +26,13 @@ numerics:
   integrator: gear5
   dt: 0.05                     # [t_s]
 walls:
-  mass: 20                     # [mean-disk masses]
-  damping_time: 20             # [t_s]
+  mass: 0.5                    # [mean-disk masses per mean diameter of wall length]
+  damping_time: 100            # [t_s]
 loading:
   P0_over_kn: 1.0e-4
   stages:
     - type: compression
-      until: {kinetic_energy_ratio: 1.0e-6, wall_stress_error: 1.0e-3, unbalanced_force: 1.0e-3}
+      until: {kinetic_energy_ratio: 1.0e-4, wall_stress_error: 2.0e-3, unbalanced_force: 2.0e-3}
     - type: cyclic
       dsigma: 0.14
       period: 2000             # t0 [t_s]

@@ -1,0 +1,126 @@
+#include "app/run_summary.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/commands.h"
+#include "app/io/csv.h"
+
+namespace app {
+
+lab::SteadyState AnalyseLastCyclicStage(const lab::BiaxialDef& def,
+                                        const std::vector<lab::CycleRecord>& cycles,
+                                        std::vector<lab::CycleRecord>* stage_cycles) {
+  stage_cycles->clear();
+  if (cycles.empty()) return lab::SteadyState{};
+  const int last = cycles.back().stage;
+  for (const auto& c : cycles) {
+    if (c.stage == last) stage_cycles->push_back(c);
+  }
+  return lab::AnalyseSteadyState(*stage_cycles, def.analysis);
+}
+
+namespace {
+
+void Estimate(YAML::Emitter& e, const char* key, const lab::Estimate& v) {
+  e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+  e << YAML::Key << "value" << YAML::Value << rio::FormatDouble(v.value);
+  e << YAML::Key << "stderr" << YAML::Value << rio::FormatDouble(v.stderr_);
+  e << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string SummaryYaml(const lab::BiaxialDef& def,
+                        const std::vector<lab::CycleRecord>& cycles,
+                        const RunFacts& facts) {
+  using rio::FormatDouble;
+  std::vector<lab::CycleRecord> sc;
+  const lab::SteadyState ss = AnalyseLastCyclicStage(def, cycles, &sc);
+  const lab::StageDef* cyclic = nullptr;
+  if (!sc.empty()) cyclic = &def.stages[static_cast<std::size_t>(sc.front().stage)];
+  const double p0_kpa = def.P0Pascal() / 1000.0;
+
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  e << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "steps" << YAML::Value << facts.steps;
+  e << YAML::Key << "cycles" << YAML::Value << static_cast<int>(cycles.size());
+  e << YAML::Key << "wall_time_s" << YAML::Value << FormatDouble(facts.wall_time_s);
+  e << YAML::Key << "particles" << YAML::Value << facts.particles;
+  e << YAML::Key << "scene" << YAML::Value << def.name;
+  e << YAML::Key << "program" << YAML::Value << std::string("ratchet ") + Version();
+  e << YAML::EndMap;
+
+  // What calibration needs to place this run in stress space (docs/calibration.md).
+  e << YAML::Key << "loading" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "P0" << YAML::Value << FormatDouble(p0_kpa);
+  e << YAML::Key << "stress_unit" << YAML::Value << "kPa";
+  e << YAML::Key << "P0_over_kn" << YAML::Value << FormatDouble(def.p0_over_kn);
+  e << YAML::Key << "P0_2d" << YAML::Value << FormatDouble(def.P0());
+  e << YAML::Key << "dsigma" << YAML::Value << FormatDouble(cyclic ? cyclic->dsigma : 0.0);
+  e << YAML::Key << "period_ts" << YAML::Value << FormatDouble(cyclic ? cyclic->period : 0.0);
+  e << YAML::Key << "mu" << YAML::Value << FormatDouble(def.material.friction);
+  e << YAML::Key << "kt_over_kn" << YAML::Value << FormatDouble(def.material.kt_over_kn);
+  e << YAML::Key << "kn" << YAML::Value << FormatDouble(def.material.kn);
+  e << YAML::Key << "thickness" << YAML::Value << FormatDouble(def.sample.thickness);
+  e << YAML::EndMap;
+
+  e << YAML::Key << "steady" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "first_cycle" << YAML::Value << ss.first_cycle;
+  e << YAML::Key << "last_cycle" << YAML::Value << ss.last_cycle;
+  e << YAML::Key << "found" << YAML::Value << ss.found;
+  e << YAML::EndMap;
+
+  e << YAML::Key << "resilient" << YAML::Value << YAML::BeginMap;
+  Estimate(e, "M_R", ss.M_R);
+  Estimate(e, "zeta", ss.zeta);
+  // M_R in physical units: M_R [P0] x P0 [kPa].
+  Estimate(e, "M_R_kPa", lab::Estimate{ss.M_R.value * p0_kpa, ss.M_R.stderr_ * p0_kpa});
+  e << YAML::EndMap;
+
+  e << YAML::Key << "permanent" << YAML::Value << YAML::BeginMap;
+  Estimate(e, "strain_rate", ss.strain_rate);
+  e << YAML::Key << "regime" << YAML::Value << lab::ToString(ss.regime);
+  e << YAML::Key << "note" << YAML::Value << ss.note;
+  e << YAML::EndMap;
+
+  e << YAML::Key << "hysteresis" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::EndMap;
+
+  // Checks of the run itself.
+  double balance_max = 0, sigma1_max = 0, sigma1_rms_max = 0, diss = 0;
+  for (const auto& c : sc) {
+    balance_max = std::max(balance_max, std::fabs(c.energy_balance_error));
+    sigma1_max = std::max(sigma1_max, c.sigma1_error);
+    sigma1_rms_max = std::max(sigma1_rms_max, c.sigma1_rms_error);
+  }
+  if (!sc.empty()) {
+    std::vector<double> d;
+    for (int k = ss.first_cycle; k <= ss.last_cycle && k >= 1; ++k) {
+      d.push_back(sc[static_cast<std::size_t>(k - 1)].dissipated_energy);
+    }
+    diss = lab::MeanWithError(d).value;
+  }
+  e << YAML::Key << "checks" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "energy_balance_error_max" << YAML::Value << FormatDouble(balance_max);
+  e << YAML::Key << "sigma1_error_max" << YAML::Value << FormatDouble(sigma1_max);
+  e << YAML::Key << "sigma1_rms_error_max" << YAML::Value << FormatDouble(sigma1_rms_max);
+  e << YAML::EndMap;
+  e << YAML::Key << "energy" << YAML::Value << YAML::BeginMap;
+  Estimate(e, "A_H_loop", ss.A_H_loop);
+  e << YAML::Key << "dissipated_energy_steady" << YAML::Value << FormatDouble(diss);
+  e << YAML::EndMap;
+
+  e << YAML::Key << "stages" << YAML::Value << YAML::BeginSeq;
+  for (const auto& s : facts.stage_lines) e << s;
+  e << YAML::EndSeq;
+  e << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;
+  for (const auto& w : facts.warnings) e << w;
+  e << YAML::EndSeq;
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace app

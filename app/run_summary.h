@@ -1,0 +1,30 @@
+// summary.yaml of a run directory (DESIGN §8): every result with its error.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dem/lab/biaxial_def.h"
+#include "dem/lab/cycle_analysis.h"
+
+namespace app {
+
+struct RunFacts {
+  long long steps = 0;
+  double wall_time_s = 0;   // the only key that differs between a straight and a resumed run
+  int particles = 0;
+  std::vector<std::string> stage_lines;  // "compression: equilibrium: ..." per finished stage
+  std::vector<std::string> warnings;
+};
+
+// The steady-state analysis of the last cyclic stage of `cycles` (empty when none ran).
+lab::SteadyState AnalyseLastCyclicStage(const lab::BiaxialDef& def,
+                                        const std::vector<lab::CycleRecord>& cycles,
+                                        std::vector<lab::CycleRecord>* stage_cycles);
+
+// The YAML text of summary.yaml. The `hysteresis` block is left empty ({}) for `ratchet fit`.
+std::string SummaryYaml(const lab::BiaxialDef& def,
+                        const std::vector<lab::CycleRecord>& cycles,
+                        const RunFacts& facts);
+
+}  // namespace app

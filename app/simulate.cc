@@ -1,0 +1,286 @@
+#include "app/simulate.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/field_outputs.h"
+#include "app/io/atomic_file.h"
+#include "app/io/csv.h"
+#include "app/io/plot.h"
+#include "app/run_dir.h"
+#include "app/run_plots.h"
+#include "app/run_summary.h"
+#include "app/scene_yaml.h"
+#include "dem/lab/biaxial_test.h"
+
+namespace app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kCheckpointHeader[] = "ratchet-run-checkpoint-1\n";
+
+std::uint64_t Fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+// Wall time already spent before a resume is carried in the checkpoint.
+struct CheckpointHeader {
+  std::uint64_t scene_hash = 0;
+  std::uint64_t timeseries_bytes = 0;
+  double wall_time_s = 0;
+};
+
+class RunWriter : public lab::BiaxialObserver {
+ public:
+  RunWriter(const lab::BiaxialDef& def, const SimulateOptions& opt, std::uint64_t scene_hash,
+            double wall_time_before, std::uint64_t keep_bytes)
+      : def_(def),
+        opt_(opt),
+        dir_(opt.out_dir),
+        scene_hash_(scene_hash),
+        wall_before_(wall_time_before),
+        start_(std::chrono::steady_clock::now()),
+        timeseries_((fs::path(dir_) / "timeseries.csv").string(), opt.resume && keep_bytes > 0,
+                    keep_bytes),
+        progress_(!opt.quiet && ::isatty(STDERR_FILENO)) {}
+
+  double WallTime() const {
+    return wall_before_ +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  int checkpoints() const { return checkpoints_; }
+  bool stopped() const { return stop_; }
+
+  void OnSample(const lab::SampleRow& row) override {
+    timeseries_.Append(row);
+    last_row_ = row;
+  }
+
+  void OnCycle(const lab::BiaxialTest& test, const lab::CycleRecord& c) override {
+    rio::WriteFileAtomically(Path("cycles.csv"), CyclesCsv(test.cycles()));
+    const lab::OutputDef& o = def_.output;
+    const auto& stage = def_.stages[static_cast<std::size_t>(c.stage)];
+    const bool last = c.cycle == stage.cycles;
+    if (o.vtk_every_cycles > 0 && c.cycle % o.vtk_every_cycles == 0) {
+      fs::create_directories(Path("vtk"));
+      char name[64];
+      std::snprintf(name, sizeof(name), "vtk/cycle_%06d.vtk", c.cycle);
+      rio::WriteFileAtomically(Path(name), VtkSnapshot(test));
+    }
+    if (last && snapshot_.valid) {
+      if (o.particle_displacements) {
+        rio::WriteFileAtomically(Path("particle_displacements.csv"),
+                                 ParticleDisplacementsCsv(test, snapshot_));
+      }
+      if (o.contact_displacements) {
+        rio::WriteFileAtomically(Path("contact_displacements.csv"),
+                                 ContactDisplacementsCsv(test, snapshot_));
+      }
+    }
+    if (o.mobilised_angle_histogram && last) {
+      rio::WriteFileAtomically(Path("mobilised_angle.csv"), MobilisedAngleCsv(test, 20));
+    }
+    if (o.particle_displacements || o.contact_displacements) snapshot_ = TakeSnapshot(test);
+    Progress(test);
+  }
+
+  void OnStageEnd(const lab::BiaxialTest& test, const lab::StageEnd&) override {
+    rio::WriteFileAtomically(Path("stages.csv"), StagesCsv(Events(test)));
+    const lab::StageEnd& e = test.stage_ends().back();
+    const auto& s = def_.stages[static_cast<std::size_t>(e.stage)];
+    if (progress_) std::fputs("\r\033[K", stderr);
+    if (!opt_.quiet && progress_) {
+      std::fprintf(stderr, "stage %d (%s) ended at t = %.6g t_s: %s\n", e.stage + 1,
+                   s.name.c_str(), e.t_end, e.ended.c_str());
+    }
+    // The next cyclic stage measures displacements from its own start.
+    if (def_.output.particle_displacements || def_.output.contact_displacements) {
+      snapshot_ = TakeSnapshot(test);
+    }
+  }
+
+  void OnCheckpoint(const lab::BiaxialTest& test) override {
+    std::ostringstream out(std::ios::binary);
+    out << kCheckpointHeader;
+    CheckpointHeader h{scene_hash_, timeseries_.Bytes(), WallTime()};
+    out.write(reinterpret_cast<const char*>(&h), sizeof(h));
+    test.Save(out);
+    rio::WriteFileAtomically(Path("checkpoint.bin"), out.str());
+    ++checkpoints_;
+    if (opt_.stop_after_checkpoints > 0 && checkpoints_ >= opt_.stop_after_checkpoints) {
+      stop_ = true;
+    }
+  }
+
+  bool KeepGoing() override {
+    if (progress_) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_progress_ > std::chrono::milliseconds(500)) {
+        last_progress_ = now;
+        if (test_) Progress(*test_);
+      }
+    }
+    return !stop_;
+  }
+
+  void Attach(const lab::BiaxialTest* test) {
+    test_ = test;
+    steps_at_start_ = test->steps_done();
+    if (def_.output.particle_displacements || def_.output.contact_displacements) {
+      snapshot_ = TakeSnapshot(*test);
+    }
+  }
+
+  std::vector<StageEvent> Events(const lab::BiaxialTest& test) const {
+    std::vector<StageEvent> ev;
+    for (const lab::StageEnd& e : test.stage_ends()) {
+      const auto& s = def_.stages[static_cast<std::size_t>(e.stage)];
+      ev.push_back({e.stage, s.name, lab::ToString(s.kind), e.t_start, e.t_end, e.ended});
+    }
+    return ev;
+  }
+
+ private:
+  std::string Path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
+
+  void Progress(const lab::BiaxialTest& test) {
+    if (!progress_) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double rate = elapsed > 0 ? (test.steps_done() - steps_at_start_) / elapsed : 0;
+    const int stage = test.current_stage();
+    std::string what = "done";
+    if (stage < static_cast<int>(def_.stages.size())) {
+      const auto& s = def_.stages[static_cast<std::size_t>(stage)];
+      what = s.name;
+      if (s.kind == lab::StageKind::kCyclic) {
+        what += " cycle " + std::to_string(last_row_.cycle) + "/" + std::to_string(s.cycles);
+      }
+    }
+    const double eta = rate > 0 ? test.steps_remaining() / rate : 0;
+    std::fprintf(stderr, "\r\033[Kstage %d/%zu %s  t = %.4g t_s  %.3g steps/s  ETA %.0f s",
+                 stage + 1, def_.stages.size(), what.c_str(), test.time(), rate, eta);
+    std::fflush(stderr);
+  }
+
+  const lab::BiaxialDef& def_;
+  const SimulateOptions& opt_;
+  std::string dir_;
+  std::uint64_t scene_hash_;
+  double wall_before_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_progress_{};
+  TimeseriesWriter timeseries_;
+  bool progress_;
+  int checkpoints_ = 0;
+  bool stop_ = false;
+  lab::SampleRow last_row_;
+  const lab::BiaxialTest* test_ = nullptr;
+  std::int64_t steps_at_start_ = 0;
+  CycleSnapshot snapshot_;
+};
+
+bool ReadCheckpoint(const std::string& path, CheckpointHeader* h, std::string* body) {
+  if (!fs::exists(path)) return false;
+  const std::string data = rio::ReadWholeFile(path);
+  const std::size_t n = sizeof(kCheckpointHeader) - 1;
+  if (data.size() < n + sizeof(CheckpointHeader) || data.compare(0, n, kCheckpointHeader) != 0) {
+    throw CommandError(path + ": not a ratchet run checkpoint");
+  }
+  std::memcpy(h, data.data() + n, sizeof(CheckpointHeader));
+  *body = data.substr(n + sizeof(CheckpointHeader));
+  return true;
+}
+
+}  // namespace
+
+SimulateOutcome Simulate(const lab::BiaxialDef& def, const SimulateOptions& opt) {
+  SimulateOutcome outcome;
+  const fs::path dir(opt.out_dir);
+  fs::create_directories(dir);
+  const std::string resolved = ResolvedSceneYaml(def);
+  const std::uint64_t scene_hash = Fnv1a(resolved);
+  const std::string ckpt_path = (dir / "checkpoint.bin").string();
+  outcome.summary_path = (dir / "summary.yaml").string();
+
+  CheckpointHeader header;
+  std::string body;
+  bool have_checkpoint = false;
+  if (opt.resume) {
+    have_checkpoint = ReadCheckpoint(ckpt_path, &header, &body);
+    if (have_checkpoint && header.scene_hash != scene_hash) {
+      throw CommandError(opt.out_dir + ": the scene differs from the one of the interrupted run",
+                         "compare it with " + (dir / "scene.resolved.yaml").string());
+    }
+    if (!have_checkpoint && fs::exists(outcome.summary_path)) {
+      outcome.already_done = true;
+      outcome.completed = true;
+      return outcome;
+    }
+  } else if (fs::exists(ckpt_path) || fs::exists(outcome.summary_path)) {
+    throw CommandError(opt.out_dir + " holds a run already",
+                       "use --resume to continue it, or choose another --out directory");
+  }
+  if (!have_checkpoint) {
+    rio::WriteFileAtomically((dir / "scene.resolved.yaml").string(), resolved);
+  }
+
+  lab::BiaxialTest test(def);
+  if (have_checkpoint) {
+    std::istringstream in(body, std::ios::binary);
+    test.Restore(in);
+  }
+  SimulateOptions o = opt;
+  o.resume = have_checkpoint;
+  RunWriter writer(def, o, scene_hash, have_checkpoint ? header.wall_time_s : 0.0,
+                   have_checkpoint ? header.timeseries_bytes : 0);
+  writer.Attach(&test);
+  if (have_checkpoint) {
+    // Tables are rewritten from the restored records so they match the checkpoint exactly.
+    rio::WriteFileAtomically((dir / "cycles.csv").string(), CyclesCsv(test.cycles()));
+    rio::WriteFileAtomically((dir / "stages.csv").string(), StagesCsv(writer.Events(test)));
+  }
+  const bool finished = test.Run(&writer);
+  if (::isatty(STDERR_FILENO) && !opt.quiet) std::fputs("\r\033[K", stderr);
+  if (!finished) {
+    outcome.completed = false;
+    return outcome;
+  }
+
+  RunFacts facts;
+  facts.steps = test.steps_done();
+  facts.wall_time_s = writer.WallTime();
+  facts.particles = static_cast<int>(test.world().num_particles());
+  for (const lab::StageEnd& e : test.stage_ends()) {
+    const auto& s = def.stages[static_cast<std::size_t>(e.stage)];
+    facts.stage_lines.push_back(s.name + ": " + e.ended);
+    if (e.ended.find("warning") != std::string::npos) {
+      facts.warnings.push_back("stage " + s.name + ": " + e.ended);
+    }
+  }
+  rio::WriteFileAtomically((dir / "cycles.csv").string(), CyclesCsv(test.cycles()));
+  rio::WriteFileAtomically(outcome.summary_path, SummaryYaml(def, test.cycles(), facts));
+  if (def.output.plots) WriteRunPlots(def, opt.out_dir);
+  fs::remove(ckpt_path);
+  outcome.completed = true;
+  return outcome;
+}
+
+}  // namespace app
