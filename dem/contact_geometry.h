@@ -49,14 +49,24 @@ inline constexpr std::array<double, kSegmentSeriesTerms> kSegmentSeries =
     SegmentSeriesCoefficients();
 }  // namespace internal
 
+namespace internal {
+// Horner evaluation of the first kTerms series terms: e^{3/2} sum_{k<kTerms} c_k e^k.
+template <int kTerms>
+inline double SegmentSeries(double e) {
+  double p = kSegmentSeries[kTerms - 1];
+  for (int k = kTerms - 2; k >= 0; --k) p = p * e + kSegmentSeries[k];
+  return e * std::sqrt(e) * p;
+}
+}  // namespace internal
+
 // Normalised circular-segment area S(e) = A_segment / R^2 for normalised sagitta e = s / R in
-// [0, 2]. Accurate to a few ulp over the whole range.
+// [0, 2]. Accurate to a few ulp over the whole range. The series is truncated where the next
+// term is below 1e-17 relative (term ratio ~ e/2): 6 terms for e < 2e-3 (the usual DEM range
+// delta/R ~ 1e-5 ... 1e-2), 9 for e < 2e-2, 14 below kSegmentSeriesLimit.
 inline double NormalisedSegmentArea(double e) {
-  if (e < kSegmentSeriesLimit) {
-    double p = internal::kSegmentSeries[kSegmentSeriesTerms - 1];
-    for (int k = kSegmentSeriesTerms - 2; k >= 0; --k) p = p * e + internal::kSegmentSeries[k];
-    return e * std::sqrt(e) * p;
-  }
+  if (e < 2e-3) return internal::SegmentSeries<6>(e);
+  if (e < 2e-2) return internal::SegmentSeries<9>(e);
+  if (e < kSegmentSeriesLimit) return internal::SegmentSeries<kSegmentSeriesTerms>(e);
   const double theta = std::atan2(std::sqrt(e * (2.0 - e)), 1.0 - e);
   return theta - 0.5 * std::sin(2.0 * theta);
 }

@@ -27,6 +27,7 @@ struct KernelInput {
   const double* __restrict vy;
   const double* __restrict omega;
   const double* __restrict radius;
+  const double* __restrict inv_radius;
   const double* __restrict mass;
   const double* __restrict inv_mass;
   // Step displacement of each DOF = u_scale * u*[k] (integrator.h).
@@ -66,6 +67,8 @@ inline double CundallStrack(
 
 template <NormalLaw kLaw, bool kFriction, bool kDamping>
 void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
+  // Everything in locals so that the compiler keeps pointers in registers (stores of doubles
+  // through fx could otherwise be assumed to alias the KernelInput fields).
   const std::size_t nc = cl->size();
   const std::uint32_t* __restrict ci = cl->i.data();
   const std::uint32_t* __restrict cj = cl->j.data();
@@ -73,13 +76,28 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
   double* __restrict fn_out = cl->normal_force.data();
   double* __restrict ft_out = cl->tangential_force.data();
   std::uint8_t* __restrict sl_out = cl->sliding.data();
+  const double* __restrict x = in.x;
+  const double* __restrict y = in.y;
+  const double* __restrict vx = in.vx;
+  const double* __restrict vy = in.vy;
+  const double* __restrict omega = in.omega;
+  const double* __restrict radius = in.radius;
+  const double* __restrict inv_radius = in.inv_radius;
+  const double* __restrict inv_mass = in.inv_mass;
+  const double* __restrict ux = in.ux;
+  const double* __restrict uy = in.uy;
+  const double* __restrict uphi = in.uphi;
+  double* __restrict fx = in.fx;
+  double* __restrict fy = in.fy;
+  double* __restrict torque = in.torque;
+  const double u_scale = in.u_scale;
   const double k_n = in.k_n, k_t = in.k_t, mu = in.mu, g_n = in.gamma_n, g_t = in.gamma_t;
   const bool tangential_damping = kDamping && g_t > 0.0;
   double visc = 0.0, fric = 0.0;
   for (std::size_t c = 0; c < nc; ++c) {
     const std::uint32_t i = ci[c], j = cj[c];
-    const double dx = in.x[i] - in.x[j], dy = in.y[i] - in.y[j];
-    const double r_i = in.radius[i], r_j = in.radius[j], r_sum = r_i + r_j;
+    const double dx = x[i] - x[j], dy = y[i] - y[j];
+    const double r_i = radius[i], r_j = radius[j], r_sum = r_i + r_j;
     const double d2 = dx * dx + dy * dy;
     if (d2 >= r_sum * r_sum) {  // open: Cundall-Strack resets the spring
       if constexpr (kFriction) {
@@ -101,15 +119,15 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
     if constexpr (kLaw == NormalLaw::kHooke) {
       f_el = k_n * delta;
     } else {  // Eq. 3: f_n = k_n A / L_c, L_c = R_i + R_j
-      const double area = r_i * r_i * NormalisedSegmentArea(s_i / r_i) +
-                          r_j * r_j * NormalisedSegmentArea(s_j / r_j);
+      const double area = r_i * r_i * NormalisedSegmentArea(s_i * inv_radius[i]) +
+                          r_j * r_j * NormalisedSegmentArea(s_j * inv_radius[j]);
       f_el = k_n * area / r_sum;
     }
     double f_n = f_el, f_t = 0.0, m_eff = 0.0, rvx = 0.0, rvy = 0.0;
     if constexpr (kDamping) {  // Eq. 8, normal part; no tension
-      m_eff = 1.0 / (in.inv_mass[i] + in.inv_mass[j]);
-      rvx = in.vx[i] - in.vx[j];
-      rvy = in.vy[i] - in.vy[j];
+      m_eff = 1.0 / (inv_mass[i] + inv_mass[j]);
+      rvx = vx[i] - vx[j];
+      rvy = vy[i] - vy[j];
       const double v_n = rvx * nx + rvy * ny;
       f_n = f_el - m_eff * g_n * v_n;
       if (f_n < 0.0) f_n = 0.0;
@@ -118,23 +136,23 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
     const double tx = -ny, ty = nx;
     std::uint8_t sliding = 0;
     if constexpr (kFriction) {  // Eqs. 4-6 in displacement form
-      const double du = in.u_scale * ((in.ux[i] - in.ux[j]) * tx + (in.uy[i] - in.uy[j]) * ty -
-                                      (l_i * in.uphi[i] + l_j * in.uphi[j]));
+      const double du =
+          u_scale * ((ux[i] - ux[j]) * tx + (uy[i] - uy[j]) * ty - (l_i * uphi[i] + l_j * uphi[j]));
       f_t = CundallStrack(du, mu * f_el, k_t, &xi[c], &fric, &sliding);
     }
     if (tangential_damping) {  // Eq. 8, tangential part (not capped: Eq. 5 caps f_t^e only)
-      const double v_t = rvx * tx + rvy * ty - (l_i * in.omega[i] + l_j * in.omega[j]);
+      const double v_t = rvx * tx + rvy * ty - (l_i * omega[i] + l_j * omega[j]);
       f_t -= m_eff * g_t * v_t;
       visc += m_eff * g_t * v_t * v_t;
     }
-    const double fx = f_n * nx + f_t * tx, fy = f_n * ny + f_t * ty;
-    in.fx[i] += fx;
-    in.fy[i] += fy;
-    in.fx[j] -= fx;
-    in.fy[j] -= fy;
+    const double fcx = f_n * nx + f_t * tx, fcy = f_n * ny + f_t * ty;
+    fx[i] += fcx;
+    fy[i] += fcy;
+    fx[j] -= fcx;
+    fy[j] -= fcy;
     if (kFriction || tangential_damping) {  // Eq. 10: R_i x f = -l_i f_t, R_j x (-f) = -l_j f_t
-      in.torque[i] -= l_i * f_t;
-      in.torque[j] -= l_j * f_t;
+      torque[i] -= l_i * f_t;
+      torque[j] -= l_j * f_t;
     }
     fn_out[c] = f_n;
     ft_out[c] = f_t;

@@ -40,6 +40,7 @@ struct Particles {
   std::vector<double> torque;  // [N m]
   // Constant per particle.
   std::vector<double> radius;       // [m]
+  std::vector<double> inv_radius;   // 1 / R [1/m]
   std::vector<double> mass;         // [kg]; finite even for fixed disks (used by Eq. 9 damping)
   std::vector<double> inv_mass;     // 0 for fixed disks [1/kg]
   std::vector<double> inv_inertia;  // 2 / (m R^2); 0 for fixed or rotation-locked [1/(kg m^2)]
@@ -61,6 +62,7 @@ inline void Particles::Resize(std::size_t n) {
                   &fy,
                   &torque,
                   &radius,
+                  &inv_radius,
                   &mass,
                   &inv_mass,
                   &inv_inertia,

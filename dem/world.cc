@@ -101,6 +101,7 @@ World::World(const WorldDef& def,
     particles_.y[k] = d.position.y;
     particles_.angle[k] = d.angle;
     particles_.radius[k] = d.radius;
+    particles_.inv_radius[k] = 1.0 / d.radius;
     particles_.mass[k] = m;
     if (!d.fixed) {
       particles_.vx[k] = d.velocity.x;
@@ -163,6 +164,7 @@ internal::KernelInput MakeKernelInput(const WorldDef& def, Particles* p, const I
   in.vy = p->vy.data();
   in.omega = p->omega.data();
   in.radius = p->radius.data();
+  in.inv_radius = p->inv_radius.data();
   in.mass = p->mass.data();
   in.inv_mass = p->inv_mass.data();
   in.ux = integ.disp_x();

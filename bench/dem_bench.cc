@@ -1,0 +1,246 @@
+// bench/dem_bench.cc
+// Engine benchmark (issue 2, "Benchmark"; a program, not a test). The scene is the LAMMPS peer
+// benchmark of ../shared/peers (README there): a dense 2D packing of polydisperse disks
+// (diameters ~ N(1, 0.2) clipped to [0.4, 1.6], area fraction 0.845) read from the LAMMPS data
+// file pack_N.data, inside four walls, the top wall wiggled y_top(t) = y0 - A (1 - cos 2 pi t/T),
+// A = 0.2 % of the height, two periods over the timed steps; Hooke k_n = 1e5 with a dashpot
+// (gamma_n = 190, e_n ~ 0.5), Cundall-Strack k_t = 2/7 k_n, mu = 0.5 (pairs and walls),
+// gamma_t = gamma_n / 2, drag 0.05 1/s, dt = t_c / 50 of a mean pair; 1,000 warm-up steps, then
+// the timed steps. Single thread.
+//
+// Configurations {verlet, gear5} x {hooke, area} x {friction, frictionless}. The area law keeps
+// k_n = 1e5 (Eq. 3: a pair is then softer than with Hooke, k_n 2h / L_c, while the walls of
+// Eq. 9 keep k_n delta); the box stays full, so the contacts persist (Z ~ 4 in every run).
+//
+// Output, one line per configuration (stdout):
+//   config=<integrator>-<law>-<friction|frictionless> N=<n> steps=<s> particle_steps_per_s=<x>
+// Options: --n N, --config NAME, --steps S (timed), --data-dir DIR (default: $RATCHET_BENCH_DATA,
+// then ../shared/peers/lammps/data), --no-damping (all dashpots and drag off; the line gets
+// " damping=off" appended). Details (contacts, rebuilds) go to stderr.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dem/measurements.h"
+#include "dem/world.h"
+
+namespace {
+
+struct Packing {
+  std::vector<dem::ParticleDef> particles;
+  double xlo = 0, xhi = 0, ylo = 0, yhi = 0;
+};
+
+// LAMMPS data file written by write_data for atom_style sphere:
+//   id type diameter density x y z ...   (density is mass / (4/3 pi r^3): 3D convention)
+bool ReadLammpsData(const std::string& path, Packing* out) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::string line;
+  bool atoms = false;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    if (!atoms) {
+      double a, b;
+      std::string k1, k2;
+      if (line.find("xlo xhi") != std::string::npos) {
+        s >> a >> b;
+        out->xlo = a;
+        out->xhi = b;
+      } else if (line.find("ylo yhi") != std::string::npos) {
+        s >> a >> b;
+        out->ylo = a;
+        out->yhi = b;
+      } else if (line.rfind("Atoms", 0) == 0) {
+        atoms = true;
+        std::getline(in, line);  // blank
+      }
+      continue;
+    }
+    if (line.empty()) {
+      if (!out->particles.empty()) break;
+      continue;
+    }
+    long id;
+    int type;
+    double diameter, density, x, y;
+    if (!(s >> id >> type >> diameter >> density >> x >> y)) break;
+    dem::ParticleDef p;
+    p.radius = 0.5 * diameter;
+    p.position = {x, y};
+    // Same mass as LAMMPS: m = density 4/3 pi r^3 = (4/pi) pi r^2 for these packings.
+    p.density = density * 4.0 / 3.0 * p.radius;
+    out->particles.push_back(p);
+  }
+  return !out->particles.empty();
+}
+
+struct Config {
+  dem::IntegratorType integrator;
+  dem::NormalLaw law;
+  bool friction;
+  std::string Name() const {
+    return std::string(dem::ToString(integrator)) + "-" + std::string(dem::ToString(law)) + "-" +
+           (friction ? "friction" : "frictionless");
+  }
+};
+
+int Run(const Packing& pack, const Config& cfg, long steps, bool damping) {
+  const double kn = 1.0e5, gn = 190.0, meff = 0.5 * (1.0 + 0.2 * 0.2);
+  const double tc = M_PI / std::sqrt(kn / meff - 0.25 * gn * gn);
+  dem::WorldDef def;
+  def.integrator = cfg.integrator;
+  def.time_step = tc / 50.0;
+  def.skin = 0.2;
+  def.density = 4.0 / M_PI;
+  def.contact.normal_law = cfg.law;
+  def.contact.normal_stiffness = kn;
+  def.contact.tangential_law =
+      cfg.friction ? dem::TangentialLaw::kCundallStrack : dem::TangentialLaw::kNone;
+  def.contact.tangential_stiffness = 2.0 / 7.0 * kn;
+  def.contact.friction_coefficient = cfg.friction ? 0.5 : 0.0;
+  def.contact.wall_friction_coefficient = cfg.friction ? 0.5 : 0.0;
+  if (damping) {
+    def.contact.normal_damping = gn;
+    def.contact.tangential_damping = 0.5 * gn;
+    def.contact.wall_damping = gn;
+    def.global_damping = 0.05;
+  }
+  std::vector<dem::WallDef> walls = dem::BoxWalls(pack.xlo, pack.xhi, pack.ylo, pack.yhi);
+  walls[3].motion = dem::WallMotion::kPrescribed;
+  dem::World world(def, pack.particles, walls);
+  const double height = pack.yhi - pack.ylo, amp = 0.002 * height;
+  const double period = static_cast<double>(steps) * def.time_step / 2.0;
+  const double dt = def.time_step;
+  const auto step = [&](double t0) {
+    // s = -y_top, so s' = A (2 pi / T) sin(2 pi t / T), at the middle of the step.
+    const double t = world.time() - t0 + 0.5 * dt;
+    world.SetWallVelocity(3, amp * 2 * M_PI / period * std::sin(2 * M_PI * t / period));
+    world.Step();
+  };
+  for (int k = 0; k < 1000; ++k) {  // warm-up, wall at rest (history builds up)
+    world.SetWallVelocity(3, 0.0);
+    world.Step();
+  }
+  const double t0 = world.time();
+  const auto rebuilds0 = world.neighbor_rebuilds();
+  const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
+  for (long k = 0; k < steps; ++k) step(t0);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  const double rate =
+      static_cast<double>(pack.particles.size()) * static_cast<double>(steps) / seconds;
+  std::printf("config=%s N=%zu steps=%ld particle_steps_per_s=%.4g%s\n",
+              cfg.Name().c_str(),
+              pack.particles.size(),
+              steps,
+              rate,
+              damping ? "" : " damping=off");
+  std::fflush(stdout);
+  const dem::ContactStatistics st = dem::ComputeContactStatistics(world);
+  std::fprintf(
+      stderr,
+      "  %s: %.3f s wall, %.3f s cpu (%.3g particle-steps per cpu s), Z = %.3f, sliding %.3f, "
+      "candidates/particle %.2f, rebuilds %lld, "
+      "top wall force %.4g\n",
+      cfg.Name().c_str(),
+      seconds,
+      cpu_seconds,
+      static_cast<double>(pack.particles.size()) * static_cast<double>(steps) / cpu_seconds,
+      st.coordination,
+      st.sliding_fraction,
+      static_cast<double>(world.pair_candidates().size()) /
+          static_cast<double>(pack.particles.size()),
+      static_cast<long long>(world.neighbor_rebuilds() - rebuilds0),
+      world.WallForce(3));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<long> sizes = {400, 4000, 40000};
+  std::string only_config;
+  long steps_override = 0;
+  bool damping = true;
+  std::string data_dir;
+  if (const char* env = std::getenv("RATCHET_BENCH_DATA")) data_dir = env;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    const auto value = [&]() -> std::string {
+      if (a + 1 >= argc) {
+        std::fprintf(stderr, "dem_bench: %s needs a value\n", arg.c_str());
+        std::exit(2);
+      }
+      return argv[++a];
+    };
+    if (arg == "--n") {
+      sizes = {std::stol(value())};
+    } else if (arg == "--config") {
+      only_config = value();
+    } else if (arg == "--steps") {
+      steps_override = std::stol(value());
+    } else if (arg == "--data-dir") {
+      data_dir = value();
+    } else if (arg == "--no-damping") {
+      damping = false;
+    } else if (arg == "--help" || arg == "-h") {
+      std::printf(
+          "usage: dem_bench [--n N] [--config NAME] [--steps S] [--data-dir DIR] [--no-damping]\n"
+          "  NAME = <verlet|gear5>-<hooke|area>-<friction|frictionless>\n");
+      return 0;
+    } else {
+      std::fprintf(stderr, "dem_bench: unknown option %s (see --help)\n", arg.c_str());
+      return 2;
+    }
+  }
+  std::vector<Config> configs;
+  for (auto it : {dem::IntegratorType::kVelocityVerlet, dem::IntegratorType::kGear5}) {
+    for (auto law : {dem::NormalLaw::kHooke, dem::NormalLaw::kOverlapArea}) {
+      for (bool fr : {true, false}) {
+        Config c{it, law, fr};
+        if (only_config.empty() || only_config == c.Name()) configs.push_back(c);
+      }
+    }
+  }
+  if (configs.empty()) {
+    std::fprintf(stderr, "dem_bench: unknown config '%s' (see --help)\n", only_config.c_str());
+    return 2;
+  }
+  std::vector<std::string> dirs;
+  if (!data_dir.empty()) dirs.push_back(data_dir);
+  dirs.push_back("../shared/peers/lammps/data");
+  dirs.push_back("/work/shared/peers/lammps/data");
+  for (long n : sizes) {
+    Packing pack;
+    bool ok = false;
+    for (const std::string& d : dirs) {
+      if (ReadLammpsData(d + "/pack_" + std::to_string(n) + ".data", &pack)) {
+        ok = true;
+        break;
+      }
+    }
+    if (!ok) {
+      std::fprintf(stderr,
+                   "dem_bench: no pack_%ld.data in --data-dir / $RATCHET_BENCH_DATA / "
+                   "../shared/peers/lammps/data; generate it with LAMMPS: "
+                   "lmp -in in.pack.lmp -var N %ld (bench/README.md)\n",
+                   n,
+                   n);
+      return 1;
+    }
+    const long steps =
+        steps_override > 0 ? steps_override : std::max(500L, std::min(20000L, 8000000L / n));
+    for (const Config& c : configs) Run(pack, c, steps, damping);
+  }
+  return 0;
+}
