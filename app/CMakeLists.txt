@@ -37,3 +37,6 @@ set_target_properties(ratchet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINA
 add_subdirectory(material)  # ratchet_material (issue 5)
 add_subdirectory(lab)  # ratchet_lab (issue 5)
 add_subdirectory(export)  # ratchet_export (issue 5)
+# `ratchet fit` and `ratchet calibrate` (issue 4): hysteresis and model calibration.
+target_sources(ratchet PRIVATE cmd_fit.cc cmd_calibrate.cc fit_loops.cc fit_tables.cc)
+target_link_libraries(ratchet PRIVATE calibration ratchet_material)

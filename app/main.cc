@@ -11,6 +11,8 @@ namespace {
 void RegisterAll(CLI::App& cli) {
   (void)cli;
   app::RegisterExport(cli);
+  app::RegisterFit(cli);
+  app::RegisterCalibrate(cli);
 }
 
 int Fail(const std::string& reason, const std::string& details) {

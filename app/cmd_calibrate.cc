@@ -1,0 +1,389 @@
+// ratchet calibrate INPUT... --model MODEL [--space log|linear] [--units kPa|MPa|psi] [--force]
+//                   --out FILE                        (DESIGN §9; docs/calibration.md)
+//
+// Fits one model to table CSVs or to run directories and writes (or updates) a material file
+// through app/material/material_file.h, so that `ratchet export` reads exactly what is written.
+// A fit the data cannot support is refused with a non-zero exit and the reason, unless --force,
+// which writes it with the reason in `warnings`.
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <regex>
+
+#include "app/commands.h"
+#include "app/fit_tables.h"
+#include "app/io/diagnostics.h"
+#include "app/material/material_file.h"
+#include "calibration/polynomial_fit.h"
+#include "calibration/power_law.h"
+#include "calibration/resilient_fit.h"
+#include "models/catalog.h"
+#include "models/units.h"
+
+namespace app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kModels = {"k-theta",      "uzan",        "uzan-equal",
+                                          "mepdg",        "nchrp-1-28a", "witczak-uzan",
+                                          "poisson-poly", "mr-poly",     "strain-rate"};
+
+struct Args {
+  std::vector<std::string> inputs;
+  std::string model, space, units, out, name, loss = "none";
+  double loss_scale = 1.0;
+  bool force = false, quiet = false;
+};
+
+// What a fit produced, ready for the material file.
+struct Fitted {
+  calib::CurveFitResult fit;
+  std::string model, form;               // catalogue names
+  std::optional<material::Units> units;  // nullopt for dimensionless laws
+  std::map<std::string, double> constants;
+  material::StressRange range;
+  std::string theta_definition;
+  std::vector<Origin> origins;  // one per observation, to name a refused point's file and line
+  std::vector<std::string> notes;  // added to warnings (exponents not fitted, ...)
+};
+
+std::string UtcNow() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+material::Interval Span(const std::vector<double>& v) {
+  material::Interval i{v.front(), v.front()};
+  for (double x : v) {
+    i.min = std::min(i.min, x);
+    i.max = std::max(i.max, x);
+  }
+  return i;
+}
+
+// "point 5: ..." in a library refusal, with the file and line of point 5 appended.
+std::string WithOrigin(const std::string& message, const std::vector<Origin>& origins) {
+  std::smatch m;
+  static const std::regex kPoint("point ([0-9]+):");
+  if (!std::regex_search(message, m, kPoint)) return message;
+  const std::size_t i = std::stoul(m[1]) - 1;
+  if (i >= origins.size()) return message;
+  const Origin& o = origins[i];
+  return message + " (" + o.file + (o.line > 0 ? ":" + std::to_string(o.line) : "") + ")";
+}
+
+std::optional<models::StressUnit> UnitOption(const std::string& s) {
+  if (s.empty() || s == "P0") return std::nullopt;
+  if (auto u = models::ParseStressUnit(s)) return u;
+  throw CommandError("--units: '" + s + "' is not one of: " + models::StressUnitChoices() + ", P0");
+}
+
+models::StressUnit RunUnit(const RunSummary& r) {
+  if (auto u = models::ParseStressUnit(r.stress_unit)) return *u;
+  throw rio::InputError(r.path,
+                        "loading.stress_unit: '" + r.stress_unit + "' is not one of: " +
+                            models::StressUnitChoices());
+}
+
+calib::CurveFitOptions BaseOptions(const Args& a) {
+  calib::CurveFitOptions o;
+  o.force = a.force;
+  o.loss = *calib::LossTypeFromString(a.loss);
+  o.loss_scale = a.loss_scale;
+  return o;
+}
+
+calib::ResidualSpace Space(const Args& a, calib::ResidualSpace def) {
+  return a.space.empty() ? def : *calib::ResidualSpaceFromString(a.space);
+}
+
+Fitted FitResilient(const Args& a, bool runs) {
+  const calib::ResilientModel model = *calib::ResilientModelFromString(a.model);
+  Fitted f;
+  f.model = model == calib::ResilientModel::kUzanEqual ? "uzan" : a.model;
+  f.form = model == calib::ResilientModel::kUzanEqual ? "equal-exponents" : "normalised";
+  std::vector<calib::ResilientPoint> pts;
+  if (a.units == "P0") {
+    throw CommandError("--units P0 is not available for resilient models: their normalising "
+                       "stress (p_a) is a physical stress");
+  }
+  models::StressUnit unit = UnitOption(a.units).value_or(models::StressUnit::kKPa);
+  if (runs) {
+    std::optional<models::StressUnit> first;
+    for (const std::string& dir : a.inputs) {
+      const RunSummary r = ReadRunSummary(dir, {"resilient.M_R"});
+      const models::StressUnit ru = RunUnit(r);
+      if (!first) first = ru;
+      if (a.units.empty()) unit = *first;
+      pts.push_back(RunResilientPoint(r, models::StressFactor(ru, unit)));
+      f.origins.push_back({r.path, 0});
+    }
+    f.theta_definition =
+        "theta = sigma1 + sigma2 at peak = (2 + dsigma) P0 (2D biaxial trace, paper Eq. 25); "
+        "sigma3 = P0, sigma_d = dsigma P0";
+  } else {
+    for (const std::string& path : a.inputs) {
+      const ResilientData d = ReadResilientTable(path);
+      pts.insert(pts.end(), d.points.begin(), d.points.end());
+      f.origins.insert(f.origins.end(), d.origins.begin(), d.origins.end());
+    }
+  }
+  calib::ResilientFitOptions options;
+  options.space = Space(a, calib::ResidualSpace::kLog);
+  options.fit = BaseOptions(a);
+  const double pa = models::AtmosphericPressure(unit);
+  f.fit = calib::FitResilientModel(model, pts, pa, options).fit;
+  f.units = material::Units::Of(unit);
+  f.constants[calib::NormalisingStressName(model)] = pa;
+  std::vector<double> s3, sd, th, tau;
+  for (const calib::ResilientPoint& p : pts) {
+    s3.push_back(p.sigma3);
+    sd.push_back(p.sigma_d);
+    th.push_back(p.theta);
+    tau.push_back(p.tau_oct);
+  }
+  f.range.sigma3 = Span(s3);
+  f.range.sigma_d = Span(sd);
+  f.range.theta = Span(th);
+  f.range.tau_oct = Span(tau);
+  return f;
+}
+
+// zeta(dsigma) or M_R(dsigma), paper Sec. VII.B. In units of P0 unless --units asks for a
+// physical unit (run directories: dsigma P0 and M_R P0 converted; tables are taken as given).
+Fitted FitPolynomial(const Args& a, bool runs) {
+  const bool poisson = a.model == "poisson-poly";
+  const std::string y_name = poisson ? "zeta" : "M_R";
+  Fitted f;
+  f.model = a.model;
+  f.form = "polynomial";
+  std::vector<double> x, y;
+  const std::optional<models::StressUnit> unit = UnitOption(a.units);
+  if (runs) {
+    for (const std::string& dir : a.inputs) {
+      const RunSummary r = ReadRunSummary(dir, {poisson ? "resilient.zeta" : "resilient.M_R"});
+      const double scale = unit ? r.P0 * models::StressFactor(RunUnit(r), *unit) : 1.0;
+      x.push_back(r.dsigma * scale);
+      y.push_back(poisson ? *r.zeta : *r.M_R * scale);
+      f.origins.push_back({r.path, 0});
+    }
+  } else {
+    for (const std::string& path : a.inputs) {
+      const NumericTable t = ReadNumericTable(path, {"dsigma", y_name}, {true, !poisson});
+      x.insert(x.end(), t.columns[0].begin(), t.columns[0].end());
+      y.insert(y.end(), t.columns[1].begin(), t.columns[1].end());
+      f.origins.insert(f.origins.end(), t.origins.begin(), t.origins.end());
+    }
+  }
+  calib::PolynomialFitOptions options;
+  options.space = Space(a, calib::ResidualSpace::kLinear);
+  options.fit = BaseOptions(a);
+  f.fit = calib::FitQuadratic(x, y, options);
+  f.units = unit ? material::Units::Of(*unit) : material::Units::P0();
+  f.range.dsigma = Span(x);
+  return f;
+}
+
+// Eq. 27 with free exponents (or the single-factor laws when only one factor varies).
+Fitted FitStrainRate(const Args& a, bool runs) {
+  Fitted f;
+  f.model = "strain-rate";
+  std::vector<calib::StrainRatePoint> pts;
+  if (runs) {
+    for (const std::string& dir : a.inputs) {
+      const RunSummary r =
+          ReadRunSummary(dir, {"permanent.strain_rate", "loading.mu", "loading.kt_over_kn",
+                               "loading.P0_over_kn"});
+      if (!(*r.strain_rate > 0.0)) {
+        throw rio::InputError(r.path,
+                              "permanent.strain_rate.value: must be > 0 for the strain-rate law, "
+                              "got " + std::to_string(*r.strain_rate) + " (regime: " + r.regime +
+                                  ")");
+      }
+      pts.push_back({*r.P0_over_kn, r.dsigma, *r.mu, *r.kt_over_kn, *r.strain_rate});
+      f.origins.push_back({r.path, 0});
+    }
+  } else {
+    for (const std::string& path : a.inputs) {
+      const NumericTable t = ReadNumericTable(
+          path, {"P0_over_kn", "dsigma", "mu", "kt_over_kn", "strain_rate"}, {true, true, true, true, true});
+      for (std::size_t i = 0; i < t.origins.size(); ++i) {
+        pts.push_back({t.columns[0][i], t.columns[1][i], t.columns[2][i], t.columns[3][i],
+                       t.columns[4][i]});
+      }
+      f.origins.insert(f.origins.end(), t.origins.begin(), t.origins.end());
+    }
+  }
+  calib::PowerLawFitOptions options;
+  options.space = Space(a, calib::ResidualSpace::kLog);
+  options.fit = BaseOptions(a);
+  f.fit = calib::FitStrainRateLaw(pts, options);
+  const int exponents = f.fit.num_parameters - 1;
+  if (exponents == 1) {
+    f.form = f.fit.parameter_names[1].substr(4);  // exp_mu -> mu (catalogue forms p0, dsigma, mu, kt)
+  } else {
+    f.form = "combined";
+    if (exponents < 4) {
+      f.notes.push_back("exponents of the factors that do not vary are held at 0 (not fitted): "
+                        "the law is valid only at their values in the data");
+    }
+  }
+  std::vector<double> ds;
+  for (const calib::StrainRatePoint& p : pts) ds.push_back(p.dsigma);
+  if (!ds.empty()) f.range.dsigma = Span(ds);
+  return f;
+}
+
+material::ModelEntry Entry(const Fitted& f) {
+  const models::FormInfo* info = models::FindForm(f.model, f.form);
+  if (!info) throw CommandError("internal: no catalogue form " + f.model + "/" + f.form);
+  material::ModelEntry e;
+  e.model = f.model;
+  e.form = f.form;
+  const calib::CurveFitResult& r = f.fit;
+  bool covariance_ok = r.covariance_available;
+  for (const models::CoefficientInfo& c : info->coefficients) {
+    material::Estimate est;
+    est.value = 0.0;  // a catalogue coefficient the fit does not have (held at 0, see notes)
+    for (std::size_t i = 0; i < r.parameter_names.size(); ++i) {
+      if (r.parameter_names[i] == c.name) {
+        est.value = r.parameters[i];
+        est.std_error = r.standard_errors[i];
+      }
+    }
+    if (!std::isfinite(est.value)) throw CommandError("fit produced a non-finite " + std::string(c.name));
+    e.coefficients.push_back({std::string(c.name), est});
+  }
+  if (info->coefficients.size() != r.parameter_names.size()) covariance_ok = false;
+  if (covariance_ok) {
+    const std::size_t p = r.parameter_names.size();
+    for (std::size_t i = 0; i < p; ++i) {
+      std::vector<double> row(r.covariance.begin() + static_cast<long>(i * p),
+                              r.covariance.begin() + static_cast<long>((i + 1) * p));
+      for (double v : row) covariance_ok = covariance_ok && std::isfinite(v);
+      e.covariance.push_back(row);
+    }
+    if (!covariance_ok) e.covariance.clear();
+  }
+  if (info->needs_units) e.units = f.units;
+  e.constants = f.constants;
+  e.residual_space = calib::ToString(r.residual_space);
+  if (std::isfinite(r.r2)) e.r2 = r.r2;
+  e.n_points = r.num_residuals;
+  e.warnings = f.notes;
+  e.warnings.insert(e.warnings.end(), r.warnings.begin(), r.warnings.end());
+  e.theta_definition = f.theta_definition;
+  e.stress_range = f.range;
+  return e;
+}
+
+void Run(const Args& a) {
+  int dirs = 0;
+  for (const std::string& in : a.inputs) {
+    if (!fs::exists(in)) throw rio::InputError(in, "no such file or directory");
+    dirs += fs::is_directory(in) ? 1 : 0;
+  }
+  if (dirs != 0 && dirs != static_cast<int>(a.inputs.size())) {
+    throw CommandError("inputs mix table CSVs and run directories; calibrate one kind at a time",
+                       "their stress states are defined differently (docs/calibration.md)");
+  }
+  const bool runs = dirs > 0;
+  Fitted f;
+  if (calib::ResilientModelFromString(a.model)) {
+    f = FitResilient(a, runs);
+  } else if (a.model == "poisson-poly" || a.model == "mr-poly") {
+    f = FitPolynomial(a, runs);
+  } else {
+    f = FitStrainRate(a, runs);
+  }
+  if (!f.fit.accepted) {
+    throw CommandError(a.model + " fit refused: " + WithOrigin(f.fit.refusal, f.origins),
+                       a.force ? std::string()
+                               : "--force writes a fit the identifiability guard refuses, with "
+                                 "the reason in warnings (invalid data and too few points cannot "
+                                 "be forced)");
+  }
+
+  material::MaterialFile m;
+  if (fs::exists(a.out)) {
+    m = material::ReadMaterialFile(a.out);  // add or replace this model, keep the others
+  } else {
+    m.name = a.name.empty() ? fs::path(a.inputs.front()).stem().string() : a.name;
+    std::string source;
+    for (const std::string& in : a.inputs) source += (source.empty() ? "" : ", ") + in;
+    m.source = source;
+  }
+  if (!a.name.empty()) m.name = a.name;
+  material::Provenance prov;
+  prov.version = Version();
+  prov.command = "ratchet calibrate";
+  for (const std::string& in : a.inputs) prov.command += " " + in;
+  prov.command += " --model " + a.model;
+  if (!a.space.empty()) prov.command += " --space " + a.space;
+  if (!a.units.empty()) prov.command += " --units " + a.units;
+  if (a.force) prov.command += " --force";
+  prov.command += " --out " + a.out;
+  prov.inputs = a.inputs;
+  prov.created = UtcNow();
+  m.provenance = prov;
+  material::ModelEntry entry = Entry(f);
+  bool replaced = false;
+  for (material::ModelEntry& e : m.models) {
+    if (e.model == entry.model) {
+      e = entry;
+      replaced = true;
+    }
+  }
+  if (!replaced) m.models.push_back(entry);
+  material::WriteMaterialFile(a.out, m);
+
+  if (!a.quiet) {
+    std::cout << entry.model << " (" << entry.form << "), " << f.fit.num_residuals
+              << " points, r2 = " << f.fit.r2 << ", " << entry.residual_space << " space\n";
+    for (const auto& [name, est] : entry.coefficients) {
+      std::cout << "  " << name << " = " << est.value << " +- " << est.std_error << '\n';
+    }
+    for (const std::string& w : entry.warnings) std::cout << "warning: " << w << '\n';
+    std::cout << "wrote " << a.out << '\n';
+  }
+}
+
+}  // namespace
+
+void RegisterCalibrate(CLI::App& cli) {
+  auto* cmd = cli.add_subcommand(
+      "calibrate", "Fit a resilient or permanent model to tables or run directories");
+  auto a = std::make_shared<Args>();
+  std::string models;
+  for (const std::string& m : kModels) models += (models.empty() ? "" : ", ") + m;
+  cmd->add_option("inputs", a->inputs,
+                  "table CSVs (sigma3, sigma_d, M_R [, theta, tau_oct]; or the model's columns, "
+                  "docs/calibration.md) or run directories")
+      ->required();
+  cmd->add_option("--model", a->model, "one of: " + models)->required()->check(CLI::IsMember(kModels));
+  cmd->add_option("--space", a->space, "residual space (default: log, linear for polynomials)")
+      ->check(CLI::IsMember({"log", "linear"}));
+  cmd->add_option("--units", a->units,
+                  "stress unit of tables and of the result: kPa (default), MPa, psi; P0 for "
+                  "polynomials in units of the confining pressure");
+  cmd->add_option("--loss", a->loss, "robust loss: none, huber, cauchy")
+      ->check(CLI::IsMember({"none", "huber", "cauchy"}));
+  cmd->add_option("--loss-scale", a->loss_scale, "scale of the robust loss, in residual units");
+  cmd->add_option("--name", a->name, "material name (default: the first input's name)");
+  cmd->add_option("--out", a->out, "material file to write (an existing one gets this model "
+                                   "added or replaced)")
+      ->required();
+  cmd->add_flag("--force", a->force,
+                "write a fit the identifiability guard refuses, with the reason in warnings");
+  cmd->add_flag("--quiet", a->quiet, "no report on stdout");
+  cmd->callback([a]() { Run(*a); });
+}
+
+}  // namespace app
