@@ -46,8 +46,9 @@ TEST(Determinism, SameInputSameHashDifferentInputDifferentHash) {
     Drive(&b, 3000);
     EXPECT_EQ(a.StateHash(), b.StateHash());
     EXPECT_EQ(a.particles().x, b.particles().x);
-    // One ulp in one initial velocity changes the hash.
-    sc.s.particles[7].velocity.x = std::nextafter(sc.s.particles[7].velocity.x, 1.0);
+    // A 1e-12 change of one initial position changes the hash. (One ulp of a velocity may not:
+    // v dt is ~1e-5 of x, so the difference can round away before it reaches any position.)
+    sc.s.particles[7].position.x *= 1.0 + 1e-12;
     World c(sc.def, sc.s.particles, sc.s.walls);
     c.SetExternalForce(4, {0.5, -0.2});
     Drive(&c, 3000);
