@@ -1,0 +1,190 @@
+// `ratchet simulate` end to end: the run directory, refusing to overwrite, --resume after a
+// stop and after kill -9 giving the same cycles.csv, timeseries.csv and summary.yaml (all but
+// run.wall_time_s, which measures the machine), and bad scenes failing with file:line: key.
+#include "app/simulate.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "app/commands.h"
+#include "app/io/atomic_file.h"
+#include "app/scene_yaml.h"
+
+namespace app {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+constexpr char kScene[] = R"(
+name: resume-test
+sample: {particles: 64}
+loading:
+  stages:
+    - type: compression
+    - {type: cyclic, dsigma: 0.2, period: 400, cycles: 8}
+output: {samples_per_cycle: 40, checkpoint_every_cycles: 1, plots: false}
+)";
+
+// Per-process names: CTest runs the cases of this file in parallel processes.
+std::string Dir(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) /
+                     ("ratchet_simulate_" + std::to_string(getpid()) + "_" + name);
+  fs::remove_all(d);
+  return d.string();
+}
+
+std::string Read(const std::string& path) { return rio::ReadWholeFile(path); }
+
+std::string WithoutWallTime(const std::string& summary) {
+  return std::regex_replace(summary, std::regex("wall_time_s: [^\\n]*"), "wall_time_s: X");
+}
+
+void ExpectSameResults(const std::string& a, const std::string& b) {
+  EXPECT_EQ(Read(a + "/cycles.csv"), Read(b + "/cycles.csv"));
+  EXPECT_EQ(Read(a + "/timeseries.csv"), Read(b + "/timeseries.csv"));
+  EXPECT_EQ(Read(a + "/stages.csv"), Read(b + "/stages.csv"));
+  EXPECT_EQ(WithoutWallTime(Read(a + "/summary.yaml")), WithoutWallTime(Read(b + "/summary.yaml")));
+}
+
+const std::string& StraightRun() {
+  static const std::string dir = [] {
+    const std::string d = Dir("straight");
+    SimulateOptions o;
+    o.out_dir = d;
+    o.quiet = true;
+    EXPECT_TRUE(Simulate(ParseScene(kScene, "scene"), o).completed);
+    return d;
+  }();
+  return dir;
+}
+
+TEST(Simulate, WritesTheRunDirectory) {
+  const std::string d = StraightRun();
+  for (const char* f : {"scene.resolved.yaml", "timeseries.csv", "cycles.csv", "summary.yaml",
+                        "stages.csv"}) {
+    EXPECT_TRUE(fs::exists(d + "/" + f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(d + "/checkpoint.bin"));  // removed once the run is complete
+  const std::string summary = Read(d + "/summary.yaml");
+  for (const char* key : {"run:", "steps:", "wall_time_s:", "particles: 64", "steady:",
+                          "first_cycle:", "resilient:", "M_R:", "zeta:", "permanent:",
+                          "strain_rate:", "regime:", "hysteresis:"}) {
+    EXPECT_THAT(summary, HasSubstr(key));
+  }
+  const std::string header = Read(d + "/timeseries.csv").substr(0, 200);
+  for (const char* col : {"t", "cycle", "sigma1", "sigma2", "eps1", "eps2", "gamma",
+                          "sliding_fraction", "kinetic_energy"}) {
+    EXPECT_THAT(header, HasSubstr(col));
+  }
+  // cycles.csv: header + 8 cycles.
+  std::istringstream cycles(Read(d + "/cycles.csv"));
+  std::string line;
+  int n = 0;
+  while (std::getline(cycles, line)) ++n;
+  EXPECT_EQ(n, 9);
+}
+
+TEST(Simulate, RefusesToOverwriteARun) {
+  SimulateOptions o;
+  o.out_dir = StraightRun();
+  o.quiet = true;
+  EXPECT_THROW(Simulate(ParseScene(kScene, "scene"), o), CommandError);
+}
+
+TEST(Simulate, ResumeAfterAStopIsIdenticalToAStraightRun) {
+  const std::string d = Dir("stopped");
+  SimulateOptions o;
+  o.out_dir = d;
+  o.quiet = true;
+  o.stop_after_checkpoints = 4;  // compression end and cycles 1-3
+  EXPECT_FALSE(Simulate(ParseScene(kScene, "scene"), o).completed);
+  EXPECT_TRUE(fs::exists(d + "/checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(d + "/summary.yaml"));
+  o.stop_after_checkpoints = 0;
+  o.resume = true;
+  EXPECT_TRUE(Simulate(ParseScene(kScene, "scene"), o).completed);
+  ExpectSameResults(StraightRun(), d);
+  // Resuming a finished run does nothing.
+  EXPECT_TRUE(Simulate(ParseScene(kScene, "scene"), o).already_done);
+}
+
+TEST(Simulate, ResumeRefusesADifferentScene) {
+  const std::string d = Dir("other_scene");
+  SimulateOptions o;
+  o.out_dir = d;
+  o.quiet = true;
+  o.stop_after_checkpoints = 2;
+  Simulate(ParseScene(kScene, "scene"), o);
+  lab::BiaxialDef other = ParseScene(kScene, "scene");
+  other.material.friction = 0.2;
+  o.resume = true;
+  o.stop_after_checkpoints = 0;
+  EXPECT_THROW(Simulate(other, o), CommandError);
+}
+
+int RunBinary(const std::vector<std::string>& args, std::string* err) {
+  const std::string err_path = Dir("stderr.txt");
+  std::string cmd = std::string(RATCHET_BINARY_DIR) + "/ratchet";
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " > /dev/null 2> '" + err_path + "'";
+  const int status = std::system(cmd.c_str());
+  if (err) *err = Read(err_path);
+  return WEXITSTATUS(status);
+}
+
+TEST(Simulate, KillMinus9ThenResumeIsIdenticalToAStraightRun) {
+  const std::string d = Dir("killed");
+  const std::string scene = Dir("kill_scene.yaml");
+  rio::WriteFileAtomically(scene, kScene);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string bin = std::string(RATCHET_BINARY_DIR) + "/ratchet";
+    execl(bin.c_str(), bin.c_str(), "simulate", scene.c_str(), "--out", d.c_str(), "--quiet",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill as soon as a checkpoint from the cyclic stage exists (the second one written).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  bool killed = false;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (fs::exists(d + "/cycles.csv")) {
+      kill(pid, SIGKILL);
+      killed = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(killed) << "the run ended before it could be killed";
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before the kill";
+  ASSERT_FALSE(fs::exists(d + "/summary.yaml"));
+  std::string err;
+  ASSERT_EQ(RunBinary({"simulate", scene, "--out", d, "--resume", "--quiet"}, &err), 0) << err;
+  ExpectSameResults(StraightRun(), d);
+}
+
+TEST(Simulate, BadSceneFailsWithFileLineAndKey) {
+  const std::string scene = Dir("bad_scene.yaml");
+  rio::WriteFileAtomically(scene, "material:\n  kn: 2e6\n  friction: -1\n  typo_key: 3\n");
+  std::string err;
+  EXPECT_NE(RunBinary({"simulate", scene, "--out", Dir("bad")}, &err), 0);
+  EXPECT_THAT(err, HasSubstr("bad_scene.yaml:3:13: material.friction: must be in [0, 100], got -1"));
+  EXPECT_THAT(err, HasSubstr("bad_scene.yaml:4:3: material: unknown key 'typo_key'"));
+  EXPECT_FALSE(fs::exists(Dir("bad") + "/timeseries.csv"));
+}
+
+}  // namespace
+}  // namespace app

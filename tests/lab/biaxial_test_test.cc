@@ -1,0 +1,143 @@
+// The virtual biaxial test on small samples: stress control, equilibrium criteria, the energy
+// balance per cycle, determinism and bit-identical restore.
+#include "dem/lab/biaxial_test.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace lab {
+namespace {
+
+BiaxialDef SmallScene(int particles, double dsigma, double period, int cycles) {
+  BiaxialDef d = DefaultBiaxial();
+  d.sample.particles = particles;
+  d.stages[1].dsigma = dsigma;
+  d.stages[1].period = period;
+  d.stages[1].cycles = cycles;
+  d.output.samples_per_cycle = 40;
+  return d;
+}
+
+// Records samples and stops after the n-th checkpoint when asked.
+class Recorder : public BiaxialObserver {
+ public:
+  explicit Recorder(int stop_after = 0) : stop_after_(stop_after) {}
+  void OnSample(const SampleRow& r) override { rows.push_back(r); }
+  void OnCheckpoint(const BiaxialTest&) override {
+    if (stop_after_ > 0 && ++checkpoints_ >= stop_after_) stop_ = true;
+  }
+  bool KeepGoing() override { return !stop_; }
+  std::vector<SampleRow> rows;
+
+ private:
+  int stop_after_;
+  int checkpoints_ = 0;
+  bool stop_ = false;
+};
+
+TEST(BiaxialTest, CompressionEndsWhenTheEquilibriumCriteriaHold) {
+  BiaxialDef d = SmallScene(64, 0.1, 500, 1);
+  d.stages.resize(1);
+  BiaxialTest test(d);
+  ASSERT_TRUE(test.Run(nullptr));
+  ASSERT_EQ(test.stage_ends().size(), 1u);
+  EXPECT_EQ(test.stage_ends()[0].ended.rfind("equilibrium", 0), 0u) << test.stage_ends()[0].ended;
+  // Both wall stresses are at P0 within the criterion, and the sample is dense.
+  const SampleRow m = test.Measure();
+  EXPECT_NEAR(m.sigma1, 1.0, 2 * d.stages[0].until.wall_stress_error);
+  EXPECT_NEAR(m.sigma2, 1.0, 2 * d.stages[0].until.wall_stress_error);
+  EXPECT_GT(m.solid_fraction, 0.75);
+  EXPECT_GT(m.coordination, 3.0);
+}
+
+TEST(BiaxialTest, CompressionGivesUpAtMaxTimeWithAWarning) {
+  BiaxialDef d = SmallScene(64, 0.1, 500, 1);
+  d.stages.resize(1);
+  d.stages[0].until.max_time = 100;  // far too short to reach equilibrium from a loose sample
+  BiaxialTest test(d);
+  ASSERT_TRUE(test.Run(nullptr));
+  EXPECT_NE(test.stage_ends()[0].ended.find("max_time reached"), std::string::npos);
+  EXPECT_NEAR(test.time(), 100.0, d.stages[0].until.check_every + 1e-9);
+}
+
+TEST(BiaxialTest, StressControlFollowsEq11AndHoldsSigma1) {
+  const double dsigma = 0.15;
+  BiaxialTest test(SmallScene(100, dsigma, 2000, 3));
+  Recorder rec;
+  ASSERT_TRUE(test.Run(&rec));
+  ASSERT_EQ(test.cycles().size(), 3u);
+  for (const CycleRecord& c : test.cycles()) {
+    // sigma_1 = P0 through every cycle: RMS within 1 %, worst sample within 5 %.
+    EXPECT_LT(c.sigma1_rms_error, 0.01) << "cycle " << c.cycle;
+    EXPECT_LT(c.sigma1_error, 0.05) << "cycle " << c.cycle;
+  }
+  // sigma_2 follows Eq. 11: compare every cyclic sample with the target at its time.
+  const double t_start = test.stage_ends()[0].t_end;
+  double worst = 0;
+  for (const SampleRow& r : rec.rows) {
+    if (r.cycle == 0) continue;
+    const double phase = (r.t - t_start) / 2000.0;
+    const double target = 1.0 + 0.5 * dsigma * (1.0 - std::cos(2.0 * M_PI * phase));
+    worst = std::max(worst, std::fabs(r.sigma2 - target));
+  }
+  EXPECT_LT(worst, 0.2 * dsigma);
+}
+
+TEST(BiaxialTest, EnergyBalanceClosesInEveryCycle) {
+  BiaxialTest test(SmallScene(64, 0.2, 500, 3));
+  ASSERT_TRUE(test.Run(nullptr));
+  for (const CycleRecord& c : test.cycles()) {
+    // boundary work = change of stored energy + friction + viscous dissipation, to 1 %.
+    EXPECT_LT(std::fabs(c.energy_balance_error), 0.01) << "cycle " << c.cycle;
+    EXPECT_GT(c.dissipated_friction, 0.0);
+    EXPECT_GT(c.dissipated_viscous, 0.0);
+    EXPECT_GT(c.A_H_loop, 0.0);  // the loop is run anticlockwise in (gamma, q): work is dissipated
+  }
+}
+
+TEST(BiaxialTest, SameSceneSameNumbersAndRestoreContinuesBitForBit) {
+  const BiaxialDef d = SmallScene(64, 0.2, 400, 4);
+  BiaxialDef d2 = d;
+  d2.output.checkpoint_every_cycles = 1;
+
+  BiaxialTest straight(d2);
+  ASSERT_TRUE(straight.Run(nullptr));
+
+  // Stop a few steps after the third checkpoint (compression end, cycles 1 and 2): Save and
+  // Restore from the middle of a cycle, where the cycle accumulators must carry over too.
+  BiaxialTest again(d2);
+  Recorder to_cycle2(/*stop_after=*/3);
+  ASSERT_FALSE(again.Run(&to_cycle2));
+  std::stringstream blob(std::ios::in | std::ios::out | std::ios::binary);
+  again.Save(blob);
+  BiaxialTest resumed(d2);
+  resumed.Restore(blob);
+  EXPECT_EQ(resumed.StateHash(), again.StateHash());
+  ASSERT_TRUE(resumed.Run(nullptr));
+
+  EXPECT_EQ(resumed.StateHash(), straight.StateHash());
+  ASSERT_EQ(resumed.cycles().size(), straight.cycles().size());
+  for (std::size_t k = 0; k < straight.cycles().size(); ++k) {
+    EXPECT_EQ(resumed.cycles()[k].gamma_p, straight.cycles()[k].gamma_p);
+    EXPECT_EQ(resumed.cycles()[k].M_R, straight.cycles()[k].M_R);
+    EXPECT_EQ(resumed.cycles()[k].A_H_loop, straight.cycles()[k].A_H_loop);
+    EXPECT_EQ(resumed.cycles()[k].energy_balance_error, straight.cycles()[k].energy_balance_error);
+  }
+  // A different seed is a different sample, hence a different state.
+  BiaxialDef d3 = d2;
+  d3.seed = 2;
+  BiaxialTest other(d3);
+  ASSERT_TRUE(other.Run(nullptr));
+  EXPECT_NE(other.StateHash(), straight.StateHash());
+}
+
+TEST(BiaxialTest, RestoreRefusesAForeignCheckpoint) {
+  BiaxialTest test(SmallScene(64, 0.2, 400, 1));
+  std::stringstream junk("not a checkpoint");
+  EXPECT_THROW(test.Restore(junk), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace lab
