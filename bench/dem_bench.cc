@@ -3,7 +3,7 @@
 // benchmark of ../shared/peers (README there): a dense 2D packing of polydisperse disks
 // (diameters ~ N(1, 0.2) clipped to [0.4, 1.6], area fraction 0.845) read from the LAMMPS data
 // file pack_N.data, inside four walls, the top wall wiggled y_top(t) = y0 - A (1 - cos 2 pi t/T),
-// A = 0.2 % of the height, two periods over the timed steps; Hooke k_n = 1e5 with a dashpot
+// A = 0.2 % of the height, period 10,000 steps (two periods in LAMMPS's 20,000 timed steps); Hooke k_n = 1e5 with a dashpot
 // (gamma_n = 190, e_n ~ 0.5), Cundall-Strack k_t = 2/7 k_n, mu = 0.5 (pairs and walls),
 // gamma_t = gamma_n / 2, drag 0.05 1/s, dt = t_c / 50 of a mean pair; 1,000 warm-up steps, then
 // the timed steps. Single thread.
@@ -117,7 +117,9 @@ int Run(const Packing& pack, const Config& cfg, long steps, bool damping) {
   walls[3].motion = dem::WallMotion::kPrescribed;
   dem::World world(def, pack.particles, walls);
   const double height = pack.yhi - pack.ylo, amp = 0.002 * height;
-  const double period = static_cast<double>(steps) * def.time_step / 2.0;
+  // LAMMPS: period = nsteps dt / 2 with nsteps = 20000; keep that period whatever --steps is,
+  // so that the wall moves at the same speed as in the peer run.
+  const double period = 20000.0 * def.time_step / 2.0;
   const double dt = def.time_step;
   const auto step = [&](double t0) {
     // s = -y_top, so s' = A (2 pi / T) sin(2 pi t / T), at the middle of the step.
