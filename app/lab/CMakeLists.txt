@@ -9,7 +9,13 @@ configure_file(protocols_embedded.cc.in ${CMAKE_CURRENT_BINARY_DIR}/protocols_em
 
 add_library(ratchet_lab
   protocol.cc
+  records.cc
+  lab_run.cc
   ${CMAKE_CURRENT_BINARY_DIR}/protocols_embedded.cc)
 target_include_directories(ratchet_lab PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ratchet_lab PUBLIC ratchet_material ratchet_io models)
+target_link_libraries(ratchet_lab PUBLIC ratchet_material ratchet_io models calibration)
 ratchet_warnings(ratchet_lab)
+
+# `ratchet lab` (app/cmd_lab.cc) is part of the program.
+target_sources(ratchet PRIVATE ${PROJECT_SOURCE_DIR}/app/cmd_lab.cc)
+target_link_libraries(ratchet PRIVATE ratchet_lab)
