@@ -1,6 +1,7 @@
 // dem/world.cc
 #include "dem/world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -211,13 +212,18 @@ void World::EvaluateForces(bool /*rebuild_allowed*/) {
   Particles& p = particles_;
   const double gx = def_.gravity.x, gy = def_.gravity.y, drag = def_.global_damping;
   double drag_power = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double m = p.inv_mass[k] > 0 ? p.mass[k] : 0.0;
-    p.fx[k] = p.ext_fx[k] + m * (gx - drag * p.vx[k]);
-    p.fy[k] = p.ext_fy[k] + m * (gy - drag * p.vy[k]);
-    p.torque[k] = 0.0;
-    drag_power += drag * m * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]);
+  if (gx == 0.0 && gy == 0.0 && drag == 0.0 && !has_external_) {  // nothing but contacts
+    std::fill(p.fx.begin(), p.fx.end(), 0.0);
+    std::fill(p.fy.begin(), p.fy.end(), 0.0);
+  } else {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double m = p.inv_mass[k] > 0 ? p.mass[k] : 0.0;
+      p.fx[k] = p.ext_fx[k] + m * (gx - drag * p.vx[k]);
+      p.fy[k] = p.ext_fy[k] + m * (gy - drag * p.vy[k]);
+      drag_power += drag * m * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]);
+    }
   }
+  std::fill(p.torque.begin(), p.torque.end(), 0.0);
   double visc_pairs = 0, fric_pairs = 0, visc_walls = 0, fric_walls = 0;
   pair_kernel_(this, &visc_pairs, &fric_pairs);
   wall_kernel_(this, &visc_walls, &fric_walls);
