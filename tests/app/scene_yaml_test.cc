@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "app/io/diagnostics.h"
@@ -51,6 +52,17 @@ TEST(SceneYaml, ResolvedSceneReadsBackToTheSameDefinition) {
   EXPECT_EQ(back.numerics.integrator, lab::IntegratorKind::kVerlet);
   EXPECT_EQ(back.stages.back().duration, 12.5);
   EXPECT_THAT(y, HasSubstr("version:"));
+}
+
+TEST(SceneYaml, EveryShippedSceneIsValid) {
+  int n = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(RATCHET_SOURCE_DIR) + "/data/scenes")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++n;
+    EXPECT_NO_THROW(ReadScene(entry.path().string())) << entry.path();
+  }
+  EXPECT_GE(n, 4);  // default, fig1, fig6, fig7
 }
 
 TEST(SceneYaml, UnknownKeyIsAnErrorWithLineAndSuggestion) {
