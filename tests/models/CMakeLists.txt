@@ -7,3 +7,5 @@ ratchet_add_test(NAME models_test SOURCES models_test.cc
 ratchet_add_test(NAME coefficients_test SOURCES coefficients_test.cc
                  LIBS models ratchet_lab LABELS unit verification)
 ratchet_add_test(NAME export_test SOURCES export_test.cc LIBS ratchet_export LABELS unit)
+ratchet_add_test(NAME lab_test SOURCES lab_test.cc LIBS ratchet_lab LABELS unit)
+add_dependencies(lab_test ratchet)  # LabCommand runs the program
