@@ -127,6 +127,7 @@ void RegisterFit(CLI::App& cli) {
                 << ", A_H_paper_eq20 = " << r.shared.A_H_paper_eq20 << ", A_H_loop = " << r.A_H_loop
                 << "\nwrote " << out << ", " << cycles_csv << ", " << png
                 << (in.run_directory ? ", " + in.summary_path : std::string()) << '\n';
+      for (const std::string& w : r.warnings) std::cout << "warning: " << w << '\n';
       for (const std::string& w : r.shared.fit.warnings) std::cout << "warning: " << w << '\n';
     }
   });

@@ -190,7 +190,9 @@ std::string HysteresisBlockYaml(const calib::HysteresisResult& r,
   e << YAML::EndMap;
   e << YAML::Key << "cycles_table" << YAML::Value << cycles_csv;
   e << YAML::Key << "plot" << YAML::Value << plot_png;
-  Warnings(e, s.fit.warnings);
+  std::vector<std::string> warnings = r.warnings;
+  warnings.insert(warnings.end(), s.fit.warnings.begin(), s.fit.warnings.end());
+  Warnings(e, warnings);
   e << YAML::EndMap;
   return e.c_str();
 }
@@ -201,7 +203,7 @@ std::string HysteresisCyclesCsv(const calib::HysteresisResult& r) {
        "B_L",            "B_L_stderr",      "B_U",          "B_U_stderr",    "M_R_fit",
        "M_R_fit_stderr", "r2",              "B_L_fixed_M_R", "B_L_fixed_M_R_stderr",
        "B_U_fixed_M_R",  "B_U_fixed_M_R_stderr", "r2_fixed_M_R", "A_H_fit", "A_H_paper_eq20",
-       "A_H_loop",       "in_window"}) +
+       "A_H_loop",       "in_window", "accepted"}) +
                     "\n";
   for (const calib::HysteresisCycle& c : r.cycles) {
     const calib::HysteresisVariant& s = c.shared;
@@ -228,7 +230,8 @@ std::string HysteresisCyclesCsv(const calib::HysteresisResult& r) {
                          n(s.A_H_fit),
                          n(s.A_H_paper_eq20),
                          n(c.loop.A_H_loop),
-                         in ? "1" : "0"}) +
+                         in ? "1" : "0",
+                         s.fit.accepted && f.fit.accepted ? "1" : "0"}) +
            "\n";
   }
   return out;

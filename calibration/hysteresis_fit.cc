@@ -3,6 +3,7 @@
 #include <ceres/dynamic_autodiff_cost_function.h>
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "models/hysteresis.h"
@@ -122,9 +123,11 @@ HysteresisResult FitHysteresis(const LoopSeries& series, const HysteresisOptions
     HysteresisCycle hc;
     hc.loop = ScaleCycle(series, c, out.dsigma);
     if (!(hc.loop.gamma_R > 0.0)) {
-      throw std::invalid_argument("hysteresis fit: cycle " + std::to_string(c.label) +
-                                  " recovers no strain on unloading (gamma_R = " +
-                                  std::to_string(hc.loop.gamma_R) + ")");
+      std::ostringstream w;
+      w << "cycle " << c.label << " left out: it recovers no strain on unloading (gamma_R = "
+        << hc.loop.gamma_R << ")";
+      out.warnings.push_back(w.str());
+      continue;
     }
     const std::vector<const ScaledLoop*> one = {&hc.loop};
     hc.shared = FitVariant(one, out.dsigma, options.centre, std::nullopt, options.fit);
@@ -132,6 +135,9 @@ HysteresisResult FitHysteresis(const LoopSeries& series, const HysteresisOptions
     out.cycles.push_back(std::move(hc));
   }
 
+  if (out.cycles.empty()) {
+    throw std::invalid_argument("hysteresis fit: no cycle recovers strain on unloading");
+  }
   // Steady window: as given, else the second half of the complete cycles.
   const int n = static_cast<int>(out.cycles.size());
   out.first_cycle = options.first_cycle ? *options.first_cycle : out.cycles[n / 2].loop.label;

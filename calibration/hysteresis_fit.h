@@ -69,10 +69,12 @@ struct HysteresisResult {
   double A_H_loop = 0.0;                // mean numerical loop area over the window
   double A_H_loop_stderr = 0.0;         // standard error of that mean (0 for one cycle)
   double M_R_eq14 = 0.0;                // dsigma / mean gamma_R over the window
+  std::vector<std::string> warnings;    // cycles left out (no recovered strain), ...
 };
 
-// Throws std::invalid_argument when the series has no complete cycle, dsigma is not > 0 or the
-// window holds no cycle. Fits the solver cannot complete are reported in the variants' `fit`.
+// A cycle that recovers no strain on unloading (gamma_R <= 0: Eq. 14 and Eq. 16 undefined) is
+// left out, with a warning. Throws std::invalid_argument when the series has no usable complete
+// cycle, dsigma is not > 0 or the window holds no cycle. Fits the solver cannot complete are reported in the variants' `fit`.
 HysteresisResult FitHysteresis(const LoopSeries& series, const HysteresisOptions& options);
 
 }  // namespace calib

@@ -165,6 +165,20 @@ TEST(FitHysteresis, HonoursAGivenAmplitudeAndWindow) {
   EXPECT_THROW(FitHysteresis(s, options), std::invalid_argument);
 }
 
+TEST(FitHysteresis, LeavesOutACycleWithoutRecoveredStrainAndSaysSo) {
+  LoopSeries s = MakeLoops({});
+  // Cycle 2 (samples 400..800) made rigid: gamma constant, gamma_R = 0.
+  for (std::size_t i = 401; i <= 800; ++i) {
+    s.eps1[i] = s.eps1[400];
+    s.eps2[i] = s.eps2[400];
+  }
+  const HysteresisResult r = FitHysteresis(s, {});
+  ASSERT_EQ(r.cycles.size(), 5u);
+  EXPECT_EQ(r.cycles[1].loop.label, 3);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_THAT(r.warnings[0], ::testing::HasSubstr("cycle 2 left out"));
+}
+
 // z-score of an estimate against the truth.
 double Z(double estimate, double stderr_, double truth) { return (estimate - truth) / stderr_; }
 
