@@ -15,6 +15,7 @@
 #pragma once
 
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace models {
@@ -165,6 +166,14 @@ inline std::vector<std::string_view> FormNames(std::string_view model) {
     if (f.model == model) names.push_back(f.form);
   }
   return names;
+}
+
+// The catalogue model and form of a `ratchet calibrate --model` name: the names are the same
+// except "uzan-equal", which is model "uzan", form "equal-exponents". {"", ""} when unknown.
+inline std::pair<std::string_view, std::string_view> CatalogFormOf(std::string_view calibrate_name) {
+  if (calibrate_name == "uzan-equal") return {"uzan", "equal-exponents"};
+  if (const FormInfo* f = DefaultForm(calibrate_name)) return {f->model, f->form};
+  return {"", ""};
 }
 
 }  // namespace models

@@ -12,6 +12,7 @@
 #include "app/io/plot.h"
 #include "app/material/material_file.h"
 #include "calibration/resilient_fit.h"
+#include "models/catalog.h"
 
 namespace labrec {
 
@@ -101,8 +102,9 @@ FitOutcome Fit(const std::string& name,
   out.refusal = r.fit.refusal;
   if (!r.fit.accepted) return out;
   material::ModelEntry e;
-  e.model = name == "uzan-equal" ? "uzan" : name;
-  e.form = name == "uzan-equal" ? "equal-exponents" : "normalised";
+  const auto [catalog_model, catalog_form] = models::CatalogFormOf(name);
+  e.model = std::string(catalog_model);
+  e.form = std::string(catalog_form);
   for (std::size_t i = 0; i < r.fit.parameters.size(); ++i) {
     e.coefficients.emplace_back(r.fit.parameter_names[i],
                                 material::Estimate{r.fit.parameters[i], r.fit.standard_errors[i]});

@@ -247,6 +247,9 @@ TEST(Catalog, NamesAreUniqueAndEveryFormHasCoefficients) {
   EXPECT_EQ(models::DefaultForm("k-theta")->form, "normalised");
   EXPECT_EQ(models::FindForm("uzan", "unnormalised")->coefficients[2].name, "K3");
   EXPECT_EQ(models::FindForm("nope", "normalised"), nullptr);
+  EXPECT_EQ(models::CatalogFormOf("uzan-equal"), (std::pair<std::string_view, std::string_view>{"uzan", "equal-exponents"}));
+  EXPECT_EQ(models::CatalogFormOf("mepdg").second, "normalised");
+  EXPECT_EQ(models::CatalogFormOf("nope").first, "");
 }
 
 }  // namespace
