@@ -40,7 +40,9 @@ struct PowerLawFitOptions {
   CurveFitOptions fit;
 };
 
-// The law's value for coefficients p = {C, a_1, ..., a_K} at predictors x[0..K-1].
+// The law's value for coefficients p = {C, a_1, ..., a_K} at predictors x[0..K-1]. With the four
+// factors of Eq. 27 in order it is models::StrainRateCombined (models/permanent.h), with one it is
+// models::StrainRatePower; the variable length lets a fit leave out factors that do not vary.
 template <typename T>
 T PowerLaw(const T* p, const double* x, int num_predictors) {
   using std::pow;

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "calibration/power_law.h"
+#include "models/permanent.h"
 
 namespace calib {
 namespace {
@@ -32,6 +33,13 @@ std::vector<StrainRatePoint> Grid(double noise, unsigned seed, bool vary_mu = tr
     }
   }
   return pts;
+}
+
+TEST(PowerLaw, AgreesWithTheModelsStrainRateLaws) {
+  const double p[5] = {0.05, 1.1, 2.9, -1.8, -0.35};
+  const double x[4] = {2e-3, 0.2, 0.15, 0.3};
+  EXPECT_DOUBLE_EQ(PowerLaw(p, x, 4), models::StrainRateCombined(p, x[0], x[1], x[2], x[3]));
+  EXPECT_DOUBLE_EQ(PowerLaw(p, x + 1, 1), models::StrainRatePower(p, x[1]));
 }
 
 TEST(FitStrainRateLaw, RecoversEq27ExponentsExactlyWithoutNoise) {
