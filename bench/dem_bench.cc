@@ -3,10 +3,10 @@
 // benchmark of ../shared/peers (README there): a dense 2D packing of polydisperse disks
 // (diameters ~ N(1, 0.2) clipped to [0.4, 1.6], area fraction 0.845) read from the LAMMPS data
 // file pack_N.data, inside four walls, the top wall wiggled y_top(t) = y0 - A (1 - cos 2 pi t/T),
-// A = 0.2 % of the height, period 10,000 steps (two periods in LAMMPS's 20,000 timed steps); Hooke k_n = 1e5 with a dashpot
-// (gamma_n = 190, e_n ~ 0.5), Cundall-Strack k_t = 2/7 k_n, mu = 0.5 (pairs and walls),
-// gamma_t = gamma_n / 2, drag 0.05 1/s, dt = t_c / 50 of a mean pair; 1,000 warm-up steps, then
-// the timed steps. Single thread.
+// A = 0.2 % of the height, period 10,000 steps (two periods in LAMMPS's 20,000 timed steps); Hooke
+// k_n = 1e5 with a dashpot (gamma_n = 190, e_n ~ 0.5), Cundall-Strack k_t = 2/7 k_n, mu = 0.5
+// (pairs and walls), gamma_t = gamma_n / 2, drag 0.05 1/s, dt = t_c / 50 of a mean pair; 1,000
+// warm-up steps, then the timed steps. Single thread.
 //
 // Configurations {verlet, gear5} x {hooke, area} x {friction, frictionless}. The area law keeps
 // k_n = 1e5 (Eq. 3: a pair is then softer than with Hooke, k_n 2h / L_c, while the walls of
@@ -171,6 +171,7 @@ int Run(const Packing& pack, const Config& cfg, long steps, bool damping) {
 
 int main(int argc, char** argv) {
   std::vector<long> sizes = {400, 4000, 40000};
+  bool sizes_given = false;
   std::string only_config;
   long steps_override = 0;
   bool damping = true;
@@ -187,6 +188,7 @@ int main(int argc, char** argv) {
     };
     if (arg == "--n") {
       sizes = {std::stol(value())};
+      sizes_given = true;
     } else if (arg == "--config") {
       only_config = value();
     } else if (arg == "--steps") {
@@ -233,15 +235,17 @@ int main(int argc, char** argv) {
     }
     if (!ok) {
       std::fprintf(stderr,
-                   "dem_bench: no pack_%ld.data in --data-dir / $RATCHET_BENCH_DATA / "
+                   "dem_bench: %s: no pack_%ld.data in --data-dir / $RATCHET_BENCH_DATA / "
                    "../shared/peers/lammps/data; generate it with LAMMPS: "
                    "lmp -in in.pack.lmp -var N %ld (bench/README.md)\n",
+                   sizes_given ? "error" : "skipping",
                    n,
                    n);
-      return 1;
+      if (sizes_given) return 1;
+      continue;
     }
     const long steps =
-        steps_override > 0 ? steps_override : std::max(500L, std::min(20000L, 8000000L / n));
+        steps_override > 0 ? steps_override : std::max(1000L, std::min(20000L, 20000000L / n));
     for (const Config& c : configs) Run(pack, c, steps, damping);
   }
   return 0;

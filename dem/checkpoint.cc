@@ -208,6 +208,7 @@ void World::Restore(std::istream& in) {
   for (std::uint32_t j : pairs_.j) {
     if (j >= n) throw InputError({"checkpoint: contact refers to a missing particle"});
   }
+  FillPairConstants(particles_, &pairs_);  // derived from the scene, not stored
   for (std::uint32_t j : wall_contacts_.j) {
     if (j >= walls_.size()) throw InputError({"checkpoint: contact refers to a missing wall"});
   }

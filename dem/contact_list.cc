@@ -1,6 +1,8 @@
 // dem/contact_list.cc
 #include "dem/contact_list.h"
 
+#include "dem/particles.h"
+
 namespace dem {
 
 void ContactList::Resize(std::size_t n, bool with_history) {
@@ -11,6 +13,17 @@ void ContactList::Resize(std::size_t n, bool with_history) {
   normal_force.assign(n, 0.0);
   tangential_force.assign(n, 0.0);
   sliding.assign(n, 0);
+}
+
+void FillPairConstants(const Particles& p, ContactList* pairs) {
+  const std::size_t n = pairs->size();
+  pairs->reduced_mass.resize(n);
+  pairs->inv_contact_length.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    const std::uint32_t i = pairs->i[c], j = pairs->j[c];
+    pairs->reduced_mass[c] = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
+    pairs->inv_contact_length[c] = 1.0 / (p.radius[i] + p.radius[j]);
+  }
 }
 
 void CarryOverHistory(const std::vector<std::uint64_t>& previous_keys,

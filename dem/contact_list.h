@@ -24,6 +24,9 @@ struct ContactList {
   std::vector<std::uint32_t> j;    // slot of disk j, or wall index
   // Tangential spring xi along t [m] (Eqs. 4-5); stored only when friction is on, else empty.
   std::vector<double> xi;
+  // Per-pair constants, filled at each rebuild (pairs only; they spare the kernel divisions):
+  std::vector<double> reduced_mass;        // m_eff = (1/m_i + 1/m_j)^-1 [kg] (Eq. 8)
+  std::vector<double> inv_contact_length;  // 1 / L_c = 1 / (R_i + R_j) [1/m] (Eq. 3)
   // From the last force evaluation (0 for candidates that do not touch):
   std::vector<double> normal_force;      // total f_n on i along n, >= 0 [N]
   std::vector<double> tangential_force;  // total f_t on i along t (elastic + viscous) [N]
@@ -32,6 +35,10 @@ struct ContactList {
   std::size_t size() const { return key.size(); }
   void Resize(std::size_t n, bool with_history);
 };
+
+// Fills reduced_mass and inv_contact_length from the particles' masses and radii.
+struct Particles;
+void FillPairConstants(const Particles& p, ContactList* pairs);
 
 // For each key in next_keys, copies the history value of the same key in previous (both sorted
 // ascending), or 0 for a new contact. One linear merge, no hashing.

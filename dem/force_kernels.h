@@ -76,6 +76,8 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
   double* __restrict fn_out = cl->normal_force.data();
   double* __restrict ft_out = cl->tangential_force.data();
   std::uint8_t* __restrict sl_out = cl->sliding.data();
+  const double* __restrict reduced_mass = cl->reduced_mass.data();
+  const double* __restrict inv_lc = cl->inv_contact_length.data();
   const double* __restrict x = in.x;
   const double* __restrict y = in.y;
   const double* __restrict vx = in.vx;
@@ -83,7 +85,6 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
   const double* __restrict omega = in.omega;
   const double* __restrict radius = in.radius;
   const double* __restrict inv_radius = in.inv_radius;
-  const double* __restrict inv_mass = in.inv_mass;
   const double* __restrict ux = in.ux;
   const double* __restrict uy = in.uy;
   const double* __restrict uphi = in.uphi;
@@ -121,11 +122,11 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
     } else {  // Eq. 3: f_n = k_n A / L_c, L_c = R_i + R_j
       const double area = r_i * r_i * NormalisedSegmentArea(s_i * inv_radius[i]) +
                           r_j * r_j * NormalisedSegmentArea(s_j * inv_radius[j]);
-      f_el = k_n * area / r_sum;
+      f_el = k_n * area * inv_lc[c];
     }
     double f_n = f_el, f_t = 0.0, m_eff = 0.0, rvx = 0.0, rvy = 0.0;
     if constexpr (kDamping) {  // Eq. 8, normal part; no tension
-      m_eff = 1.0 / (inv_mass[i] + inv_mass[j]);
+      m_eff = reduced_mass[c];
       rvx = vx[i] - vx[j];
       rvy = vy[i] - vy[j];
       const double v_n = rvx * nx + rvy * ny;

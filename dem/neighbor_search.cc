@@ -118,6 +118,7 @@ void NeighborSearch::Rebuild(const Particles& p,
       next.j[c] = scratch_[c].j;
     }
     if (with_pair_history) CarryOverHistory(pairs->key, pairs->xi, next.key, &next.xi);
+    FillPairConstants(p, &next);
     *pairs = std::move(next);
   }
 
