@@ -96,7 +96,10 @@ struct OutputDef {
 
 // Post-processing of the per-cycle table (DESIGN §3).
 struct AnalysisDef {
-  double shakedown_rate = 1.0e-7;  // |d gamma / dN| below this is shakedown [1/cycle]
+  // A steady |d gamma / dN| below this is shakedown [1/cycle]. The default is Werkmeister's
+  // range-A bound (permanent strain between cycles 3000 and 5000 below 4.5e-5) per cycle,
+  // 4.5e-5 / 2000, applied to the deviatoric strain (docs/validation.md).
+  double shakedown_rate = 2.25e-8;
   int min_steady_cycles = 5;       // a steady window needs at least this many cycles
 };
 

@@ -35,6 +35,11 @@ TEST(SceneYaml, BuiltInDefaultSceneParsesAndIsTheDataFile) {
   EXPECT_EQ(text.str(), DefaultSceneYaml());
 }
 
+TEST(SceneYaml, TheDefaultSceneFileIsTheProgramsDefault) {
+  EXPECT_EQ(ResolvedSceneYaml(ParseScene(DefaultSceneYaml(), "default")),
+            ResolvedSceneYaml(lab::DefaultBiaxial()));
+}
+
 TEST(SceneYaml, ResolvedSceneReadsBackToTheSameDefinition) {
   lab::BiaxialDef d = ParseScene(DefaultSceneYaml(), "default");
   d.material.friction = 0.3;
