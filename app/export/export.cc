@@ -123,7 +123,13 @@ std::vector<const material::ModelEntry*> Candidates(const material::MaterialFile
     if (!seen) out.push_back(&e);
   }
   if (out.empty()) Bad(o, "the material file has no resilient-modulus model to export");
-  return out;
+  // Models in DEM units (P0) cannot make a physical card; keep them only when nothing else is
+  // there (InUnit then says why).
+  std::vector<const material::ModelEntry*> physical;
+  for (auto* e : out) {
+    if (e->units && !e->units->dimensionless) physical.push_back(e);
+  }
+  return physical.empty() ? out : physical;
 }
 
 // The states an approximation is judged on, in `unit`: a 5 x 5 grid over the entry's stress

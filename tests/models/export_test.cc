@@ -312,6 +312,11 @@ models:
   k-theta: {k: {value: 335}, n: {value: 0.34}, units: P0, eta: 1}
 )";
   EXPECT_THROW(exporter::Export(Material(text), Options(exporter::Format::kKenlayer)), rio::InputError);
+  // Next to a physical model the DEM one is passed over, not an error.
+  const std::string both = text + "  mepdg: {k1: {value: 1100}, k2: {value: 0.6}, k3: {value: 0}, units: kPa, pa: 101.325}\n";
+  const auto kl = exporter::ReadKenlayer(exporter::Export(Material(both), Options(exporter::Format::kKenlayer)).text, "k");
+  EXPECT_EQ(kl.conversion, "exact");
+  ExpectEvaluatesEqual(kl.coefficients, *Material(both).Find("mepdg"));
   auto o = Options(exporter::Format::kCardYaml);
   o.units = StressUnit::kKPa;
   const auto r = exporter::Export(Material(text), o);
