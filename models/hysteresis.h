@@ -10,6 +10,9 @@
 //   A_H = int_{-h}^{h} (gamma*_L - gamma*_U) dq* = (B_L + B_U) (4/3) h^3 = (B_L + B_U) dsigma^3 / 6.
 // The paper prints 5 (B_L + B_U) dsigma^3 / 24 (Eq. 20), 25 % more than the integral of its own
 // branches; both are provided, under names that say which is which.
+// Valid for one cycle of the steady ratcheting regime, -dsigma/2 <= q* <= dsigma/2 (the paper's
+// Fig. 8; B_L, B_U >= 0, B_U > B_L in ratcheting). The quadratic form has an O(dsigma^3) error near
+// q* -> 0 (paper, after Eq. 20), so it describes the loop shape, not the turning points.
 #pragma once
 
 namespace models {

@@ -375,6 +375,43 @@ TEST(LabRun, ExampleRecordsRecoverTheGeneratingMepdgLaw) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/lab_summary.yaml"));
 }
 
+TEST(LabRun, TheSameTestInPsiGivesTheSameDimensionlessCoefficients) {
+  // data/lab/t307_base_example.csv rewritten with unlabelled stresses in psi, read with --units psi.
+  std::ifstream in(std::string(RATCHET_SOURCE_DIR) + "/data/lab/t307_base_example.csv");
+  const std::string psi_path = ::testing::TempDir() + "/t307_psi.csv";
+  std::ofstream out(psi_path);
+  out.precision(17);
+  out << "sequence,cycle,sigma3,sigma_d,eps_r,eps_p\n";
+  std::string line;
+  std::getline(in, line);  // comment
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string f[6];
+    for (auto& x : f) std::getline(ss, x, ',');
+    out << f[0] << ',' << f[1] << ',' << std::stod(f[2]) / models::kKPaPerPsi << ','
+        << std::stod(f[3]) / models::kKPaPerPsi << ',' << f[4] << ',' << f[5] << '\n';
+  }
+  out.close();
+  labrec::LabOptions o;
+  o.plots = false;
+  o.out_dir = ::testing::TempDir() + "/lab_kpa";
+  labrec::RunLab(std::string(RATCHET_SOURCE_DIR) + "/data/lab/t307_base_example.csv", o);
+  o.out_dir = ::testing::TempDir() + "/lab_psi";
+  o.records.units = models::StressUnit::kPsi;
+  labrec::RunLab(psi_path, o);
+  const auto kpa = material::ReadMaterialFile(::testing::TempDir() + "/lab_kpa/material.yaml");
+  const auto psi = material::ReadMaterialFile(::testing::TempDir() + "/lab_psi/material.yaml");
+  EXPECT_EQ(psi.Find("mepdg")->units->ToString(), "psi");
+  for (const char* k : {"k1", "k2", "k3"}) {  // dimensionless: the same fit in any unit
+    EXPECT_NEAR(psi.Find("mepdg")->Coefficient(k).value, kpa.Find("mepdg")->Coefficient(k).value, 1e-9) << k;
+  }
+  // k of k-theta is a modulus: it scales with the unit; n does not.
+  EXPECT_NEAR(psi.Find("k-theta")->Coefficient("k").value * models::kKPaPerPsi,
+              kpa.Find("k-theta")->Coefficient("k").value, 1e-6 * kpa.Find("k-theta")->Coefficient("k").value);
+  EXPECT_NEAR(psi.Find("k-theta")->Coefficient("n").value, kpa.Find("k-theta")->Coefficient("n").value, 1e-9);
+}
+
 int RunRatchet(const std::string& args, std::string* output) {
   const std::string log = ::testing::TempDir() + "/lab_cmd.log";
   const int rc = std::system((std::string(RATCHET_BINARY_DIR) + "/ratchet " + args + " > " + log + " 2>&1").c_str());
