@@ -33,6 +33,7 @@ constexpr char kCheckpointMagic[8] = {'R', 'C', 'H', 'K', 'L', 'A', 'B', '1'};
 // A wall that has moved this far (relative to the initial box) has run away.
 constexpr double kRunawayShrink = 0.2;
 constexpr double kRunawayGrow = 5.0;
+constexpr double kMaxOverlapFraction = 0.5;
 
 std::int64_t Steps(double duration_ts, double dt_ts) {
   return std::max<std::int64_t>(1, std::llround(duration_ts / dt_ts));
@@ -195,7 +196,18 @@ void BiaxialTest::CheckHealth() const {
         << initial_ly_ << " m";
   } else {
     const auto& p = world_->particles();
-    for (std::size_t k = 0; k < p.size(); ++k) {
+    // An overlap beyond this fraction of the smaller radius means the contact law is far outside
+    // its range (dt too large, or a stiffness far too low for the pressure).
+    world_->ForEachContact([&](const dem::ContactInfo& c) {
+      if (!why.str().empty()) return;
+      const double r = c.with_wall ? p.radius[c.i] : std::min(p.radius[c.i], p.radius[c.j]);
+      if (c.overlap > kMaxOverlapFraction * r) {
+        why << "overlap " << c.overlap / r << " of the radius between particle " << c.id_i
+            << " and " << (c.with_wall ? "wall " : "particle ") << c.id_j << " at t = " << time()
+            << " t_s (step " << world_->step_count() << "); limit " << kMaxOverlapFraction;
+      }
+    });
+    for (std::size_t k = 0; k < p.size() && why.str().empty(); ++k) {
       if (!std::isfinite(p.x[k]) || !std::isfinite(p.y[k]) || !std::isfinite(p.vx[k]) ||
           !std::isfinite(p.vy[k])) {
         why << "particle " << p.id[k] << " has a non-finite position or velocity at t = "

@@ -133,6 +133,24 @@ TEST(BiaxialTest, SameSceneSameNumbersAndRestoreContinuesBitForBit) {
   EXPECT_NE(other.StateHash(), straight.StateHash());
 }
 
+TEST(BiaxialTest, ExcessiveOverlapStopsTheRunWithADiagnostic) {
+  // At P0 = 0.1 k_n the area law needs overlaps near half a radius in the strong force chains:
+  // far outside the law's range; the run must stop, naming the contact, the time and the value.
+  BiaxialDef d = SmallScene(64, 0.1, 500, 1);
+  d.p0_over_kn = 0.1;
+  d.stages.resize(1);
+  BiaxialTest test(d);
+  try {
+    test.Run(nullptr);
+    FAIL() << "the run should have stopped";
+  } catch (const RunError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("overlap"), std::string::npos) << what;
+    EXPECT_NE(what.find("between particle"), std::string::npos) << what;
+    EXPECT_NE(what.find("t_s"), std::string::npos) << what;
+  }
+}
+
 TEST(BiaxialTest, RestoreRefusesAForeignCheckpoint) {
   BiaxialTest test(SmallScene(64, 0.2, 400, 1));
   std::stringstream junk("not a checkpoint");
