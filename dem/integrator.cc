@@ -47,24 +47,8 @@ std::vector<std::vector<double>*> Integrator::StateArrays() {
 }
 
 std::vector<const std::vector<double>*> Integrator::StateArrays() const {
-  return {&ax_,
-          &ay_,
-          &aphi_,
-          &bx_,
-          &by_,
-          &bphi_,
-          &cx_,
-          &cy_,
-          &cphi_,
-          &ex_,
-          &ey_,
-          &ephi_,
-          &dx_,
-          &dy_,
-          &dphi_,
-          &hx_,
-          &hy_,
-          &hphi_};
+  const auto arrays = const_cast<Integrator*>(this)->StateArrays();
+  return {arrays.begin(), arrays.end()};
 }
 
 namespace {

@@ -6,6 +6,21 @@
 
 namespace dem {
 
+// Sorts the candidates by key and copies them into a fresh list (no history yet).
+ContactList NeighborSearch::SortedList(std::vector<Candidate>* candidates) {
+  std::sort(candidates->begin(), candidates->end(), [](const Candidate& l, const Candidate& r) {
+    return l.key < r.key;
+  });
+  ContactList list;
+  list.Resize(candidates->size(), false);
+  for (std::size_t c = 0; c < candidates->size(); ++c) {
+    list.key[c] = (*candidates)[c].key;
+    list.i[c] = (*candidates)[c].i;
+    list.j[c] = (*candidates)[c].j;
+  }
+  return list;
+}
+
 bool NeighborSearch::NeedsRebuild(const Particles& p, const std::vector<Wall>& walls) const {
   if (x_ref_.size() != p.size() || s_ref_.size() != walls.size()) return true;
   const std::size_t n = p.size();
@@ -105,18 +120,9 @@ void NeighborSearch::Rebuild(const Particles& p,
         }
       }
     }
-    std::sort(scratch_.begin(), scratch_.end(), [](const Candidate& l, const Candidate& r) {
-      return l.key < r.key;
-    });
   }
   {
-    ContactList next;
-    next.Resize(scratch_.size(), false);
-    for (std::size_t c = 0; c < scratch_.size(); ++c) {
-      next.key[c] = scratch_[c].key;
-      next.i[c] = scratch_[c].i;
-      next.j[c] = scratch_[c].j;
-    }
+    ContactList next = SortedList(&scratch_);
     if (with_pair_history) CarryOverHistory(pairs->key, pairs->xi, next.key, &next.xi);
     FillPairConstants(p, &next);
     *pairs = std::move(next);
@@ -135,17 +141,8 @@ void NeighborSearch::Rebuild(const Particles& p,
       }
     }
   }
-  std::sort(scratch_.begin(), scratch_.end(), [](const Candidate& l, const Candidate& r) {
-    return l.key < r.key;
-  });
   {
-    ContactList next;
-    next.Resize(scratch_.size(), false);
-    for (std::size_t c = 0; c < scratch_.size(); ++c) {
-      next.key[c] = scratch_[c].key;
-      next.i[c] = scratch_[c].i;
-      next.j[c] = scratch_[c].j;
-    }
+    ContactList next = SortedList(&scratch_);
     if (with_wall_history) {
       CarryOverHistory(wall_contacts->key, wall_contacts->xi, next.key, &next.xi);
     }

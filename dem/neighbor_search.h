@@ -52,6 +52,7 @@ class NeighborSearch {
     std::uint32_t i, j;
   };
   std::vector<Candidate> scratch_;
+  static ContactList SortedList(std::vector<Candidate>* candidates);
 };
 
 }  // namespace dem

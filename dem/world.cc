@@ -367,6 +367,26 @@ StoredEnergy World::Stored() const {
   return e;
 }
 
+namespace {
+// |f_t^e| / (mu f_n^e) in [0, 1]; 1 for a contact at the cap.
+double Mobilised(const ContactInfo& info, double k_t, double mu) {
+  if (info.sliding) return 1.0;
+  return std::min(1.0,
+                  k_t * std::abs(info.tangential_displacement) / (mu * info.elastic_normal_force));
+}
+
+// Forces and spring of the last evaluation, from the contact record q.
+void CopyRecord(const ContactList& cl, std::size_t q, double k_t, double mu, ContactInfo* info) {
+  info->normal_force = cl.normal_force[q];
+  info->tangential_force = cl.tangential_force[q];
+  info->sliding = cl.sliding[q] != 0;
+  if (!cl.xi.empty()) {
+    info->tangential_displacement = cl.xi[q];
+    info->mobilised = Mobilised(*info, k_t, mu);
+  }
+}
+}  // namespace
+
 void World::ForEachContact(const std::function<void(const ContactInfo&)>& visit) const {
   const Particles& p = particles_;
   const ContactModel& c = def_.contact;
@@ -392,15 +412,7 @@ void World::ForEachContact(const std::function<void(const ContactInfo&)>& visit)
         c.normal_law == NormalLaw::kHooke
             ? c.normal_stiffness * delta
             : c.normal_stiffness * LensArea(r_i, r_j, delta, d) / (r_i + r_j);
-    info.normal_force = pairs_.normal_force[q];
-    info.tangential_force = pairs_.tangential_force[q];
-    info.sliding = pairs_.sliding[q] != 0;
-    if (!pairs_.xi.empty()) {
-      info.tangential_displacement = pairs_.xi[q];
-      const double cap = c.friction_coefficient * info.elastic_normal_force;
-      info.mobilised =
-          info.sliding ? 1.0 : std::min(1.0, c.tangential_stiffness * std::abs(pairs_.xi[q]) / cap);
-    }
+    CopyRecord(pairs_, q, c.tangential_stiffness, c.friction_coefficient, &info);
     visit(info);
   }
   for (std::size_t q = 0; q < wall_contacts_.size(); ++q) {
@@ -420,17 +432,7 @@ void World::ForEachContact(const std::function<void(const ContactInfo&)>& visit)
     info.point = Vec2{p.x[i], p.y[i]} + info.branch_i;
     info.overlap = delta;
     info.elastic_normal_force = c.normal_stiffness * delta;
-    info.normal_force = wall_contacts_.normal_force[q];
-    info.tangential_force = wall_contacts_.tangential_force[q];
-    info.sliding = wall_contacts_.sliding[q] != 0;
-    if (!wall_contacts_.xi.empty()) {
-      info.tangential_displacement = wall_contacts_.xi[q];
-      const double cap = c.wall_friction_coefficient * info.elastic_normal_force;
-      info.mobilised =
-          info.sliding
-              ? 1.0
-              : std::min(1.0, c.tangential_stiffness * std::abs(wall_contacts_.xi[q]) / cap);
-    }
+    CopyRecord(wall_contacts_, q, c.tangential_stiffness, c.wall_friction_coefficient, &info);
     visit(info);
   }
 }
