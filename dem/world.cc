@@ -323,6 +323,40 @@ void World::SetExternalForce(std::size_t slot, Vec2 force) {
   has_external_ = true;
 }
 
+HealthReport World::CheckHealth(double max_overlap_ratio) const {
+  HealthReport h;
+  const Particles& p = particles_;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (!std::isfinite(p.x[k]) || !std::isfinite(p.y[k]) || !std::isfinite(p.vx[k]) ||
+        !std::isfinite(p.vy[k]) || !std::isfinite(p.omega[k])) {
+      h.ok = false;
+      h.message = "particle " + std::to_string(p.id[k]) +
+                  ": non-finite position or velocity at step " + std::to_string(step_) +
+                  " (time step too large?)";
+      return h;
+    }
+  }
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    if (!std::isfinite(walls_[k].s) || !std::isfinite(walls_[k].v)) {
+      h.ok = false;
+      h.message = "wall " + std::to_string(k) + ": non-finite position or velocity";
+      return h;
+    }
+  }
+  ForEachContact([&](const ContactInfo& c) {
+    const double r = c.with_wall ? p.radius[c.i] : std::min(p.radius[c.i], p.radius[c.j]);
+    h.max_overlap_ratio = std::max(h.max_overlap_ratio, c.overlap / r);
+  });
+  if (h.max_overlap_ratio > max_overlap_ratio) {
+    h.ok = false;
+    std::ostringstream m;
+    m << "overlap " << h.max_overlap_ratio << " x radius exceeds " << max_overlap_ratio
+      << " at step " << step_;
+    h.message = m.str();
+  }
+  return h;
+}
+
 StoredEnergy World::Stored() const {
   StoredEnergy e;
   const Particles& p = particles_;

@@ -80,6 +80,14 @@ struct ContactInfo {
   Vec2 Force() const { return normal_force * normal + tangential_force * Perp(normal); }
 };
 
+// Result of World::CheckHealth (numerical failures are reported at stage boundaries, never
+// thrown from inside Step()).
+struct HealthReport {
+  bool ok = true;
+  std::string message;             // first problem found, empty when ok
+  double max_overlap_ratio = 0.0;  // max delta / min(R_i, R_j) over touching contacts [-]
+};
+
 class World {
  public:
   // Validates the definition (throws InputError listing every problem) and performs the initial
@@ -117,6 +125,10 @@ class World {
 
   // --- per-particle external force [N], constant until changed; its work is in the ledger.
   void SetExternalForce(std::size_t slot, Vec2 force);
+
+  // --- health: non-finite state, or an overlap above max_overlap_ratio x the smaller radius
+  // (the contact laws lose meaning there; the paper's regime is delta/R ~ 1e-5 ... 1e-2).
+  HealthReport CheckHealth(double max_overlap_ratio = 0.5) const;
 
   // --- energies
   const EnergyLedger& ledger() const { return ledger_; }

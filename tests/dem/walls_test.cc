@@ -133,6 +133,33 @@ TEST(BoxWalls, LayoutAndLengths) {
   EXPECT_EQ(-w.WallPosition(1), 3.0);
 }
 
+TEST(Health, ReportsLargeOverlapsAndBlowUps) {
+  WorldDef def = WallDefaults(IntegratorType::kVelocityVerlet);
+  ParticleDef a, b;
+  a.radius = b.radius = 0.5;
+  b.position = {0.95, 0};  // delta / R = 0.1
+  World ok(def, {a, b}, {});
+  EXPECT_TRUE(ok.CheckHealth().ok);
+  EXPECT_NEAR(ok.CheckHealth().max_overlap_ratio, 0.1, 1e-12);
+  EXPECT_FALSE(ok.CheckHealth(0.05).ok);
+  // A disk pre-compressed between two walls, integrated beyond the Verlet limit (omega dt =
+  // 3 > 2): the oscillation grows until the overlap is absurd, which is reported.
+  def.time_step = 3.0 / std::sqrt(2 * kKn / 1.0);
+  std::vector<WallDef> walls(2);
+  walls[0].normal = {1, 0};
+  walls[1].normal = {-1, 0};
+  walls[1].position = -0.98;
+  ParticleDef c;
+  c.radius = 0.5;
+  c.position = {0.5, 0};
+  World bad(def, {c}, walls);
+  EXPECT_TRUE(bad.CheckHealth().ok);
+  bad.Run(200);
+  const HealthReport h = bad.CheckHealth();
+  EXPECT_FALSE(h.ok);
+  EXPECT_FALSE(h.message.empty());
+}
+
 TEST(WorldDef, InvalidSceneReportsEveryProblem) {
   WorldDef def = WallDefaults(IntegratorType::kGear5);
   def.time_step = -1;
