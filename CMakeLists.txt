@@ -36,6 +36,12 @@ find_package(Ceres REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(GSL REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# `ratchet sweep` across machines (issue 6): on when OpenMPI is installed (libopenmpi-dev).
+find_package(MPI COMPONENTS CXX QUIET)
+option(RATCHET_MPI "Spread sweep members over MPI ranks (under mpirun)" ${MPI_CXX_FOUND})
+if(RATCHET_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "RATCHET_MPI is ON but no MPI was found (Debian: libopenmpi-dev openmpi-bin)")
+endif()
 
 # Library boundaries (enforced by what each target links):
 #   models       header-only equations, no dependencies

@@ -40,3 +40,10 @@ add_subdirectory(export)  # ratchet_export (issue 5)
 # `ratchet fit` and `ratchet calibrate` (issue 4): hysteresis and model calibration.
 target_sources(ratchet PRIVATE cmd_fit.cc cmd_calibrate.cc fit_loops.cc fit_tables.cc)
 target_link_libraries(ratchet PRIVATE calibration ratchet_material)
+# `ratchet sweep` (issue 6): parameter sweeps on threads, and over MPI ranks with RATCHET_MPI.
+target_sources(ratchet_app PRIVATE sweep_def.cc sweep.cc sweep_mpi.cc)
+target_sources(ratchet PRIVATE cmd_sweep.cc)
+if(RATCHET_MPI)
+  target_link_libraries(ratchet_app PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(sweep_mpi.cc PROPERTIES COMPILE_DEFINITIONS RATCHET_WITH_MPI)
+endif()

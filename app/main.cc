@@ -10,6 +10,7 @@ namespace {
 // Registered subcommands, in the order `ratchet --help` lists them.
 void RegisterAll(CLI::App& cli) {
   (void)cli;
+  app::RegisterSweep(cli);
   app::RegisterLab(cli);
   app::RegisterExport(cli);
   app::RegisterFit(cli);
