@@ -194,26 +194,19 @@ void BiaxialTest::CheckHealth() const {
     why << "runaway wall at t = " << time() << " t_s (step " << world_->step_count()
         << "): box " << lx << " x " << ly << " m, initially " << initial_lx_ << " x "
         << initial_ly_ << " m";
-  } else {
-    const auto& p = world_->particles();
-    // An overlap beyond this fraction of the smaller radius means the contact law is far outside
-    // its range (dt too large, or a stiffness far too low for the pressure).
-    world_->ForEachContact([&](const dem::ContactInfo& c) {
-      if (!why.str().empty()) return;
-      const double r = c.with_wall ? p.radius[c.i] : std::min(p.radius[c.i], p.radius[c.j]);
-      if (c.overlap > kMaxOverlapFraction * r) {
-        why << "overlap " << c.overlap / r << " of the radius between particle " << c.id_i
-            << " and " << (c.with_wall ? "wall " : "particle ") << c.id_j << " at t = " << time()
-            << " t_s (step " << world_->step_count() << "); limit " << kMaxOverlapFraction;
-      }
-    });
-    for (std::size_t k = 0; k < p.size() && why.str().empty(); ++k) {
-      if (!std::isfinite(p.x[k]) || !std::isfinite(p.y[k]) || !std::isfinite(p.vx[k]) ||
-          !std::isfinite(p.vy[k])) {
-        why << "particle " << p.id[k] << " has a non-finite position or velocity at t = "
-            << time() << " t_s (step " << world_->step_count() << ")";
-        break;
-      }
+  } else if (const dem::HealthReport h = world_->CheckHealth(kMaxOverlapFraction); !h.ok) {
+    why << h.message << " (t = " << time() << " t_s)";
+    if (h.max_overlap_ratio > kMaxOverlapFraction) {
+      // Name the contact: the contact law is far outside its range there (dt too large, or a
+      // stiffness far too low for the pressure).
+      const auto& p = world_->particles();
+      world_->ForEachContact([&](const dem::ContactInfo& c) {
+        const double r = c.with_wall ? p.radius[c.i] : std::min(p.radius[c.i], p.radius[c.j]);
+        if (c.overlap == h.max_overlap_ratio * r || c.overlap / r == h.max_overlap_ratio) {
+          why << ": between particle " << c.id_i << " and " << (c.with_wall ? "wall " : "particle ")
+              << c.id_j;
+        }
+      });
     }
   }
   if (!why.str().empty()) throw RunError(why.str());
