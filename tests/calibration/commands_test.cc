@@ -312,9 +312,10 @@ TEST_F(CommandTest, CalibrateReadsRunDirectoriesWithThe2DMapping) {
   for (double p0 : {50.0, 100.0, 200.0, 400.0}) {
     for (double ds : {0.1, 0.2}) {
       const double mr_kpa = k * std::pow((2.0 + ds) * p0 / pa, n);
-      const fs::path d = dir_ / ("run" + std::to_string(i++));
+      const fs::path d = dir_ / std::string("run").append(std::to_string(i++));
       WriteRun(d, p0, ds, mr_kpa / p0, 0.3 + ds, 1e-6 * ds * ds * ds, 0.1, 0.5, p0 * 1e-5);
-      dirs += " " + d.string();
+      dirs += ' ';
+      dirs += d.string();
     }
   }
   Outcome o = Ratchet("calibrate" + dirs + " --model k-theta --quiet --out " + P("m.yaml"));
@@ -338,9 +339,10 @@ TEST_F(CommandTest, CalibrateFitsTheStrainRateLawOverRuns) {
   int i = 0;
   for (double ds : {0.1, 0.15, 0.2, 0.3}) {
     for (double mu : {0.1, 0.2, 0.4}) {
-      const fs::path d = dir_ / ("run" + std::to_string(i++));
+      const fs::path d = dir_ / std::string("run").append(std::to_string(i++));
       WriteRun(d, 100.0, ds, 300.0, 0.3, 0.05 * 1e-3 * std::pow(ds, 3) * std::pow(mu, -2), mu, 0.5, 1e-3);
-      dirs += " " + d.string();
+      dirs += ' ';
+      dirs += d.string();
     }
   }
   const Outcome o = Ratchet("calibrate" + dirs + " --model strain-rate --quiet --out " + P("m.yaml"));
