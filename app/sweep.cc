@@ -310,10 +310,7 @@ SweepResult RunSweep(const SweepDef& def, const SweepOptions& opt) {
     if (ranks > 1) cluster->Abort();
     throw;
   }
-  if (progress) {
-    draw(true);
-    std::fputs("\n", stderr);
-  }
+  if (progress) std::fputs("\n", stderr);  // keep the last progress line
 
   for (std::size_t i = 0; i < n; ++i) {
     if (!root && rows[i][0] == "pending") continue;

@@ -172,6 +172,17 @@ axes: [{key: material.friction, values: [0.1, 0.5]}]
   EXPECT_EQ(d.members[1].def->sample.particles, 400);
 }
 
+TEST(SweepFile, TheExampleSweepHasNineValidMembers) {
+  const SweepDef d = ReadSweep(std::string(RATCHET_SOURCE_DIR) + "/data/sweeps/p0_dsigma.yaml");
+  ASSERT_EQ(d.members.size(), 9u);
+  for (const SweepMember& m : d.members) {
+    ASSERT_TRUE(m.def.has_value()) << m.id << ": " << m.error;
+    EXPECT_EQ(m.def->sample.particles, 400);
+  }
+  EXPECT_EQ(d.members[8].def->p0_over_kn, 1.0e-3);
+  EXPECT_EQ(d.members[8].def->stages[1].dsigma, 0.2);
+}
+
 TEST(SweepFile, ARefusedValueFailsOnlyItsMember) {
   const SweepDef d = ReadSweep(WriteSweep("refused", R"(base: base.yaml
 axes: [{key: "loading.stages[1].dsigma", values: [0.2, -0.1]}]
