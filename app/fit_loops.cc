@@ -37,6 +37,13 @@ void Number(YAML::Emitter& e, const std::string& key, double value) {
   e << YAML::Key << key << YAML::Value << YamlNumber(value);
 }
 
+// n_points, r2 and residual_space of a fit (DESIGN §8: every fitted block records them).
+void FitStats(YAML::Emitter& e, const calib::CurveFitResult& fit) {
+  e << YAML::Key << "n_points" << YAML::Value << fit.num_residuals;
+  Number(e, "r2", fit.r2);
+  e << YAML::Key << "residual_space" << YAML::Value << calib::ToString(fit.residual_space);
+}
+
 void Warnings(YAML::Emitter& e, const std::vector<std::string>& w) {
   e << YAML::Key << "warnings" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (const std::string& s : w) e << YAML::DoubleQuoted << s;
@@ -164,9 +171,7 @@ std::string HysteresisBlockYaml(const calib::HysteresisResult& r,
   Number(e, "A_H_paper_eq20", s.A_H_paper_eq20);
   Number(e, "A_H_loop", r.A_H_loop);
   Number(e, "A_H_loop_stderr", r.A_H_loop_stderr);
-  e << YAML::Key << "n_points" << YAML::Value << s.fit.num_residuals;
-  Number(e, "r2", s.fit.r2);
-  e << YAML::Key << "residual_space" << YAML::Value << calib::ToString(s.fit.residual_space);
+  FitStats(e, s.fit);
   Number(e, "dsigma", r.dsigma);
   e << YAML::Key << "dsigma_source" << YAML::Value << dsigma_source;
   e << YAML::Key << "loop_centre" << YAML::Value << calib::ToString(r.centre);
@@ -183,9 +188,7 @@ std::string HysteresisBlockYaml(const calib::HysteresisResult& r,
   Number(e, "M_R", f.M_R);
   Number(e, "A_H_fit", f.A_H_fit);
   Number(e, "A_H_paper_eq20", f.A_H_paper_eq20);
-  e << YAML::Key << "n_points" << YAML::Value << f.fit.num_residuals;
-  Number(e, "r2", f.fit.r2);
-  e << YAML::Key << "residual_space" << YAML::Value << calib::ToString(f.fit.residual_space);
+  FitStats(e, f.fit);
   Warnings(e, f.fit.warnings);
   e << YAML::EndMap;
   e << YAML::Key << "cycles_table" << YAML::Value << cycles_csv;
