@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <map>
@@ -333,6 +334,8 @@ SweepDef FromYaml(rio::YamlFile& file, const std::string& base_dir, const std::s
   }
   const bool seed_axis = axis_keys.count("seed") > 0;
   const std::size_t count = combos.size() * static_cast<std::size_t>(d.replicas);
+  // (override, problem) -> the members that have it
+  std::map<std::pair<std::size_t, std::string>, std::vector<std::size_t>> override_problems;
   for (const auto& combo : combos) {
     for (int r = 0; r < d.replicas; ++r) {
       SweepMember m;
@@ -381,25 +384,41 @@ SweepDef FromYaml(rio::YamlFile& file, const std::string& base_dir, const std::s
             }
             if (found) continue;
           }
-          // An override's value that the scene refuses fails every member: report it here.
+          // A problem with a key an override wrote (and no axis touches) is the override's
+          // when every member has it: see below.
+          const std::string text = (where.empty() ? "" : where + ": ") + diag.message;
+          const bool by_axis = std::any_of(axis_edits.begin(), axis_edits.end(), [&](const Edit& e) {
+            return IsPrefixPath(where, e.key) || IsPrefixPath(e.key, where);
+          });
           bool by_override = false;
-          if (!std::any_of(axis_edits.begin(), axis_edits.end(),
-                           [&](const Edit& e) { return IsPrefixPath(where, e.key) ||
-                                                       IsPrefixPath(e.key, where); })) {
-            for (const Edit& e : override_edits) {
-              if (IsPrefixPath(e.key, where) || IsPrefixPath(where, e.key)) {
-                report(e, (where.empty() ? "" : where + ": ") + diag.message);
-                by_override = true;
-              }
+          for (std::size_t o = 0; o < override_edits.size() && !by_axis; ++o) {
+            const Edit& e = override_edits[o];
+            if (IsPrefixPath(e.key, where) || IsPrefixPath(where, e.key)) {
+              override_problems[{o, text}].push_back(d.members.size());
+              by_override = true;
             }
           }
-          if (by_override) continue;
-          why += (why.empty() ? "" : "; ") + (where.empty() ? "" : where + ": ") + diag.message;
+          if (!by_override) why += (why.empty() ? "" : "; ") + text;
         }
-        m.error = why.empty() ? "the scene was refused" : why;
+        m.error = why;
       }
       d.members.push_back(std::move(m));
     }
+  }
+  // An override's value that the scene refuses in every member is a problem of the sweep file;
+  // otherwise (it depends on an axis value) it fails only the members that have it.
+  for (const auto& [problem, members] : override_problems) {
+    if (members.size() == d.members.size()) {
+      report(override_edits[problem.first], problem.second);
+      continue;
+    }
+    for (std::size_t i : members) {
+      std::string& why = d.members[i].error;
+      why += (why.empty() ? "" : "; ") + problem.second;
+    }
+  }
+  for (SweepMember& m : d.members) {
+    if (!m.def && m.error.empty()) m.error = "the scene was refused";
   }
   file.ThrowIfErrors();
   return d;

@@ -210,6 +210,13 @@ axes:
                         "scene key"));
 }
 
+TEST(SweepFile, AnOverrideValueEveryMemberRefusesIsAnErrorOfTheSweepFile) {
+  EXPECT_THAT(ErrorOf("base: base.yaml\noverrides:\n  material.friction: -1\n"
+                      "axes: [{key: seed, values: [1, 2]}]\n"),
+              HasSubstr("sweep.yaml:3:3: overrides.material.friction: material.friction: must be "
+                        "in [0, 100], got -1"));
+}
+
 TEST(SweepFile, AnIndexBeyondTheBaseScenesListIsAnError) {
   EXPECT_THAT(ErrorOf("base: base.yaml\naxes: [{key: 'loading.stages[2].dsigma', values: [0.1]}]\n"),
               HasSubstr("sweep.yaml:2:14: axes[0].key: 'loading.stages' has 2 items in the base "
