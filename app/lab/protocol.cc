@@ -43,6 +43,10 @@ std::vector<ProtocolSequence> ReadRows(const rio::YamlNode& list) {
                  std::to_string(v.size()) + " numbers");
       continue;
     }
+    if (!(v[0] <= 1e9) || !(v[5] <= 1e12)) {  // also NaN (already reported)
+      item.Error("sequence number or cycle count out of range");
+      continue;
+    }
     ProtocolSequence s;
     s.sequence = static_cast<int>(v[0]);
     s.sigma3 = v[1];

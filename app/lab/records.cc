@@ -171,7 +171,7 @@ class RowReader {
   std::size_t reported_ = 0;
 };
 
-const rio::Range kWhole = rio::Range::AtLeast(0.0);
+const rio::Range kWhole = rio::Range::Between(0.0, 1e9);  // sequence numbers (cast to int)
 
 LabRecords PerCycle(const Columns& c, const RecordOptions& o) {
   const rio::CsvTable& t = c.table;
@@ -190,15 +190,15 @@ LabRecords PerCycle(const Columns& c, const RecordOptions& o) {
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     CycleRecord cy;
     const double seq = rr.Get(r, "sequence", kWhole);
-    const double cyc = rr.Get(r, "cycle", rio::Range::AtLeast(1.0));
+    const double cyc = rr.Get(r, "cycle", rio::Range::Between(1.0, 1e12));
     cy.sigma3 = rr.Get(r, "sigma3", rio::Range::AtLeast(0.0));
     cy.sigma_d = rr.Get(r, "sigma_d", rio::Range::Positive());
     cy.eps_r = fr * rr.Get(r, "eps_r", rio::Range::Positive());
     if (rec.has_eps_p) cy.eps_p = fp * rr.Get(r, "eps_p");
-    cy.sequence = static_cast<int>(seq);
-    cy.cycle = static_cast<long>(cyc);
     cy.line = t.lines[r];
     if (!rr.EndRow(&rec.skipped)) continue;
+    cy.sequence = static_cast<int>(seq);  // finite and in range once the row is good
+    cy.cycle = static_cast<long>(cyc);
     if (seq != std::floor(seq) || cyc != std::floor(cyc)) {
       d.Add(t.file, cy.line, 0, "column 'sequence'/'cycle'", "must be whole numbers");
       continue;
@@ -220,11 +220,13 @@ LabRecords DemCycles(const Columns& c, const RecordOptions& o) {
   RowReader rr(t, o.skip_bad_rows);
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     CycleRecord cy;
-    cy.cycle = static_cast<long>(rr.Get(r, "cycle", rio::Range::AtLeast(0.0)));
+    const double cyc = rr.Get(r, "cycle", rio::Range::Between(0.0, 1e12));
     cy.eps_p = rr.Get(r, "gamma_p");
     cy.sigma3 = cy.sigma_d = cy.eps_r = kNaN;
     cy.line = t.lines[r];
-    if (rr.EndRow(&rec.skipped)) rec.cycles.push_back(cy);
+    if (!rr.EndRow(&rec.skipped)) continue;
+    cy.cycle = static_cast<long>(cyc);
+    rec.cycles.push_back(cy);
   }
   rr.ThrowIfErrors();
   rec.notes.push_back("DEM cycles table: gamma_p (permanent deviatoric strain of the 2D biaxial "
