@@ -9,8 +9,9 @@ namespace app {
 
 void RegisterSweep(CLI::App& cli) {
   auto* cmd = cli.add_subcommand(
-      "sweep", "Run a parameter sweep of virtual biaxial tests (sweep YAML, docs/sweeps.md) in "
-               "parallel; also under mpirun");
+      "sweep",
+      "Run a parameter sweep of virtual biaxial tests (sweep YAML, docs/sweeps.md) in "
+      "parallel; also under mpirun");
   struct Args {
     std::string sweep, out;
     int jobs = 0;
@@ -20,11 +21,13 @@ void RegisterSweep(CLI::App& cli) {
   cmd->add_option("sweep", args->sweep, "sweep file (docs/sweeps.md)")->required();
   cmd->add_option("--out", args->out, "sweep directory to write: index.csv, members/<id>/")
       ->required();
-  cmd->add_option("--jobs,-j", args->jobs,
+  cmd->add_option("--jobs,-j",
+                  args->jobs,
                   "members run at once by each process (default: the cores, shared among the "
                   "MPI ranks of one machine)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--resume", args->resume,
+  cmd->add_flag("--resume",
+                args->resume,
                 "skip completed members and resume interrupted ones from their checkpoints");
   cmd->add_flag("--quiet", args->quiet, "no progress display");
   cmd->callback([args]() {
@@ -49,8 +52,8 @@ void RegisterSweep(CLI::App& cli) {
                          details);
     }
     if (!args->quiet) {
-      std::cout << "wrote " << args->out << ": " << r.members.size() << " members done (index: "
-                << r.index_path << ")\n";
+      std::cout << "wrote " << args->out << ": " << r.members.size()
+                << " members done (index: " << r.index_path << ")\n";
     }
   });
 }

@@ -75,7 +75,8 @@ bool IsFinal(const SweepRow& row) { return row[0] == "done" || row[0].rfind("fai
 std::string Reason(const std::exception& e) {
   if (const auto* in = dynamic_cast<const rio::InputError*>(&e)) {
     std::string why;
-    for (const rio::Diagnostic& d : in->diagnostics()) why += (why.empty() ? "" : "; ") + d.ToString();
+    for (const rio::Diagnostic& d : in->diagnostics())
+      why += (why.empty() ? "" : "; ") + d.ToString();
     if (!why.empty()) return OneLine(why);
   }
   return OneLine(e.what());
@@ -83,8 +84,8 @@ std::string Reason(const std::exception& e) {
 
 // Runs one member into its run directory; never throws.
 // `skipped`: the member was complete already (--resume), so it took no time now.
-SweepRow RunMember(const SweepDef& def, const SweepMember& m, const std::string& dir,
-                   bool resume, bool* skipped) {
+SweepRow RunMember(
+    const SweepDef& def, const SweepMember& m, const std::string& dir, bool resume, bool* skipped) {
   *skipped = false;
   if (!m.def) return StatusRow("failed: " + OneLine(m.error));
   try {
@@ -133,7 +134,9 @@ std::string Duration(double s) {
 }
 
 // Checks DIR against the sweep (rank 0). "" when the sweep may run there, else why not.
-std::string CheckOutDir(const fs::path& dir, const std::string& resolved, bool resume,
+std::string CheckOutDir(const fs::path& dir,
+                        const std::string& resolved,
+                        bool resume,
                         std::string* details) {
   const fs::path index = dir / "index.csv";
   const fs::path prev = dir / "sweep.resolved.yaml";
@@ -192,7 +195,8 @@ SweepResult RunSweep(const SweepDef& def, const SweepOptions& opt) {
 
   // This process's members (round-robin over the ranks), run by a pool of threads in order.
   std::vector<std::size_t> mine;
-  for (std::size_t i = static_cast<std::size_t>(rank); i < n; i += static_cast<std::size_t>(ranks)) {
+  for (std::size_t i = static_cast<std::size_t>(rank); i < n;
+       i += static_cast<std::size_t>(ranks)) {
     mine.push_back(i);
   }
   int jobs = opt.jobs;
@@ -200,8 +204,8 @@ SweepResult RunSweep(const SweepDef& def, const SweepOptions& opt) {
     const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     jobs = std::max(1, hw / std::max(1, cluster->local_size()));
   }
-  jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs),
-                                                std::max<std::size_t>(1, mine.size())));
+  jobs = static_cast<int>(
+      std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(1, mine.size())));
 
   std::mutex mu;
   std::condition_variable cv;
@@ -245,19 +249,28 @@ SweepResult RunSweep(const SweepDef& def, const SweepOptions& opt) {
     last_draw = now;
     std::size_t done = 0, failed = 0, running = 0;
     for (const SweepRow& r : rows) {
-      if (r[0] == "done") ++done;
-      else if (r[0] == "running") ++running;
-      else if (r[0].rfind("failed", 0) == 0) ++failed;
+      if (r[0] == "done")
+        ++done;
+      else if (r[0] == "running")
+        ++running;
+      else if (r[0].rfind("failed", 0) == 0)
+        ++failed;
     }
     const double elapsed = std::chrono::duration<double>(now - start).count();
     const std::size_t left = n - done - failed;
     std::string eta = "ETA --";
     if (ran_this_session > 0 && left > 0) {
-      eta = "ETA " + Duration(elapsed / static_cast<double>(ran_this_session) *
-                              static_cast<double>(left));
+      eta = "ETA " +
+            Duration(elapsed / static_cast<double>(ran_this_session) * static_cast<double>(left));
     }
-    std::fprintf(stderr, "\r\033[Ksweep %s: %zu/%zu done, %zu running, %zu failed, %s", def.name.c_str(),
-                 done, n, running, failed, left == 0 ? "finished" : eta.c_str());
+    std::fprintf(stderr,
+                 "\r\033[Ksweep %s: %zu/%zu done, %zu running, %zu failed, %s",
+                 def.name.c_str(),
+                 done,
+                 n,
+                 running,
+                 failed,
+                 left == 0 ? "finished" : eta.c_str());
     std::fflush(stderr);
   };
 
@@ -269,8 +282,8 @@ SweepResult RunSweep(const SweepDef& def, const SweepOptions& opt) {
       std::deque<Event> batch;
       {
         std::unique_lock<std::mutex> lock(mu);
-        cv.wait_for(lock, std::chrono::milliseconds(ranks > 1 ? 20 : 250),
-                    [&] { return !events.empty(); });
+        cv.wait_for(
+            lock, std::chrono::milliseconds(ranks > 1 ? 20 : 250), [&] { return !events.empty(); });
         batch.swap(events);
       }
       bool changed = false;

@@ -30,9 +30,11 @@ struct SweepOptions {
 };
 
 // index.csv columns after `id` and the axis keys (one column per axis, named by its key path).
+// clang-format off
 inline constexpr const char* kSweepIndexColumns[] = {
-    "replica",   "seed", "status", "M_R",  "M_R_stderr", "zeta",     "zeta_stderr",
-    "strain_rate", "strain_rate_stderr", "B_L", "B_U", "A_H_fit", "regime", "wall_time_s"};
+    "replica", "seed", "status", "M_R", "M_R_stderr", "zeta", "zeta_stderr", "strain_rate",
+    "strain_rate_stderr", "B_L", "B_U", "A_H_fit", "regime", "wall_time_s"};
+// clang-format on
 
 struct SweepMemberResult {
   std::string id;

@@ -81,8 +81,8 @@ std::string SetPath(YAML::Node root, const std::vector<PathStep>& steps, const Y
                std::to_string(st.index) + "] needs one)";
       }
       if (st.index >= static_cast<int>(at.size())) {
-        return "'" + walked + "' has " + std::to_string(at.size()) + " items in the base scene, no [" +
-               std::to_string(st.index) + "]";
+        return "'" + walked + "' has " + std::to_string(at.size()) +
+               " items in the base scene, no [" + std::to_string(st.index) + "]";
       }
       walked += "[" + std::to_string(st.index) + "]";
       if (last) {
@@ -122,7 +122,9 @@ struct Edit {
   int column = 0;
 };
 
-void MaybeAbsolute(const std::string& key, const YAML::Node& value, const std::string& base_dir,
+void MaybeAbsolute(const std::string& key,
+                   const YAML::Node& value,
+                   const std::string& base_dir,
                    YAML::Node* out) {
   // A relative particle file given in the sweep is relative to the sweep file.
   *out = value;
@@ -190,14 +192,18 @@ SweepDef FromYaml(rio::YamlFile& file, const std::string& base_dir, const std::s
         e.line = kv.first.Mark().line + 1;
         e.column = kv.first.Mark().column + 1;
         if (!seen.insert(e.key).second) {
-          file.diagnostics().Add(d.source, e.line, e.column, "overrides",
-                                 "duplicate key '" + e.key + "'");
+          file.diagnostics().Add(
+              d.source, e.line, e.column, "overrides", "duplicate key '" + e.key + "'");
           continue;
         }
         if (!ParsePath(e.key, &e.steps)) {
-          file.diagnostics().Add(d.source, e.line, e.column, "overrides",
-                                 "'" + e.key + "' is not a scene key path (like material.friction "
-                                 "or loading.stages[1].dsigma)");
+          file.diagnostics().Add(d.source,
+                                 e.line,
+                                 e.column,
+                                 "overrides",
+                                 "'" + e.key +
+                                     "' is not a scene key path (like material.friction "
+                                     "or loading.stages[1].dsigma)");
           continue;
         }
         d.overrides.emplace_back(e.key, ValueText(kv.second));
@@ -376,8 +382,9 @@ SweepDef FromYaml(rio::YamlFile& file, const std::string& base_dir, const std::s
             for (const auto* edits : {&axis_edits, &override_edits}) {
               for (const Edit& e : *edits) {
                 if (IsPrefixPath(full, e.key)) {
-                  report(e, "'" + e.key + "' is not a scene key (docs/scenes.md): " +
-                                (where.empty() ? "" : where + ": ") + diag.message);
+                  report(e,
+                         "'" + e.key + "' is not a scene key (docs/scenes.md): " +
+                             (where.empty() ? "" : where + ": ") + diag.message);
                   found = true;
                 }
               }
@@ -387,9 +394,10 @@ SweepDef FromYaml(rio::YamlFile& file, const std::string& base_dir, const std::s
           // A problem with a key an override wrote (and no axis touches) is the override's
           // when every member has it: see below.
           const std::string text = (where.empty() ? "" : where + ": ") + diag.message;
-          const bool by_axis = std::any_of(axis_edits.begin(), axis_edits.end(), [&](const Edit& e) {
-            return IsPrefixPath(where, e.key) || IsPrefixPath(e.key, where);
-          });
+          const bool by_axis =
+              std::any_of(axis_edits.begin(), axis_edits.end(), [&](const Edit& e) {
+                return IsPrefixPath(where, e.key) || IsPrefixPath(e.key, where);
+              });
           bool by_override = false;
           for (std::size_t o = 0; o < override_edits.size() && !by_axis; ++o) {
             const Edit& e = override_edits[o];
@@ -428,8 +436,7 @@ SweepDef FromYaml(rio::YamlFile& file, const std::string& base_dir, const std::s
 
 std::string_view ToString(SweepMode mode) { return mode == SweepMode::kZip ? "zip" : "grid"; }
 
-SweepDef ParseSweep(const std::string& text, const std::string& name,
-                    const std::string& base_dir) {
+SweepDef ParseSweep(const std::string& text, const std::string& name, const std::string& base_dir) {
   rio::YamlFile file = rio::YamlFile::FromString(text, name);
   return FromYaml(file, base_dir, fs::path(name).stem().string());
 }

@@ -30,15 +30,15 @@ struct SweepMember {
   std::vector<std::string> values;  // one per axis, as SweepAxis::values
   int replica = 0;
   std::uint64_t seed = 0;
-  std::string scene_yaml;           // the member's scene (base + overrides + axis values)
+  std::string scene_yaml;              // the member's scene (base + overrides + axis values)
   std::optional<lab::BiaxialDef> def;  // empty when the scene was refused
-  std::string error;                // why it was refused (one line), when def is empty
+  std::string error;                   // why it was refused (one line), when def is empty
 };
 
 struct SweepDef {
-  std::string name;          // label; the sweep file's stem by default
-  std::string source;        // the sweep file's path ("" for text)
-  std::string base;          // "default" or the base scene's path as resolved
+  std::string name;             // label; the sweep file's stem by default
+  std::string source;           // the sweep file's path ("" for text)
+  std::string base;             // "default" or the base scene's path as resolved
   std::string base_scene_yaml;  // the base scene resolved, with the overrides applied
   std::vector<std::pair<std::string, std::string>> overrides;  // key path, YAML text
   SweepMode mode = SweepMode::kGrid;
@@ -51,7 +51,8 @@ struct SweepDef {
 // Reads a sweep file; a relative `base:` path is resolved against the sweep file's directory.
 SweepDef ReadSweep(const std::string& path);
 // The same from text, reported under `name`; a relative base path is resolved against base_dir.
-SweepDef ParseSweep(const std::string& text, const std::string& name,
+SweepDef ParseSweep(const std::string& text,
+                    const std::string& name,
                     const std::string& base_dir = ".");
 
 // sweep.resolved.yaml: the definition with the base scene resolved and the member list.

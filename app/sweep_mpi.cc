@@ -20,8 +20,7 @@ constexpr char kSep = '\x1f';  // unit separator: never in a status line or a nu
 
 // mpirun (OpenMPI) or another PMI launcher started this process.
 bool LaunchedByMpirun() {
-  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") ||
-         std::getenv("PMI_RANK");
+  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("PMI_RANK");
 }
 
 class MpiCluster : public SweepCluster {
@@ -63,8 +62,8 @@ class MpiCluster : public SweepCluster {
     int count = 0;
     MPI_Get_count(&status, MPI_CHAR, &count);
     std::string msg(static_cast<std::size_t>(count), '\0');
-    MPI_Recv(msg.data(), count, MPI_CHAR, status.MPI_SOURCE, kRowTag, MPI_COMM_WORLD,
-             MPI_STATUS_IGNORE);
+    MPI_Recv(
+        msg.data(), count, MPI_CHAR, status.MPI_SOURCE, kRowTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     row->clear();
     std::size_t start = 0;
     bool first = true;

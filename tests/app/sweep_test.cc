@@ -78,8 +78,10 @@ std::string Column(const std::string& dir, int row, const std::string& col) {
   return t.rows.at(static_cast<std::size_t>(row)).at(static_cast<std::size_t>(t.ColumnIndex(col)));
 }
 
-SweepResult RunSweepFile(const std::string& sweep_file, const std::string& out, int jobs,
-                bool resume = false) {
+SweepResult RunSweepFile(const std::string& sweep_file,
+                         const std::string& out,
+                         int jobs,
+                         bool resume = false) {
   SweepOptions o;
   o.out_dir = out;
   o.jobs = jobs;
@@ -101,7 +103,8 @@ const std::string& StraightSweep() {
 
 std::string Bin() { return std::string(RATCHET_BINARY_DIR) + "/ratchet"; }
 
-int RunBinary(const std::vector<std::string>& args, std::string* err,
+int RunBinary(const std::vector<std::string>& args,
+              std::string* err,
               const std::string& prefix = "") {
   const std::string err_path = Dir("stderr_" + std::to_string(std::rand()) + ".txt");
   std::string cmd = prefix + Bin();
@@ -201,7 +204,8 @@ axes:
   - key: material.frction
     values: [0.1, 0.2]
 )");
-  EXPECT_THAT(err, HasSubstr("sweep.yaml:5:10: axes[1].key: 'material.frction' is not a scene key"));
+  EXPECT_THAT(err,
+              HasSubstr("sweep.yaml:5:10: axes[1].key: 'material.frction' is not a scene key"));
   EXPECT_THAT(err, HasSubstr("did you mean 'friction'?"));
   EXPECT_THAT(ErrorOf("base: base.yaml\naxes: [{key: materal.friction, values: [0.1]}]\n"),
               HasSubstr("sweep.yaml:2:14: axes[0].key: 'materal.friction' is not a scene key"));
@@ -218,9 +222,10 @@ TEST(SweepFile, AnOverrideValueEveryMemberRefusesIsAnErrorOfTheSweepFile) {
 }
 
 TEST(SweepFile, AnIndexBeyondTheBaseScenesListIsAnError) {
-  EXPECT_THAT(ErrorOf("base: base.yaml\naxes: [{key: 'loading.stages[2].dsigma', values: [0.1]}]\n"),
-              HasSubstr("sweep.yaml:2:14: axes[0].key: 'loading.stages' has 2 items in the base "
-                        "scene, no [2]"));
+  EXPECT_THAT(
+      ErrorOf("base: base.yaml\naxes: [{key: 'loading.stages[2].dsigma', values: [0.1]}]\n"),
+      HasSubstr("sweep.yaml:2:14: axes[0].key: 'loading.stages' has 2 items in the base "
+                "scene, no [2]"));
   EXPECT_THAT(ErrorOf("base: base.yaml\naxes: [{key: 'loading..x', values: [0.1]}]\n"),
               HasSubstr("sweep.yaml:2:14: axes[0].key: 'loading..x' is not a scene key path"));
 }
@@ -259,10 +264,24 @@ TEST(SweepFile, MissingBaseAndUnreadableBaseAreErrors) {
 TEST(Sweep, WritesTheIndexAndTheMemberRunDirectories) {
   const std::string d = StraightSweep();
   const rio::CsvTable t = rio::ReadCsv(d + "/index.csv");
-  EXPECT_EQ(t.header, (std::vector<std::string>{
-                          "id", "loading.P0_over_kn", "loading.stages[1].dsigma", "replica", "seed",
-                          "status", "M_R", "M_R_stderr", "zeta", "zeta_stderr", "strain_rate",
-                          "strain_rate_stderr", "B_L", "B_U", "A_H_fit", "regime", "wall_time_s"}));
+  EXPECT_EQ(t.header,
+            (std::vector<std::string>{"id",
+                                      "loading.P0_over_kn",
+                                      "loading.stages[1].dsigma",
+                                      "replica",
+                                      "seed",
+                                      "status",
+                                      "M_R",
+                                      "M_R_stderr",
+                                      "zeta",
+                                      "zeta_stderr",
+                                      "strain_rate",
+                                      "strain_rate_stderr",
+                                      "B_L",
+                                      "B_U",
+                                      "A_H_fit",
+                                      "regime",
+                                      "wall_time_s"}));
   ASSERT_EQ(t.rows.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(t.rows[i][5], "done") << t.rows[i][0];
@@ -285,14 +304,16 @@ TEST(Sweep, IndexDoesNotDependOnTheNumberOfThreads) {
 }
 
 TEST(Sweep, RefusesADirectoryHoldingASweepUnlessResumingTheSameSweep) {
-  const std::string sweep = WriteSweep("refuse", "base: base.yaml\n"
+  const std::string sweep = WriteSweep("refuse",
+                                       "base: base.yaml\n"
                                        "axes: [{key: 'loading.stages[1].dsigma', values: [-1]}]\n");
   const std::string out = Dir("refuse_out");
   RunSweepFile(sweep, out, 1);
   EXPECT_THROW(RunSweepFile(sweep, out, 1), CommandError);
   EXPECT_NO_THROW(RunSweepFile(sweep, out, 1, /*resume=*/true));
-  rio::WriteFileAtomically(sweep, "base: base.yaml\n"
-                                  "axes: [{key: 'loading.stages[1].dsigma', values: [-2]}]\n");
+  rio::WriteFileAtomically(sweep,
+                           "base: base.yaml\n"
+                           "axes: [{key: 'loading.stages[1].dsigma', values: [-2]}]\n");
   try {
     RunSweepFile(sweep, out, 1, /*resume=*/true);
     ADD_FAILURE() << "resumed a different sweep";
@@ -328,7 +349,8 @@ TEST(Sweep, BadSweepFileFailsWithFileLineAndKey) {
       WriteSweep("bad_cli", "base: base.yaml\naxes: [{key: material.frction, values: [0.1]}]\n");
   std::string err;
   EXPECT_NE(RunBinary({"sweep", sweep, "--out", Dir("bad_cli_out")}, &err), 0);
-  EXPECT_THAT(err, HasSubstr("sweep.yaml:2:14: axes[0].key: 'material.frction' is not a scene key"));
+  EXPECT_THAT(err,
+              HasSubstr("sweep.yaml:2:14: axes[0].key: 'material.frction' is not a scene key"));
   EXPECT_FALSE(fs::exists(Dir("bad_cli_out")));
 }
 
@@ -339,8 +361,16 @@ TEST(Sweep, KillMinus9ThenResumeGivesTheIndexOfAStraightSweep) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const std::string bin = Bin();
-    execl(bin.c_str(), bin.c_str(), "sweep", sweep.c_str(), "--out", out.c_str(), "--jobs", "1",
-          "--quiet", static_cast<char*>(nullptr));
+    execl(bin.c_str(),
+          bin.c_str(),
+          "sweep",
+          sweep.c_str(),
+          "--out",
+          out.c_str(),
+          "--jobs",
+          "1",
+          "--quiet",
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   // Kill once the index shows a member done and the next one has a checkpoint to resume from.
@@ -386,7 +416,8 @@ TEST(Sweep, TwoMpiRanksGiveTheIndexOfThreads) {
   const std::string sweep = WriteSweep("mpi", kSweep);
   const std::string out = Dir("mpi_out");
   std::string err;
-  ASSERT_EQ(RunBinary({"sweep", sweep, "--out", out, "--jobs", "1", "--quiet"}, &err,
+  ASSERT_EQ(RunBinary({"sweep", sweep, "--out", out, "--jobs", "1", "--quiet"},
+                      &err,
                       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun "
                       "--oversubscribe --allow-run-as-root -np 2 "),
             0)
