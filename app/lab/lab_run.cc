@@ -271,6 +271,18 @@ LabOutcome RunLab(const std::string& records_path, const LabOptions& o) {
     }
     rio::WriteFileAtomically(o.out_dir + "/reduction.csv", t.str());
     out.written.push_back(o.out_dir + "/reduction.csv");
+    // The usable sequences only: the table `ratchet calibrate` takes.
+    std::ostringstream m;
+    m << "# ratchet lab " << o.program_version << ": usable sequences of " << records_path
+      << " (reduction.csv has all, with flags); stresses and M_R in " << unit << "\n";
+    m << rio::CsvLine({"sequence", "sigma3", "sigma_d", "theta", "tau_oct", "M_R"}) << '\n';
+    for (const SequenceResult* s : usable) {
+      m << rio::CsvLine({std::to_string(s->sequence), FormatDouble(s->sigma3), FormatDouble(s->sigma_d),
+                         FormatDouble(s->theta), FormatDouble(s->tau_oct), FormatDouble(s->M_R)})
+        << '\n';
+    }
+    rio::WriteFileAtomically(o.out_dir + "/mr_table.csv", m.str());
+    out.written.push_back(o.out_dir + "/mr_table.csv");
   }
   {
     std::ostringstream c;

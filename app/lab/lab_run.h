@@ -4,7 +4,8 @@
 //
 //   DIR/reduction.csv     one row per sequence: sigma3, sigma_d, theta, tau_oct, M_R, M_R_sd,
 //                         cycles, cycles_used, usable, protocol_sigma3, protocol_sigma_d, flags
-//                         (also a valid `ratchet calibrate` table)
+//   DIR/mr_table.csv      the usable sequences only (sequence, sigma3, sigma_d, theta, tau_oct,
+//                         M_R): the table `ratchet calibrate` takes
 //   DIR/cycles.csv        one row per cycle: sequence, cycle, sigma3, sigma_d, eps_r, eps_p, M_R, line
 //   DIR/material.yaml     the material file (app/material) with the accepted fits and the range
 //   DIR/lab_summary.yaml  what was read, detected, flagged, skipped, fitted and classified

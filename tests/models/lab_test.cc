@@ -371,6 +371,11 @@ TEST(LabRun, ExampleRecordsRecoverTheGeneratingMepdgLaw) {
   EXPECT_EQ(e->units->ToString(), "kPa");
   EXPECT_NEAR(e->stress_range.sigma3->max, 137.9, 1.0);
   EXPECT_TRUE(std::filesystem::exists(dir + "/reduction.csv"));
+  // mr_table.csv: the 15 test sequences, not the conditioning.
+  std::ifstream table(dir + "/mr_table.csv");
+  int rows = 0;
+  for (std::string l; std::getline(table, l);) rows += !l.empty() && l[0] != '#';
+  EXPECT_EQ(rows, 1 + 15);
   EXPECT_TRUE(std::filesystem::exists(dir + "/cycles.csv"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/lab_summary.yaml"));
 }
