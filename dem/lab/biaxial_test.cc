@@ -22,7 +22,8 @@ struct BiaxialTest::CycleAccumulator {
   double sigma1_sq = 0;         // running sum of (sigma_1 / P0 - 1)^2 over the steps
   double sliding_sum = 0;
   double sliding_count = 0;
-  double eps1_peak = 0, eps2_peak = 0;
+  double eps1_peak = 0, eps2_peak = 0;  // strains where the measured sigma_2 peaked
+  double sigma2_peak = -1e300;          // the largest measured sigma_2 so far in the cycle [P0]
 };
 static_assert(std::is_trivially_copyable_v<CycleRecord>);
 static_assert(std::is_trivially_copyable_v<dem::EnergyLedger>);
@@ -315,7 +316,6 @@ bool BiaxialTest::RunCyclic(const StageDef& s, BiaxialObserver* obs) {
   const std::int64_t spc = Steps(s.period, def_.numerics.dt);  // steps per cycle (t0)
   const std::int64_t total = spc * s.cycles;
   const std::int64_t stride = std::max<std::int64_t>(1, spc / def_.output.samples_per_cycle);
-  const std::int64_t peak = spc / 2;
   if (!cyclic_started_) {
     // L0: the box at the start of cyclic loading (DESIGN §2).
     l0x_ = Lx();
@@ -351,7 +351,11 @@ bool BiaxialTest::RunCyclic(const StageDef& s, BiaxialObserver* obs) {
     a.gamma_prev = gamma;
     a.sigma1_error = std::max(a.sigma1_error, std::fabs(s1 - 1.0));
     a.sigma1_sq += (s1 - 1.0) * (s1 - 1.0);
-    if (j + 1 == peak) {
+    // The resilient strains are measured from the end of loading, "just before unloading
+    // starts" (paper Sec. IV): the step where the measured sigma_2 peaks, which lags the
+    // commanded peak at t0/2 by the servo's response.
+    if (s2 > a.sigma2_peak) {
+      a.sigma2_peak = s2;
       a.eps1_peak = eps1;
       a.eps2_peak = eps2;
     }

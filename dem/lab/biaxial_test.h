@@ -5,7 +5,9 @@
 //
 // All times count in whole steps, so that stage ends, samples, the peak of sigma_2 and cycle
 // ends fall on the same steps in an interrupted-and-resumed run as in a straight one: the
-// loading period is t0 = round(period / dt) steps, the peak is at t0 / 2 (integer division).
+// loading period is t0 = round(period / dt) steps, and sigma_2's commanded peak is at t0 / 2. The
+// resilient strains of a cycle are taken from the step where the measured sigma_2 peaks (the end
+// of loading) to the end of the cycle.
 //
 // Stress control: before every step the mobile walls get F_applied = sigma_target * L, L the
 // current length of the wall (walls.h). The measured wall stresses are the grains' forces on the

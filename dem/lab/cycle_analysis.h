@@ -20,7 +20,8 @@ struct CycleRecord {
   int cycle = 0;             // 1-based within the cyclic stage
   double t_end = 0;          // time at the end of the cycle [t_s], counted from the stage start
   double gamma_p = kNaN;     // permanent deviatoric strain at the end of the cycle
-  double eps1_R = kNaN;      // resilient strains recovered from the peak of sigma_2 to the end
+  double eps1_R = kNaN;      // resilient strains recovered from the (measured) peak of sigma_2
+                             // to the end of the cycle
   double eps2_R = kNaN;
   double gamma_R = kNaN;     // eps2_R - eps1_R
   double M_R = kNaN;         // Delta sigma / gamma_R (Eq. 14) [P0]

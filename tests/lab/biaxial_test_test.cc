@@ -49,7 +49,22 @@ TEST(BiaxialTest, CompressionEndsWhenTheEquilibriumCriteriaHold) {
   EXPECT_NEAR(m.sigma1, 1.0, 2 * d.stages[0].until.wall_stress_error);
   EXPECT_NEAR(m.sigma2, 1.0, 2 * d.stages[0].until.wall_stress_error);
   EXPECT_GT(m.solid_fraction, 0.75);
-  EXPECT_GT(m.coordination, 3.0);
+  // A mechanically stable frictional packing is at least isostatic: the grains that carry load
+  // (two or more contacts, walls included; rattlers excluded) have on average Z >= d + 1 = 3.
+  std::vector<int> z(test.world().num_particles(), 0);
+  test.world().ForEachContact([&](const dem::ContactInfo& c) {
+    ++z[c.i];
+    if (!c.with_wall) ++z[c.j];
+  });
+  double sum = 0;
+  int carrying = 0;
+  for (int k : z) {
+    if (k < 2) continue;
+    sum += k;
+    ++carrying;
+  }
+  ASSERT_GT(carrying, 0);
+  EXPECT_GE(sum / carrying, 3.0);
 }
 
 TEST(BiaxialTest, CompressionGivesUpAtMaxTimeWithAWarning) {
