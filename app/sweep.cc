@@ -133,6 +133,16 @@ std::string Duration(double s) {
   return buf;
 }
 
+// sweep.resolved.yaml without what may differ between two spellings of the same sweep: the paths
+// of the sweep file and of its base scene (the resolved base scene and the members are kept).
+std::string WhatRuns(const std::string& resolved_yaml) {
+  YAML::Node n = YAML::Load(resolved_yaml);
+  for (const char* key : {"source", "base", "name"}) n.remove(key);
+  YAML::Emitter e;
+  e << n;
+  return e.c_str();
+}
+
 // Checks DIR against the sweep (rank 0). "" when the sweep may run there, else why not.
 std::string CheckOutDir(const fs::path& dir,
                         const std::string& resolved,
@@ -145,7 +155,7 @@ std::string CheckOutDir(const fs::path& dir,
     *details = "use --resume to continue it, or choose another --out directory";
     return dir.string() + " holds a sweep already";
   }
-  if (fs::exists(prev) && rio::ReadWholeFile(prev.string()) != resolved) {
+  if (fs::exists(prev) && WhatRuns(rio::ReadWholeFile(prev.string())) != WhatRuns(resolved)) {
     *details = "compare the sweep file with " + prev.string();
     return dir.string() + ": the sweep differs from the one that ran there";
   }

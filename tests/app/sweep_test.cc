@@ -311,6 +311,9 @@ TEST(Sweep, RefusesADirectoryHoldingASweepUnlessResumingTheSameSweep) {
   RunSweepFile(sweep, out, 1);
   EXPECT_THROW(RunSweepFile(sweep, out, 1), CommandError);
   EXPECT_NO_THROW(RunSweepFile(sweep, out, 1, /*resume=*/true));
+  // The same sweep file by another path is the same sweep.
+  const std::string other_path = (fs::path(sweep).parent_path() / "." / "sweep.yaml").string();
+  EXPECT_NO_THROW(RunSweepFile(other_path, out, 1, /*resume=*/true));
   rio::WriteFileAtomically(sweep,
                            "base: base.yaml\n"
                            "axes: [{key: 'loading.stages[1].dsigma', values: [-2]}]\n");
