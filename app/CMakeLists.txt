@@ -21,6 +21,11 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 add_library(ratchet_app
   version.cc
   scene_yaml.cc
+  run_dir.cc
+  run_summary.cc
+  run_plots.cc
+  field_outputs.cc
+  simulate.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cc)
 target_include_directories(ratchet_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ratchet_app PRIVATE RATCHET_VERSION_STRING="${RATCHET_VERSION}")
@@ -29,7 +34,8 @@ ratchet_warnings(ratchet_app)
 
 # The command-line program. Each subcommand lives in its own cmd_<name>.cc.
 add_executable(ratchet
-  main.cc)
+  main.cc
+  cmd_simulate.cc)
 target_link_libraries(ratchet PRIVATE ratchet_app ratchet_io models CLI11::CLI11)
 ratchet_warnings(ratchet)
 # Put the program at build/ratchet, where README and DESIGN §9 say it is.

@@ -9,7 +9,7 @@ namespace {
 
 // Registered subcommands, in the order `ratchet --help` lists them.
 void RegisterAll(CLI::App& cli) {
-  (void)cli;
+  app::RegisterSimulate(cli);
   app::RegisterSweep(cli);
   app::RegisterLab(cli);
   app::RegisterExport(cli);
