@@ -26,15 +26,24 @@ add_library(ratchet_app
   run_plots.cc
   field_outputs.cc
   simulate.cc
+  cmd_fit.cc
+  fit_loops.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cc)
 target_include_directories(ratchet_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ratchet_app PRIVATE RATCHET_VERSION_STRING="${RATCHET_VERSION}")
-target_link_libraries(ratchet_app PUBLIC ratchet_io dem_lab CLI11::CLI11)
+target_link_libraries(ratchet_app PUBLIC ratchet_io dem_lab calibration CLI11::CLI11)
 ratchet_warnings(ratchet_app)
 
 # The command-line program. Each subcommand lives in its own cmd_<name>.cc.
+file(READ ${PROJECT_SOURCE_DIR}/data/sweeps/demo.yaml RATCHET_DEMO_SWEEP)
+configure_file(demo_sweep.cc.in ${CMAKE_CURRENT_BINARY_DIR}/demo_sweep.cc @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/data/sweeps/demo.yaml)
 add_executable(ratchet
   main.cc
+  registry.cc
+  cmd_demo.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/demo_sweep.cc
   cmd_simulate.cc)
 target_link_libraries(ratchet PRIVATE ratchet_app ratchet_io models CLI11::CLI11)
 ratchet_warnings(ratchet)
@@ -44,7 +53,8 @@ add_subdirectory(material)  # ratchet_material (issue 5)
 add_subdirectory(lab)  # ratchet_lab (issue 5)
 add_subdirectory(export)  # ratchet_export (issue 5)
 # `ratchet fit` and `ratchet calibrate` (issue 4): hysteresis and model calibration.
-target_sources(ratchet PRIVATE cmd_fit.cc cmd_calibrate.cc fit_loops.cc fit_tables.cc)
+# (cmd_fit.cc and fit_loops.cc are in ratchet_app: `ratchet simulate` fits its own loops.)
+target_sources(ratchet PRIVATE cmd_calibrate.cc fit_tables.cc)
 target_link_libraries(ratchet PRIVATE calibration ratchet_material)
 # `ratchet sweep` (issue 6): parameter sweeps on threads, and over MPI ranks with RATCHET_MPI.
 target_sources(ratchet_app PRIVATE sweep_def.cc sweep.cc sweep_mpi.cc)

@@ -12,6 +12,7 @@
 #include <regex>
 
 #include "app/commands.h"
+#include "app/io/csv.h"
 #include "app/fit_tables.h"
 #include "app/io/diagnostics.h"
 #include "app/material/material_file.h"
@@ -284,7 +285,38 @@ material::ModelEntry Entry(const Fitted& f) {
   return e;
 }
 
-void Run(const Args& a) {
+// A sweep directory (DIR/index.csv + DIR/members/) stands for its finished members, in index
+// order; failed or pending members are left out with a note on stderr.
+std::vector<std::string> ExpandSweeps(const std::vector<std::string>& inputs) {
+  std::vector<std::string> out;
+  for (const std::string& in : inputs) {
+    const fs::path index = fs::path(in) / "index.csv";
+    if (!fs::is_directory(in) || !fs::exists(index) || !fs::is_directory(fs::path(in) / "members")) {
+      out.push_back(in);
+      continue;
+    }
+    const rio::CsvTable t = rio::ReadCsv(index.string());
+    rio::DiagnosticList d;
+    rio::RequireColumns(t, {"id", "status"}, &d);
+    d.ThrowIfAny();
+    const auto id = static_cast<std::size_t>(t.ColumnIndex("id"));
+    const auto status = static_cast<std::size_t>(t.ColumnIndex("status"));
+    for (const auto& row : t.rows) {
+      if (row[status] == "done") {
+        out.push_back((fs::path(in) / "members" / row[id]).string());
+      } else {
+        std::cerr << "ratchet calibrate: " << in << ": member " << row[id] << " left out ("
+                  << row[status] << ")\n";
+      }
+    }
+  }
+  return out;
+}
+
+void Run(const Args& given) {
+  Args a = given;
+  a.inputs = ExpandSweeps(given.inputs);
+  if (a.inputs.empty()) throw CommandError("no finished runs to calibrate");
   int dirs = 0;
   for (const std::string& in : a.inputs) {
     if (!fs::exists(in)) throw rio::InputError(in, "no such file or directory");

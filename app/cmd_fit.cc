@@ -27,16 +27,84 @@ std::string Stem(const std::string& out) {
 
 }  // namespace
 
+void RunFit(const FitArgs& args) {
+    std::optional<double> p0;
+    if (args.p0 != 0.0) p0 = args.p0;
+    const LoopInput in = ReadLoopInput(args.input, p0);
+
+    calib::HysteresisOptions options;
+    std::string dsigma_source = "inferred";
+    if (args.dsigma != 0.0) {
+      if (!(args.dsigma > 0.0)) throw CommandError("--dsigma must be > 0");
+      options.dsigma = args.dsigma;
+      dsigma_source = "option";
+    } else if (in.dsigma) {
+      options.dsigma = *in.dsigma;
+      dsigma_source = "summary.yaml loading.dsigma";
+    }
+    if (args.first_cycle > 0) options.first_cycle = args.first_cycle;
+    else if (in.steady_first) options.first_cycle = in.steady_first;
+    if (args.last_cycle > 0) options.last_cycle = args.last_cycle;
+    else if (in.steady_last) options.last_cycle = in.steady_last;
+    options.centre = *calib::LoopCentreFromString(args.centre);
+    options.fit.force = args.force;
+
+    calib::HysteresisResult r;
+    try {
+      r = calib::FitHysteresis(in.series, options);
+    } catch (const std::invalid_argument& e) {
+      throw rio::InputError(in.data_path, e.what());
+    }
+    for (const calib::HysteresisVariant* v : {&r.shared, &r.fixed_mr}) {
+      if (!v->fit.accepted) {
+        throw CommandError("hysteresis fit refused: " + v->fit.refusal,
+                           "use --force to write it anyway, with the reason as a warning");
+      }
+    }
+
+    std::string out = args.out;
+    if (out.empty()) {
+      out = in.run_directory ? (fs::path(in.run_dir) / "hysteresis.yaml").string()
+                             : Stem(args.input) + "_hysteresis.yaml";
+    }
+    const std::string cycles_csv = Stem(out) + "_cycles.csv";
+    const std::string png = Stem(out) + "_loop.png";
+    const std::string block = HysteresisBlockYaml(
+        r, dsigma_source, fs::path(cycles_csv).filename().string(), fs::path(png).filename().string());
+
+    // Tables first, then the block, then the summary: each file is written whole (atomically).
+    rio::WriteFileAtomically(cycles_csv, HysteresisCyclesCsv(r));
+    std::string doc = "source: \"" + args.input + "\"\nhysteresis:\n";
+    {
+      std::istringstream lines(block);
+      std::string line;
+      while (std::getline(lines, line)) doc += "  " + line + "\n";
+    }
+    rio::WriteFileAtomically(out, doc);
+    if (in.run_directory) UpdateSummaryHysteresis(in.summary_path, block);
+    try {
+      WriteHysteresisPlot(r, png);
+    } catch (const std::exception& e) {
+      std::cerr << "ratchet: warning: plot not written: " << e.what() << '\n';
+    }
+    if (!args.quiet) {
+      std::cout << "hysteresis (cycles " << r.first_cycle << "-" << r.last_cycle << ", "
+                << r.window_cycles << " cycles, dsigma " << r.dsigma << "): B_L = " << r.shared.B_L
+                << " +- " << r.shared.B_L_stderr << ", B_U = " << r.shared.B_U << " +- "
+                << r.shared.B_U_stderr << ", M_R = " << r.shared.M_R << " +- "
+                << r.shared.M_R_stderr << "\n  A_H_fit = " << r.shared.A_H_fit
+                << ", A_H_paper_eq20 = " << r.shared.A_H_paper_eq20 << ", A_H_loop = " << r.A_H_loop
+                << "\nwrote " << out << ", " << cycles_csv << ", " << png
+                << (in.run_directory ? ", " + in.summary_path : std::string()) << '\n';
+      for (const std::string& w : r.warnings) std::cout << "warning: " << w << '\n';
+      for (const std::string& w : r.shared.fit.warnings) std::cout << "warning: " << w << '\n';
+    }
+}
+
 void RegisterFit(CLI::App& cli) {
   auto* cmd = cli.add_subcommand(
       "fit", "Fit the hysteresis branches (Eqs. 18-19) to the loops of a run directory or CSV");
-  struct Args {
-    std::string input, out, centre = "eq16";
-    double p0 = 0.0, dsigma = 0.0;
-    int first_cycle = 0, last_cycle = 0;
-    bool force = false, quiet = false;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<FitArgs>();
   cmd->add_option("input", args->input,
                   "run directory (timeseries.csv + summary.yaml) or loops CSV with columns t, "
                   "sigma1, sigma2, eps1, eps2 (or sigma3, sigma_d; optional cycle)")
@@ -58,79 +126,7 @@ void RegisterFit(CLI::App& cli) {
       ->check(CLI::IsMember({"eq16", "fitted"}));
   cmd->add_flag("--force", args->force, "write a fit the identifiability guard refuses, with a warning");
   cmd->add_flag("--quiet", args->quiet, "no report on stdout");
-  cmd->callback([args]() {
-    std::optional<double> p0;
-    if (args->p0 != 0.0) p0 = args->p0;
-    const LoopInput in = ReadLoopInput(args->input, p0);
-
-    calib::HysteresisOptions options;
-    std::string dsigma_source = "inferred";
-    if (args->dsigma != 0.0) {
-      if (!(args->dsigma > 0.0)) throw CommandError("--dsigma must be > 0");
-      options.dsigma = args->dsigma;
-      dsigma_source = "option";
-    } else if (in.dsigma) {
-      options.dsigma = *in.dsigma;
-      dsigma_source = "summary.yaml loading.dsigma";
-    }
-    if (args->first_cycle > 0) options.first_cycle = args->first_cycle;
-    else if (in.steady_first) options.first_cycle = in.steady_first;
-    if (args->last_cycle > 0) options.last_cycle = args->last_cycle;
-    else if (in.steady_last) options.last_cycle = in.steady_last;
-    options.centre = *calib::LoopCentreFromString(args->centre);
-    options.fit.force = args->force;
-
-    calib::HysteresisResult r;
-    try {
-      r = calib::FitHysteresis(in.series, options);
-    } catch (const std::invalid_argument& e) {
-      throw rio::InputError(in.data_path, e.what());
-    }
-    for (const calib::HysteresisVariant* v : {&r.shared, &r.fixed_mr}) {
-      if (!v->fit.accepted) {
-        throw CommandError("hysteresis fit refused: " + v->fit.refusal,
-                           "use --force to write it anyway, with the reason as a warning");
-      }
-    }
-
-    std::string out = args->out;
-    if (out.empty()) {
-      out = in.run_directory ? (fs::path(in.run_dir) / "hysteresis.yaml").string()
-                             : Stem(args->input) + "_hysteresis.yaml";
-    }
-    const std::string cycles_csv = Stem(out) + "_cycles.csv";
-    const std::string png = Stem(out) + "_loop.png";
-    const std::string block = HysteresisBlockYaml(
-        r, dsigma_source, fs::path(cycles_csv).filename().string(), fs::path(png).filename().string());
-
-    // Tables first, then the block, then the summary: each file is written whole (atomically).
-    rio::WriteFileAtomically(cycles_csv, HysteresisCyclesCsv(r));
-    std::string doc = "source: \"" + args->input + "\"\nhysteresis:\n";
-    {
-      std::istringstream lines(block);
-      std::string line;
-      while (std::getline(lines, line)) doc += "  " + line + "\n";
-    }
-    rio::WriteFileAtomically(out, doc);
-    if (in.run_directory) UpdateSummaryHysteresis(in.summary_path, block);
-    try {
-      WriteHysteresisPlot(r, png);
-    } catch (const std::exception& e) {
-      std::cerr << "ratchet: warning: plot not written: " << e.what() << '\n';
-    }
-    if (!args->quiet) {
-      std::cout << "hysteresis (cycles " << r.first_cycle << "-" << r.last_cycle << ", "
-                << r.window_cycles << " cycles, dsigma " << r.dsigma << "): B_L = " << r.shared.B_L
-                << " +- " << r.shared.B_L_stderr << ", B_U = " << r.shared.B_U << " +- "
-                << r.shared.B_U_stderr << ", M_R = " << r.shared.M_R << " +- "
-                << r.shared.M_R_stderr << "\n  A_H_fit = " << r.shared.A_H_fit
-                << ", A_H_paper_eq20 = " << r.shared.A_H_paper_eq20 << ", A_H_loop = " << r.A_H_loop
-                << "\nwrote " << out << ", " << cycles_csv << ", " << png
-                << (in.run_directory ? ", " + in.summary_path : std::string()) << '\n';
-      for (const std::string& w : r.warnings) std::cout << "warning: " << w << '\n';
-      for (const std::string& w : r.shared.fit.warnings) std::cout << "warning: " << w << '\n';
-    }
-  });
+  cmd->callback([args]() { RunFit(*args); });
 }
 
 }  // namespace app

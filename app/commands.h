@@ -26,6 +26,7 @@ class CommandError : public std::runtime_error {
 // Program version, written into every output that records provenance.
 const char* Version();
 
+void RegisterDemo(CLI::App& app);       // ratchet demo       (app/cmd_demo.cc)
 void RegisterFit(CLI::App& app);        // ratchet fit        (app/cmd_fit.cc)
 void RegisterCalibrate(CLI::App& app);  // ratchet calibrate  (app/cmd_calibrate.cc)
 void RegisterLab(CLI::App& app);        // ratchet lab        (app/cmd_lab.cc)

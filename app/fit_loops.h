@@ -33,6 +33,19 @@ std::string HysteresisBlockYaml(const calib::HysteresisResult& r,
                                 const std::string& cycles_csv,
                                 const std::string& plot_png);
 
+// What `ratchet fit` was asked (its options, DESIGN §9 and docs/calibration.md).
+struct FitArgs {
+  std::string input, out, centre = "eq16";
+  double p0 = 0.0, dsigma = 0.0;
+  int first_cycle = 0, last_cycle = 0;
+  bool force = false, quiet = false;
+};
+
+// `ratchet fit`: fits the loops of a run directory or a loops CSV and writes the hysteresis
+// YAML, the per-cycle table, the Fig. 8 plot and, for a run directory, its summary.yaml's
+// hysteresis block. Throws rio::InputError / CommandError (a refused fit) on failure.
+void RunFit(const FitArgs& args);
+
 // One row per complete cycle: both variants with standard errors, A_H three ways.
 std::string HysteresisCyclesCsv(const calib::HysteresisResult& r);
 

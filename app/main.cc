@@ -3,19 +3,10 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/registry.h"
 #include "app/io/diagnostics.h"
 
 namespace {
-
-// Registered subcommands, in the order `ratchet --help` lists them.
-void RegisterAll(CLI::App& cli) {
-  app::RegisterSimulate(cli);
-  app::RegisterSweep(cli);
-  app::RegisterLab(cli);
-  app::RegisterExport(cli);
-  app::RegisterFit(cli);
-  app::RegisterCalibrate(cli);
-}
 
 int Fail(const std::string& reason, const std::string& details) {
   std::cerr << "ratchet: error: " << reason << '\n';
@@ -31,7 +22,7 @@ int main(int argc, char** argv) {
                "materials from cyclic loading (DEM virtual lab or laboratory records)"};
   cli.set_version_flag("--version", std::string(app::Version()));
   cli.require_subcommand(1);
-  RegisterAll(cli);
+  app::RegisterAll(cli);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

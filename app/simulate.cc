@@ -14,6 +14,7 @@
 
 #include "app/commands.h"
 #include "app/field_outputs.h"
+#include "app/fit_loops.h"
 #include "app/io/atomic_file.h"
 #include "app/io/csv.h"
 #include "app/io/plot.h"
@@ -197,6 +198,8 @@ class RunWriter : public lab::BiaxialObserver {
   CycleSnapshot snapshot_;
 };
 
+bool cycles_empty(const lab::BiaxialTest& test) { return test.cycles().empty(); }
+
 bool ReadCheckpoint(const std::string& path, CheckpointHeader* h, std::string* body) {
   if (!fs::exists(path)) return false;
   const std::string data = rio::ReadWholeFile(path);
@@ -278,6 +281,20 @@ SimulateOutcome Simulate(const lab::BiaxialDef& def, const SimulateOptions& opt)
   rio::WriteFileAtomically((dir / "cycles.csv").string(), CyclesCsv(test.cycles()));
   rio::WriteFileAtomically(outcome.summary_path, SummaryYaml(def, test.cycles(), facts));
   if (def.output.plots) WriteRunPlots(def, opt.out_dir);
+  // The hysteresis block of summary.yaml: `ratchet fit DIR`, with its defaults (steady window of
+  // the summary, loading.dsigma). A run too short or too noisy for the fit keeps `{}` and says why.
+  if (!cycles_empty(test)) {
+    try {
+      FitArgs fit;
+      fit.input = opt.out_dir;
+      fit.quiet = true;
+      RunFit(fit);
+    } catch (const std::exception& e) {
+      const std::string why = e.what();
+      std::cerr << "ratchet: warning: " << opt.out_dir << ": hysteresis not fitted: "
+                << why.substr(0, why.find('\n')) << '\n';
+    }
+  }
   fs::remove(ckpt_path);
   outcome.completed = true;
   return outcome;

@@ -1,0 +1,227 @@
+// ratchet demo [--out DIR] [--jobs K] [--quiet]   (DESIGN §9; issue 6 "the main job")
+//
+// The whole workflow on the built-in sweep (data/sweeps/demo.yaml: 3 confining pressures x 3
+// deviatoric amplitudes, N = 400), run through the same subcommands a user would type:
+//   ratchet sweep DIR/demo-sweep.yaml --out DIR/sweep            virtual-lab runs, in parallel
+//   ratchet fit DIR/sweep/members/<id>                            hysteresis of every run
+//   ratchet calibrate DIR/sweep --model k-theta|uzan|mepdg|strain-rate --out DIR/material.yaml
+//   ratchet export DIR/material.yaml --format <every format>      DIR/export/
+// then a plot of M_R against theta with the fitted k-theta law (DIR/mr_theta.png) and a report
+// on stdout. Running it again continues (the sweep resumes; fits and exports are redone).
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/io/atomic_file.h"
+#include "app/io/csv.h"
+#include "app/io/diagnostics.h"
+#include "app/io/plot.h"
+#include "app/material/material_file.h"
+#include "app/registry.h"
+
+namespace app {
+
+const char* DemoSweepYaml();  // generated from data/sweeps/demo.yaml
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : " ") + x;
+  return s;
+}
+
+// Runs one subcommand, echoing it; a failure is returned as text instead of thrown when
+// `tolerate` (one refused fit must not stop the demo).
+std::string Step(const std::vector<std::string>& args, bool quiet, bool tolerate) {
+  if (!quiet) std::cout << "$ ratchet " << Join(args) << std::endl;
+  try {
+    RunCommand(args);
+  } catch (const std::exception& e) {
+    if (!tolerate) throw;
+    const std::string msg = e.what();
+    std::cout << "  (skipped: " << msg.substr(0, msg.find('\n')) << ")" << std::endl;
+    return msg;
+  }
+  return "";
+}
+
+double Number(const std::string& s) {
+  try {
+    return std::stod(s);
+  } catch (...) {
+    return NAN;
+  }
+}
+
+std::string Fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream o;
+  o << std::setprecision(digits) << v;
+  return o.str();
+}
+
+void RunDemo(const std::string& out, int jobs, bool quiet) {
+  fs::create_directories(out);
+  const std::string sweep_file = (fs::path(out) / "demo-sweep.yaml").string();
+  const std::string sweep_dir = (fs::path(out) / "sweep").string();
+  const std::string material = (fs::path(out) / "material.yaml").string();
+  const fs::path export_dir = fs::path(out) / "export";
+  rio::WriteFileAtomically(sweep_file, DemoSweepYaml());
+
+  // 1. Virtual-lab runs.
+  std::vector<std::string> sweep = {"sweep", sweep_file, "--out", sweep_dir};
+  if (fs::exists(fs::path(sweep_dir) / "index.csv")) sweep.push_back("--resume");
+  if (jobs > 0) sweep.insert(sweep.end(), {"--jobs", std::to_string(jobs)});
+  if (quiet) sweep.push_back("--quiet");
+  Step(sweep, quiet, /*tolerate=*/true);  // failed members are listed in the index
+
+  // 2. Hysteresis fits of every finished run.
+  const rio::CsvTable index = rio::ReadCsv((fs::path(sweep_dir) / "index.csv").string());
+  const int c_id = index.ColumnIndex("id"), c_status = index.ColumnIndex("status");
+  for (const auto& row : index.rows) {
+    if (row[static_cast<std::size_t>(c_status)] != "done") continue;
+    Step({"fit", (fs::path(sweep_dir) / "members" / row[static_cast<std::size_t>(c_id)]).string(),
+          "--quiet"},
+         quiet, true);
+  }
+
+  // 3. Calibration over the sweep; 4. export.
+  std::map<std::string, std::string> refused;
+  for (const std::string model : {"k-theta", "uzan", "mepdg", "strain-rate"}) {
+    const std::string why = Step({"calibrate", sweep_dir, "--model", model, "--out", material,
+                                  "--name", "ratchet-demo", "--quiet"},
+                                 quiet, true);
+    if (!why.empty()) refused[model] = why.substr(0, why.find('\n'));
+  }
+  if (!fs::exists(material)) throw CommandError("no model could be calibrated (see above)");
+  fs::create_directories(export_dir);
+  const rio::CsvTable fresh = rio::ReadCsv((fs::path(sweep_dir) / "index.csv").string());
+  // The design Poisson ratio: the mean steady zeta of the runs (2D resilient Poisson ratio).
+  double zeta_sum = 0;
+  int zeta_n = 0;
+  const int c_zeta = fresh.ColumnIndex("zeta");
+  for (const auto& row : fresh.rows) {
+    const double z = Number(row[static_cast<std::size_t>(c_zeta)]);
+    if (std::isfinite(z)) {
+      zeta_sum += z;
+      ++zeta_n;
+    }
+  }
+  const std::string poisson = zeta_n ? rio::FormatDouble(zeta_sum / zeta_n) : "0.35";
+  const std::vector<std::pair<std::string, std::string>> formats = {
+      {"card-yaml", "card.yaml"}, {"card-json", "card.json"}, {"kenlayer", "kenlayer.txt"},
+      {"gt-pave", "gt-pave.txt"}, {"mepdg", "mepdg.txt"},     {"csv", "material.csv"},
+      {"design-modulus", "design-modulus.txt"}};
+  for (const auto& [format, file] : formats) {
+    std::vector<std::string> args = {"export", material, "--format", format, "--out",
+                                     (export_dir / file).string(), "--poisson", poisson};
+    // A base-course design state: sigma3 = 35 kPa, sigma_d = 100 kPa.
+    if (format == "design-modulus") args.insert(args.end(), {"--sigma3", "35", "--sigma-d", "100"});
+    Step(args, quiet, true);
+  }
+
+  // 5. M_R against theta with the fitted k-theta law; 6. the report.
+  const material::MaterialFile m = material::ReadMaterialFile(material);
+  const int c_p0 = fresh.ColumnIndex("loading.P0_over_kn");
+  const int c_ds = fresh.ColumnIndex("loading.stages[1].dsigma");
+  const int c_mr = fresh.ColumnIndex("M_R");
+  std::map<std::string, rio::PlotSeries> by_p0;
+  // P0 in kPa: P0_over_kn x k_n / thickness, with the demo's k_n = 1e8 N/m and 1 m disks.
+  constexpr double kDemoKnPerThickness_kPa = 1.0e8 / 1.0 / 1000.0;
+  double theta_min = INFINITY, theta_max = 0;
+  for (const auto& row : fresh.rows) {
+    const double p0 = Number(row[static_cast<std::size_t>(c_p0)]) * kDemoKnPerThickness_kPa;
+    const double ds = Number(row[static_cast<std::size_t>(c_ds)]);
+    const double mr = Number(row[static_cast<std::size_t>(c_mr)]) * p0;
+    if (!std::isfinite(mr)) continue;
+    const double theta = (2.0 + ds) * p0;  // 2D trace at the peak (docs/calibration.md)
+    auto& s = by_p0["P0 = " + Fixed(p0, 3) + " kPa"];
+    s.title = "P0 = " + Fixed(p0, 3) + " kPa";
+    s.x.push_back(theta);
+    s.y.push_back(mr / 1000.0);
+    theta_min = std::min(theta_min, theta);
+    theta_max = std::max(theta_max, theta);
+  }
+  rio::PlotSpec plot;
+  plot.title = "Resilient modulus of the virtual lab and the fitted k-theta law (cf. Fig. 12)";
+  plot.x_label = "theta [kPa]";
+  plot.y_label = "M_R [MPa]";
+  plot.log_x = plot.log_y = true;
+  for (auto& [k, s] : by_p0) plot.series.push_back(s);
+  for (const material::ModelEntry& e : m.models) {
+    if (e.model != "k-theta" || !(theta_max > 0)) continue;
+    rio::PlotSeries fit;
+    fit.title = "k-theta fit";
+    fit.style = "lines";
+    const double k = e.Coefficient("k").value, n = e.Coefficient("n").value;
+    const double eta = e.Constant("eta");
+    for (int i = 0; i <= 40; ++i) {
+      const double t = theta_min * std::pow(theta_max / theta_min, i / 40.0);
+      fit.x.push_back(t);
+      fit.y.push_back(k * std::pow(t / eta, n) / 1000.0);
+    }
+    plot.series.push_back(fit);
+  }
+  const std::string png = (fs::path(out) / "mr_theta.png").string();
+  try {
+    rio::WritePlot(plot, png);
+  } catch (const std::exception& e) {
+    std::cerr << "ratchet: warning: " << e.what() << '\n';
+  }
+
+  std::cout << "\nratchet demo: virtual-lab runs (" << sweep_dir << "/index.csv)\n";
+  std::cout << std::left << std::setw(7) << "run" << std::setw(9) << "P0[kPa]" << std::setw(7)
+            << "dsigma" << std::setw(10) << "M_R[MPa]" << std::setw(7) << "zeta" << std::setw(11)
+            << "rate[1/N]" << std::setw(9) << "B_L" << std::setw(9) << "B_U" << "regime\n";
+  const int c_rate = fresh.ColumnIndex("strain_rate"), c_bl = fresh.ColumnIndex("B_L"),
+            c_bu = fresh.ColumnIndex("B_U"), c_reg = fresh.ColumnIndex("regime");
+  for (const auto& row : fresh.rows) {
+    auto cell = [&](int c) { return row[static_cast<std::size_t>(c)]; };
+    const double p0 = Number(cell(c_p0)) * kDemoKnPerThickness_kPa;
+    std::cout << std::setw(7) << cell(c_id) << std::setw(9) << Fixed(p0, 3) << std::setw(7)
+              << cell(c_ds) << std::setw(10) << Fixed(Number(cell(c_mr)) * p0 / 1000.0, 4)
+              << std::setw(7) << Fixed(Number(cell(c_zeta)), 3) << std::setw(11)
+              << Fixed(Number(cell(c_rate)), 3) << std::setw(9) << Fixed(Number(cell(c_bl)), 3)
+              << std::setw(9) << Fixed(Number(cell(c_bu)), 3)
+              << (cell(c_status) == "done" ? cell(c_reg) : cell(c_status)) << '\n';
+  }
+  std::cout << "\ncalibrated models (" << material << "):\n";
+  for (const material::ModelEntry& e : m.models) {
+    std::cout << "  " << e.model << " (" << e.form << (e.units ? ", " + e.units->ToString() : "")
+              << "), r2 = " << Fixed(e.r2.value_or(NAN), 4) << ", " << e.n_points.value_or(0)
+              << " runs\n";
+    for (const auto& [name, est] : e.coefficients) {
+      std::cout << "    " << std::setw(10) << name << Fixed(est.value, 5) << " +- "
+                << Fixed(est.std_error, 3) << '\n';
+    }
+    for (const auto& w : e.warnings) std::cout << "    warning: " << w << '\n';
+  }
+  for (const auto& [model, why] : refused) std::cout << "  " << model << ": refused: " << why << '\n';
+  std::cout << "\nexports in " << export_dir.string() << "/, plot " << png << '\n';
+}
+
+}  // namespace
+
+void RegisterDemo(CLI::App& cli) {
+  auto* cmd = cli.add_subcommand(
+      "demo", "The main job on the built-in sweep: runs, fits, calibration, export, report");
+  struct Args {
+    std::string out = "demo-out";
+    int jobs = 0;
+    bool quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--out", a->out, "output directory (default: demo-out)");
+  cmd->add_option("--jobs", a->jobs, "parallel runs (default: all cores)");
+  cmd->add_flag("--quiet", a->quiet, "only the report");
+  cmd->callback([a]() { RunDemo(a->out, a->jobs, a->quiet); });
+}
+
+}  // namespace app

@@ -1,0 +1,27 @@
+#include "app/registry.h"
+
+#include <algorithm>
+
+#include "app/commands.h"
+
+namespace app {
+
+void RegisterAll(CLI::App& cli) {
+  RegisterDemo(cli);
+  RegisterSimulate(cli);
+  RegisterSweep(cli);
+  RegisterFit(cli);
+  RegisterCalibrate(cli);
+  RegisterLab(cli);
+  RegisterExport(cli);
+}
+
+void RunCommand(const std::vector<std::string>& args) {
+  CLI::App cli{"ratchet"};
+  cli.require_subcommand(1);
+  RegisterAll(cli);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses from the back
+  cli.parse(reversed);
+}
+
+}  // namespace app
