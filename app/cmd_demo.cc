@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/fit_tables.h"
 #include "app/io/atomic_file.h"
 #include "app/io/csv.h"
 #include "app/io/diagnostics.h"
@@ -67,13 +68,17 @@ std::string Fixed(double v, int digits) {
   return o.str();
 }
 
-void RunDemo(const std::string& out, int jobs, bool quiet) {
+void RunDemo(const std::string& out, const std::string& sweep_source, int jobs, bool quiet) {
   fs::create_directories(out);
   const std::string sweep_file = (fs::path(out) / "demo-sweep.yaml").string();
   const std::string sweep_dir = (fs::path(out) / "sweep").string();
   const std::string material = (fs::path(out) / "material.yaml").string();
   const fs::path export_dir = fs::path(out) / "export";
-  rio::WriteFileAtomically(sweep_file, DemoSweepYaml());
+  // The sweep is copied into DIR so the run can be repeated from DIR alone; a user's sweep must
+  // have the demo's two axes (loading.P0_over_kn, loading.stages[1].dsigma) and a base scene
+  // given as `default` (a relative base path would no longer resolve from DIR).
+  rio::WriteFileAtomically(sweep_file,
+                           sweep_source.empty() ? DemoSweepYaml() : rio::ReadWholeFile(sweep_source));
 
   // 1. Virtual-lab runs.
   std::vector<std::string> sweep = {"sweep", sweep_file, "--out", sweep_dir};
@@ -129,21 +134,24 @@ void RunDemo(const std::string& out, int jobs, bool quiet) {
 
   // 5. M_R against theta with the fitted k-theta law; 6. the report.
   const material::MaterialFile m = material::ReadMaterialFile(material);
-  const int c_p0 = fresh.ColumnIndex("loading.P0_over_kn");
-  const int c_ds = fresh.ColumnIndex("loading.stages[1].dsigma");
   const int c_mr = fresh.ColumnIndex("M_R");
-  std::map<std::string, rio::PlotSeries> by_p0;
-  // P0 in kPa: P0_over_kn x k_n / thickness, with the demo's k_n = 1e8 N/m and 1 m disks.
-  constexpr double kDemoKnPerThickness_kPa = 1.0e8 / 1.0 / 1000.0;
+  // Each finished run's P0 [kPa] and Delta sigma, from its summary.yaml (DESIGN §8).
+  std::vector<RunSummary> runs(fresh.rows.size());
+  for (std::size_t r = 0; r < fresh.rows.size(); ++r) {
+    if (fresh.rows[r][static_cast<std::size_t>(c_status)] != "done") continue;
+    runs[r] = ReadRunSummary(
+        (fs::path(sweep_dir) / "members" / fresh.rows[r][static_cast<std::size_t>(c_id)]).string(),
+        {});
+  }
+  std::map<double, rio::PlotSeries> by_p0;
   double theta_min = INFINITY, theta_max = 0;
-  for (const auto& row : fresh.rows) {
-    const double p0 = Number(row[static_cast<std::size_t>(c_p0)]) * kDemoKnPerThickness_kPa;
-    const double ds = Number(row[static_cast<std::size_t>(c_ds)]);
-    const double mr = Number(row[static_cast<std::size_t>(c_mr)]) * p0;
-    if (!std::isfinite(mr)) continue;
+  for (std::size_t r = 0; r < fresh.rows.size(); ++r) {
+    const double p0 = runs[r].P0, ds = runs[r].dsigma;
+    const double mr = Number(fresh.rows[r][static_cast<std::size_t>(c_mr)]) * p0;
+    if (!std::isfinite(mr) || !(p0 > 0)) continue;
     const double theta = (2.0 + ds) * p0;  // 2D trace at the peak (docs/calibration.md)
-    auto& s = by_p0["P0 = " + Fixed(p0, 3) + " kPa"];
-    s.title = "P0 = " + Fixed(p0, 3) + " kPa";
+    auto& s = by_p0[p0];
+    s.title = "P0 = " + Fixed(p0, 3) + " " + runs[r].stress_unit;
     s.x.push_back(theta);
     s.y.push_back(mr / 1000.0);
     theta_min = std::min(theta_min, theta);
@@ -176,17 +184,20 @@ void RunDemo(const std::string& out, int jobs, bool quiet) {
     std::cerr << "ratchet: warning: " << e.what() << '\n';
   }
 
-  std::cout << "\nratchet demo: virtual-lab runs (" << sweep_dir << "/index.csv)\n";
+  std::cout << "\nratchet demo: virtual-lab runs (" << sweep_dir << "/index.csv; M_R in MPa with P0 in "
+            << "kPa: M_R[P0] x P0)\n";
   std::cout << std::left << std::setw(7) << "run" << std::setw(9) << "P0[kPa]" << std::setw(7)
             << "dsigma" << std::setw(10) << "M_R[MPa]" << std::setw(7) << "zeta" << std::setw(11)
             << "rate[1/N]" << std::setw(9) << "B_L" << std::setw(9) << "B_U" << "regime\n";
   const int c_rate = fresh.ColumnIndex("strain_rate"), c_bl = fresh.ColumnIndex("B_L"),
             c_bu = fresh.ColumnIndex("B_U"), c_reg = fresh.ColumnIndex("regime");
-  for (const auto& row : fresh.rows) {
+  for (std::size_t r = 0; r < fresh.rows.size(); ++r) {
+    const auto& row = fresh.rows[r];
     auto cell = [&](int c) { return row[static_cast<std::size_t>(c)]; };
-    const double p0 = Number(cell(c_p0)) * kDemoKnPerThickness_kPa;
-    std::cout << std::setw(7) << cell(c_id) << std::setw(9) << Fixed(p0, 3) << std::setw(7)
-              << cell(c_ds) << std::setw(10) << Fixed(Number(cell(c_mr)) * p0 / 1000.0, 4)
+    const double p0 = runs[r].P0;  // 0 for a member that did not finish
+    std::cout << std::setw(7) << cell(c_id) << std::setw(9) << Fixed(p0 > 0 ? p0 : NAN, 3)
+              << std::setw(7) << Fixed(p0 > 0 ? runs[r].dsigma : NAN, 3) << std::setw(10)
+              << Fixed(Number(cell(c_mr)) * p0 / 1000.0, 4)
               << std::setw(7) << Fixed(Number(cell(c_zeta)), 3) << std::setw(11)
               << Fixed(Number(cell(c_rate)), 3) << std::setw(9) << Fixed(Number(cell(c_bl)), 3)
               << std::setw(9) << Fixed(Number(cell(c_bu)), 3)
@@ -213,15 +224,18 @@ void RegisterDemo(CLI::App& cli) {
   auto* cmd = cli.add_subcommand(
       "demo", "The main job on the built-in sweep: runs, fits, calibration, export, report");
   struct Args {
-    std::string out = "demo-out";
+    std::string out = "demo-out", sweep;
     int jobs = 0;
     bool quiet = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--out", a->out, "output directory (default: demo-out)");
   cmd->add_option("--jobs", a->jobs, "parallel runs (default: all cores)");
+  cmd->add_option("--sweep", a->sweep,
+                  "run this sweep instead of the built-in data/sweeps/demo.yaml (same two axes, "
+                  "base: default)");
   cmd->add_flag("--quiet", a->quiet, "only the report");
-  cmd->callback([a]() { RunDemo(a->out, a->jobs, a->quiet); });
+  cmd->callback([a]() { RunDemo(a->out, a->sweep, a->jobs, a->quiet); });
 }
 
 }  // namespace app

@@ -5,3 +5,5 @@ ratchet_add_test(NAME simulate_test SOURCES simulate_test.cc LIBS ratchet_app LA
 add_dependencies(simulate_test ratchet)
 ratchet_add_test(NAME sweep_test SOURCES sweep_test.cc LIBS ratchet_app LABELS verification)
 add_dependencies(sweep_test ratchet)
+ratchet_add_test(NAME demo_test SOURCES demo_test.cc LIBS ratchet_io LABELS verification)
+add_dependencies(demo_test ratchet)
