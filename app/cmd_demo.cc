@@ -99,11 +99,33 @@ void RunDemo(const std::string& out, const std::string& sweep_source, int jobs, 
 
   // 3. Calibration over the sweep; 4. export.
   std::map<std::string, std::string> refused;
-  for (const std::string model : {"k-theta", "uzan", "mepdg", "strain-rate"}) {
+  for (const std::string model : {"k-theta", "uzan", "mepdg"}) {
     const std::string why = Step({"calibrate", sweep_dir, "--model", model, "--out", material,
                                   "--name", "ratchet-demo", "--quiet"},
                                  quiet, true);
     if (!why.empty()) refused[model] = why.substr(0, why.find('\n'));
+  }
+  // The strain-rate law (Eq. 27) describes ratcheting: it is fitted to the ratcheting runs only.
+  {
+    const rio::CsvTable t = rio::ReadCsv((fs::path(sweep_dir) / "index.csv").string());
+    const int c_regime = t.ColumnIndex("regime");
+    std::vector<std::string> args = {"calibrate"};
+    int ratcheting = 0;
+    for (const auto& row : t.rows) {
+      if (row[static_cast<std::size_t>(c_status)] == "done" &&
+          row[static_cast<std::size_t>(c_regime)] == "ratcheting") {
+        args.push_back((fs::path(sweep_dir) / "members" / row[static_cast<std::size_t>(c_id)]).string());
+        ++ratcheting;
+      }
+    }
+    args.insert(args.end(), {"--model", "strain-rate", "--out", material, "--name", "ratchet-demo",
+                             "--quiet"});
+    if (ratcheting >= 2) {
+      const std::string why = Step(args, quiet, true);
+      if (!why.empty()) refused["strain-rate"] = why.substr(0, why.find('\n'));
+    } else {
+      refused["strain-rate"] = "fewer than two ratcheting runs";
+    }
   }
   if (!fs::exists(material)) throw CommandError("no model could be calibrated (see above)");
   fs::create_directories(export_dir);

@@ -148,6 +148,12 @@ SteadyState AnalyseSteadyState(const std::vector<CycleRecord>& cycles, const Ana
   }
   if (collapse) {
     s.regime = Regime::kCollapse;
+  } else if (rate < -2.0 * se && rate < -def.shakedown_rate) {
+    // The permanent strain is still going back (dilation after the post-compaction): the run
+    // has not reached a steady state; no regime is claimed.
+    s.regime = Regime::kUndetermined;
+    why << "the permanent strain decreases (" << rate << " +- " << se
+        << " per cycle): no steady state within the run; run more cycles";
   } else if (!(rate > def.shakedown_rate) || !(rate > 2.0 * se)) {
     s.regime = Regime::kShakedown;
     why << "steady strain rate " << rate << " +- " << se << " per cycle is below "

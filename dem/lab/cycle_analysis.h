@@ -76,6 +76,7 @@ struct SteadyState {
 //  - the increments d_N = gamma_p(N) - gamma_p(N-1) of the last third of the cycles set the
 //    reference level; the window starts at the first cycle from which a running mean of d_N
 //    stays within two standard errors of that level;
+//  - undetermined: the rate is significantly negative (the strain still going back);
 //  - shakedown: the steady rate is below analysis.shakedown_rate, or not two standard errors
 //    above zero; collapse: the rate over the second half of the window exceeds that of the
 //    first half by more than four combined standard errors and 50 %; ratcheting otherwise.

@@ -63,6 +63,13 @@ TEST(AnalyseSteadyState, NoNetAccumulationIsShakedown) {
   EXPECT_EQ(AnalyseSteadyState(cycles, AnalysisDef{}).regime, Regime::kShakedown);
 }
 
+TEST(AnalyseSteadyState, DecreasingStrainClaimsNoRegime) {
+  const auto cycles = Cycles(60, -1e-5, 0.0, 1e-7, 4);
+  const SteadyState s = AnalyseSteadyState(cycles, AnalysisDef{});
+  EXPECT_EQ(s.regime, Regime::kUndetermined);
+  EXPECT_NE(s.note.find("decreases"), std::string::npos);
+}
+
 TEST(AnalyseSteadyState, GrowingRateIsCollapse) {
   std::vector<CycleRecord> cycles;
   for (int N = 1; N <= 60; ++N) {
