@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -93,6 +94,53 @@ TEST(Simulate, WritesTheRunDirectory) {
   int n = 0;
   while (std::getline(cycles, line)) ++n;
   EXPECT_EQ(n, 9);
+}
+
+TEST(Simulate, OptionalFieldOutputsAreWrittenOnlyWhenAsked) {
+  EXPECT_FALSE(fs::exists(StraightRun() + "/particle_displacements.csv"));
+  EXPECT_FALSE(fs::exists(StraightRun() + "/vtk"));
+  lab::BiaxialDef d = ParseScene(kScene, "scene");
+  d.stages[1].cycles = 2;
+  d.output.particle_displacements = true;
+  d.output.contact_displacements = true;
+  d.output.mobilised_angle_histogram = true;
+  d.output.vtk_every_cycles = 1;
+  SimulateOptions o;
+  o.out_dir = Dir("fields");
+  o.quiet = true;
+  ASSERT_TRUE(Simulate(d, o).completed);
+  // Fig. 4: one row per grain.
+  const std::string disp = Read(o.out_dir + "/particle_displacements.csv");
+  EXPECT_EQ(std::count(disp.begin(), disp.end(), '\n'), 65);  // header + 64 grains
+  EXPECT_THAT(disp, HasSubstr("id,x,y,radius,dx,dy,dphi"));
+  // Fig. 3: material-point displacements relative to the contact point are opposite (their
+  // midpoint is the reference), so s_i + s_j = 0 on every row.
+  std::istringstream contacts(Read(o.out_dir + "/contact_displacements.csv"));
+  std::string line;
+  std::getline(contacts, line);
+  EXPECT_EQ(line, "id_i,id_j,x,y,s_i_x,s_i_y,s_j_x,s_j_y");
+  int rows = 0;
+  while (std::getline(contacts, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    std::string c;
+    while (std::getline(cells, c, ',')) v.push_back(std::stod(c));
+    ASSERT_EQ(v.size(), 8u);
+    EXPECT_NEAR(v[4] + v[6], 0.0, 1e-15);
+    EXPECT_NEAR(v[5] + v[7], 0.0, 1e-15);
+    ++rows;
+  }
+  EXPECT_GT(rows, 64);  // a dense packing has more contacts than grains
+  // The mobilised-angle histogram counts every grain-grain contact once.
+  std::istringstream hist(Read(o.out_dir + "/mobilised_angle.csv"));
+  std::getline(hist, line);
+  double fraction = 0;
+  while (std::getline(hist, line)) fraction += std::stod(line.substr(line.rfind(',') + 1));
+  EXPECT_NEAR(fraction, 1.0, 1e-12);
+  // One VTK snapshot per cycle, with a point per grain.
+  const std::string vtk = Read(o.out_dir + "/vtk/cycle_000002.vtk");
+  EXPECT_THAT(vtk, HasSubstr("POINTS 64 double"));
+  EXPECT_TRUE(fs::exists(o.out_dir + "/vtk/cycle_000001.vtk"));
 }
 
 TEST(Simulate, RefusesToOverwriteARun) {
