@@ -5,7 +5,12 @@
 // through app/material/material_file.h, so that `ratchet export` reads exactly what is written.
 // A fit the data cannot support is refused with a non-zero exit and the reason, unless --force,
 // which writes it with the reason in `warnings`.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <sstream>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -13,6 +18,7 @@
 
 #include "app/commands.h"
 #include "app/io/csv.h"
+#include "app/io/plot.h"
 #include "app/fit_tables.h"
 #include "app/io/diagnostics.h"
 #include "app/material/material_file.h"
@@ -20,6 +26,7 @@
 #include "calibration/power_law.h"
 #include "calibration/resilient_fit.h"
 #include "models/catalog.h"
+#include "models/resilient.h"
 #include "models/units.h"
 
 namespace app {
@@ -49,7 +56,31 @@ struct Fitted {
   std::string theta_definition;
   std::vector<Origin> origins;  // one per observation, to name a refused point's file and line
   std::vector<std::string> notes;  // added to warnings (exponents not fitted, ...)
+  rio::PlotSpec plot;              // the data and the fitted law (written beside --out)
 };
+
+// Data points grouped into one series each, plus the fitted law's values at the same x as
+// lines (sorted by x within each group).
+void AddGroupedSeries(rio::PlotSpec* plot,
+                      const std::vector<std::string>& group,
+                      const std::vector<double>& x,
+                      const std::vector<double>& measured,
+                      const std::vector<double>& fitted) {
+  std::map<std::string, std::vector<std::size_t>> members;
+  for (std::size_t i = 0; i < x.size(); ++i) members[group[i]].push_back(i);
+  for (auto& [name, idx] : members) {
+    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+    rio::PlotSeries data{name, {}, {}, "points", false}, law{name + ", fit", {}, {}, "lines", false};
+    for (std::size_t i : idx) {
+      data.x.push_back(x[i]);
+      data.y.push_back(measured[i]);
+      law.x.push_back(x[i]);
+      law.y.push_back(fitted[i]);
+    }
+    plot->series.push_back(data);
+    plot->series.push_back(law);
+  }
+}
 
 std::string UtcNow() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -154,6 +185,24 @@ Fitted FitResilient(const Args& a, bool runs) {
   f.range.sigma_d = Span(sd);
   f.range.theta = Span(th);
   f.range.tau_oct = Span(tau);
+  if (f.fit.accepted) {
+    // M_R against theta per confining stress, with the model at the same states (Fig. 12).
+    const std::string u(models::ToString(unit));
+    std::vector<std::string> group;
+    std::vector<double> measured, fitted;
+    for (const calib::ResilientPoint& p : pts) {
+      std::ostringstream g;
+      g << "sigma3 = " << std::setprecision(4) << p.sigma3 << " " << u;
+      group.push_back(g.str());
+      measured.push_back(p.M_R);
+      fitted.push_back(calib::PredictResilientModulus(model, f.fit.parameters, p, pa));
+    }
+    f.plot.title = a.model + " fit: M_R against theta (lines: the model at each state)";
+    f.plot.x_label = "theta [" + u + "]";
+    f.plot.y_label = "M_R [" + u + "]";
+    f.plot.log_x = f.plot.log_y = true;
+    AddGroupedSeries(&f.plot, group, th, measured, fitted);
+  }
   return f;
 }
 
@@ -189,6 +238,22 @@ Fitted FitPolynomial(const Args& a, bool runs) {
   f.fit = calib::FitQuadratic(x, y, options);
   f.units = unit ? material::Units::Of(*unit) : material::Units::P0();
   f.range.dsigma = Span(x);
+  if (f.fit.accepted && !x.empty()) {
+    // The data and the fitted parabola against dsigma (Fig. 13).
+    f.plot.title = a.model + " fit: " + y_name + " against the deviator amplitude";
+    f.plot.x_label = unit ? "dsigma P0 [" + std::string(models::ToString(*unit)) + "]" : "dsigma [P0]";
+    f.plot.y_label = y_name;
+    f.plot.series.push_back({"data", x, y, "points", false});
+    rio::PlotSeries law{"a + b x + c x^2", {}, {}, "lines", false};
+    const double lo = *std::min_element(x.begin(), x.end());
+    const double hi = *std::max_element(x.begin(), x.end());
+    for (int i = 0; i <= 50; ++i) {
+      const double xi = lo + (hi - lo) * i / 50.0;
+      law.x.push_back(xi);
+      law.y.push_back(models::Quadratic(f.fit.parameters.data(), xi));
+    }
+    f.plot.series.push_back(law);
+  }
   return f;
 }
 
@@ -239,6 +304,35 @@ Fitted FitStrainRate(const Args& a, bool runs) {
   std::vector<double> ds;
   for (const calib::StrainRatePoint& p : pts) ds.push_back(p.dsigma);
   if (!ds.empty()) f.range.dsigma = Span(ds);
+  if (f.fit.accepted) {
+    // Measured rate against the law's prediction (Eq. 27; cf. Figs. 9-11): on the diagonal when
+    // the law holds.
+    rio::PlotSeries data{"runs", {}, {}, "points", false}, diagonal{"law = data", {}, {}, "lines", false};
+    for (const calib::StrainRatePoint& p : pts) {
+      double y = f.fit.Value("C");
+      for (std::size_t k = 1; k < f.fit.parameter_names.size(); ++k) {
+        const std::string& n = f.fit.parameter_names[k];
+        const double factor = n == "exp_p0" ? p.P0_over_kn : n == "exp_dsigma" ? p.dsigma
+                              : n == "exp_mu" ? p.mu : p.kt_over_kn;
+        y *= std::pow(factor, f.fit.parameters[k]);
+      }
+      data.x.push_back(y);
+      data.y.push_back(p.rate);
+    }
+    if (!data.x.empty()) {
+      const double lo = std::min(*std::min_element(data.x.begin(), data.x.end()),
+                                 *std::min_element(data.y.begin(), data.y.end()));
+      const double hi = std::max(*std::max_element(data.x.begin(), data.x.end()),
+                                 *std::max_element(data.y.begin(), data.y.end()));
+      diagonal.x = {lo, hi};
+      diagonal.y = {lo, hi};
+    }
+    f.plot.title = "strain-rate law (Eq. 27): measured against predicted";
+    f.plot.x_label = "law [1/cycle]";
+    f.plot.y_label = "measured d gamma / dN [1/cycle]";
+    f.plot.log_x = f.plot.log_y = true;
+    f.plot.series = {data, diagonal};
+  }
   return f;
 }
 
@@ -375,6 +469,23 @@ void Run(const Args& given) {
   }
   if (!replaced) m.models.push_back(entry);
   material::WriteMaterialFile(a.out, m);
+  // The data and the fitted law, beside the material file: MATERIAL_<model>.png.
+  std::string png;
+  if (!f.plot.series.empty()) {
+    const fs::path out(a.out);
+    png = (out.parent_path() / (out.stem().string() + "_" + a.model + ".png")).string();
+    if (rio::GnuplotAvailable()) {
+      try {
+        rio::WritePlot(f.plot, png);
+      } catch (const std::exception& e) {
+        std::cerr << "ratchet: warning: plot not written: " << e.what() << '\n';
+        png.clear();
+      }
+    } else {
+      std::cerr << "ratchet: warning: gnuplot not found; no plot written\n";
+      png.clear();
+    }
+  }
 
   if (!a.quiet) {
     std::cout << entry.model << " (" << entry.form << "), " << f.fit.num_residuals
@@ -383,7 +494,7 @@ void Run(const Args& given) {
       std::cout << "  " << name << " = " << est.value << " +- " << est.std_error << '\n';
     }
     for (const std::string& w : entry.warnings) std::cout << "warning: " << w << '\n';
-    std::cout << "wrote " << a.out << '\n';
+    std::cout << "wrote " << a.out << (png.empty() ? "" : ", " + png) << '\n';
   }
 }
 

@@ -47,6 +47,11 @@ TEST(Demo, RunsTheWholeJobOnASweep) {
   EXPECT_THAT(report, HasSubstr("k-theta"));
   EXPECT_TRUE(fs::exists(fs::path(out) / "sweep" / "index.csv"));
   EXPECT_TRUE(fs::exists(fs::path(out) / "material.yaml"));
+  // calibrate draws the data with each fitted law beside the material file (Figs. 9, 12).
+  for (const char* f : {"material_k-theta.png", "material_uzan.png", "material_mepdg.png",
+                        "mr_theta.png"}) {
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  }
   for (const char* f : {"card.yaml", "card.json", "kenlayer.txt", "gt-pave.txt", "material.csv",
                         "design-modulus.txt"}) {
     EXPECT_TRUE(fs::exists(fs::path(out) / "export" / f)) << f;
