@@ -231,7 +231,7 @@ void RunDemo(const std::string& out, const std::string& sweep_source, int jobs, 
               << "), r2 = " << Fixed(e.r2.value_or(NAN), 4) << ", " << e.n_points.value_or(0)
               << " runs\n";
     for (const auto& [name, est] : e.coefficients) {
-      std::cout << "    " << std::setw(10) << name << Fixed(est.value, 5) << " +- "
+      std::cout << "    " << std::setw(12) << name << Fixed(est.value, 5) << " +- "
                 << Fixed(est.std_error, 3) << '\n';
     }
     for (const auto& w : e.warnings) std::cout << "    warning: " << w << '\n';
