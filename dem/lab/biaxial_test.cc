@@ -35,6 +35,14 @@ constexpr char kCheckpointMagic[8] = {'R', 'C', 'H', 'K', 'L', 'A', 'B', '1'};
 constexpr double kRunawayShrink = 0.2;
 constexpr double kRunawayGrow = 5.0;
 constexpr double kMaxOverlapFraction = 0.5;
+// Kinetic-energy growth under a constant load. Between two checks the energy balance (energy.h)
+// bounds the kinetic energy: E_kin(now) <= E_kin(last) + E_elastic(last) + W(last -> now), W the
+// work of the applied wall forces, because dissipation is >= 0 and the elastic energy >= 0. The
+// balance closes to O(dt^2) (tests/dem/energy_balance_test.cc), so in a sound run the ratio of
+// E_kin(now) to that bound is <= 1 up to ~1e-3; an integration instability grows the stiffest
+// mode exponentially and crosses any factor within a few of its e-folding times. X = 2 leaves a
+// wide margin against false alarms and costs only ln 2 e-foldings of delay.
+constexpr double kKineticGrowthFactor = 2.0;
 
 std::int64_t Steps(double duration_ts, double dt_ts) {
   return std::max<std::int64_t>(1, std::llround(duration_ts / dt_ts));
@@ -213,8 +221,53 @@ void BiaxialTest::CheckHealth() const {
   if (!why.str().empty()) throw RunError(why.str());
 }
 
+void BiaxialTest::CheckKineticGrowth() {
+  const StageKind kind = def_.stages[static_cast<std::size_t>(stage_)].kind;
+  if (kind == StageKind::kCyclic) {  // the load changes: no bound of this form
+    ke_ref_valid_ = false;
+    return;
+  }
+  const dem::StoredEnergy e = world_->Stored();
+  const dem::EnergyLedger& l = world_->ledger();
+  const double work = l.boundary_work + l.external_work;
+  const double kinetic = e.Kinetic();
+  const double elastic = e.normal_elastic + e.tangential_elastic + e.wall_elastic;
+  if (ke_ref_valid_) {
+    const double supplied = std::max(0.0, work - ke_ref_work_);
+    const double bound = ke_ref_kinetic_ + ke_ref_elastic_ + supplied;
+    if (!std::isfinite(kinetic) || kinetic > kKineticGrowthFactor * bound) {
+      // Name the particle that carries the most kinetic energy.
+      const auto& p = world_->particles();
+      std::size_t worst = 0;
+      double worst_e = -1;
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        const double ek = 0.5 * p.mass[k] * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]);
+        if (ek > worst_e) {
+          worst_e = ek;
+          worst = k;
+        }
+      }
+      std::ostringstream why;
+      why << "kinetic energy grew without a load increase at t = " << time() << " t_s (step "
+          << world_->step_count() << "): E_kin = " << kinetic << " J/m, more than "
+          << kKineticGrowthFactor << " x the " << bound
+          << " J/m the state at the last check (t = " << ke_ref_t_ << " t_s: E_kin "
+          << ke_ref_kinetic_ << ", E_elastic " << ke_ref_elastic_
+          << ") and the load's work since (" << supplied << ") can supply; fastest particle index "
+          << worst << " (E_kin " << worst_e << " J/m); dt too large for the stiffest contact?";
+      throw RunError(why.str());
+    }
+  }
+  ke_ref_valid_ = true;
+  ke_ref_kinetic_ = kinetic;
+  ke_ref_elastic_ = elastic;
+  ke_ref_work_ = work;
+  ke_ref_t_ = time();
+}
+
 void BiaxialTest::TakeSample(BiaxialObserver* obs) {
   CheckHealth();
+  CheckKineticGrowth();
   if (!obs) return;
   SampleRow r = Measure();
   const StageDef& s = def_.stages[static_cast<std::size_t>(stage_)];
@@ -461,6 +514,7 @@ void BiaxialTest::Restore(std::istream& in) {
   }
   Get(in, acc_.get());
   world_->Restore(in);
+  ke_ref_valid_ = false;
 }
 
 std::uint64_t BiaxialTest::StateHash() const {

@@ -106,6 +106,9 @@ class BiaxialTest {
   void EndStage(const std::string& how, BiaxialObserver* obs);
   void TakeSample(BiaxialObserver* obs);
   void CheckHealth() const;
+  // Kinetic-energy growth without a load increase (compression and hold stages, where the
+  // applied stresses are constant): see kKineticGrowthFactor in biaxial_test.cc.
+  void CheckKineticGrowth();
   bool Equilibrated(const EquilibriumDef& until, std::string* status) const;
 
   BiaxialDef def_;
@@ -121,6 +124,9 @@ class BiaxialTest {
   std::vector<CycleRecord> cycles_;
   std::vector<StageEnd> stage_ends_;
   std::unique_ptr<CycleAccumulator> acc_;
+  // --- not saved: the kinetic-growth guard's last check (re-taken after a restore)
+  bool ke_ref_valid_ = false;
+  double ke_ref_kinetic_ = 0, ke_ref_elastic_ = 0, ke_ref_work_ = 0, ke_ref_t_ = 0;
 };
 
 }  // namespace lab

@@ -166,6 +166,32 @@ TEST(BiaxialTest, ExcessiveOverlapStopsTheRunWithADiagnostic) {
   }
 }
 
+TEST(BiaxialTest, KineticEnergyGrowthUnderAConstantLoadStopsTheRun) {
+  // dt = 2.25 t_s, 30 x Validate()'s limit, on a stiff packing (P0 = 1e-6 k_n): the stiffest
+  // mode grows exponentially while the overlaps stay far below half a radius, so neither the
+  // NaN nor the overlap guard fires first; the energy balance bound does, during compression.
+  BiaxialDef d = SmallScene(64, 0.1, 500, 1);
+  d.p0_over_kn = 1e-6;
+  d.numerics.dt = 2.25;
+  d.stages.resize(1);
+  BiaxialTest test(d);
+  try {
+    test.Run(nullptr);
+    FAIL() << "the run should have stopped";
+  } catch (const RunError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("kinetic energy grew without a load increase"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("E_kin"), std::string::npos) << what;
+    EXPECT_NE(what.find("t_s"), std::string::npos) << what;
+  }
+  // The same scene at the default dt runs through its compression without the guard firing.
+  d.numerics.dt = 0.05;
+  d.stages[0].until.max_time = 5000;
+  BiaxialTest sound(d);
+  EXPECT_TRUE(sound.Run(nullptr));
+}
+
 TEST(BiaxialTest, RestoreRefusesAForeignCheckpoint) {
   BiaxialTest test(SmallScene(64, 0.2, 400, 1));
   std::stringstream junk("not a checkpoint");
