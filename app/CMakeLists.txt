@@ -28,6 +28,7 @@ add_library(ratchet_app
   simulate.cc
   cmd_fit.cc
   fit_loops.cc
+  study_stability.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cc)
 target_include_directories(ratchet_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ratchet_app PRIVATE RATCHET_VERSION_STRING="${RATCHET_VERSION}")
@@ -44,7 +45,8 @@ add_executable(ratchet
   registry.cc
   cmd_demo.cc
   ${CMAKE_CURRENT_BINARY_DIR}/demo_sweep.cc
-  cmd_simulate.cc)
+  cmd_simulate.cc
+  cmd_study.cc)
 target_link_libraries(ratchet PRIVATE ratchet_app ratchet_io models CLI11::CLI11)
 ratchet_warnings(ratchet)
 # Put the program at build/ratchet, where README and DESIGN §9 say it is.

@@ -33,5 +33,6 @@ void RegisterLab(CLI::App& app);        // ratchet lab        (app/cmd_lab.cc)
 void RegisterExport(CLI::App& app);     // ratchet export     (app/cmd_export.cc)
 void RegisterSimulate(CLI::App& app);   // ratchet simulate   (app/cmd_simulate.cc)
 void RegisterSweep(CLI::App& app);      // ratchet sweep      (app/cmd_sweep.cc)
+void RegisterStudy(CLI::App& app);      // ratchet study      (app/cmd_study.cc)
 
 }  // namespace app

@@ -14,6 +14,7 @@ void RegisterAll(CLI::App& cli) {
   RegisterCalibrate(cli);
   RegisterLab(cli);
   RegisterExport(cli);
+  RegisterStudy(cli);
 }
 
 void RunCommand(const std::vector<std::string>& args) {

@@ -7,3 +7,5 @@ ratchet_add_test(NAME sweep_test SOURCES sweep_test.cc LIBS ratchet_app LABELS v
 add_dependencies(sweep_test ratchet)
 ratchet_add_test(NAME demo_test SOURCES demo_test.cc LIBS ratchet_io LABELS verification)
 add_dependencies(demo_test ratchet)
+ratchet_add_test(NAME study_test SOURCES study_test.cc LIBS ratchet_app LABELS verification)
+add_dependencies(study_test ratchet)
