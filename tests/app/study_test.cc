@@ -100,6 +100,8 @@ TEST(StudyStability, DtLimitIsConservativeWithinAFactorOf20OnTwoDisksAndAPacking
     const double limit = ValidateDtLimit(d);
     const double blow = MeasureBlowUpDt(d, 0.5 * limit, 30 * limit, 8);
     ASSERT_TRUE(std::isfinite(blow)) << n;
+    std::printf("N = %d: limit %.4g t_s, blow-up %.4g t_s (%.3g x the limit)\n", n, limit, blow,
+                blow / limit);
     EXPECT_GT(blow, limit) << "N = " << n << ": the estimate is not conservative";
     EXPECT_LT(blow, 20 * limit) << "N = " << n << ": the estimate is too pessimistic";
     // The run at the limit itself is sound.
