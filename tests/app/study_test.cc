@@ -79,6 +79,17 @@ TEST(StudyStability, KineticGrowthGuardFiresAboveTheLimitAtLowPressure) {
   EXPECT_NE(e.find("t_s"), std::string::npos) << e;
 }
 
+TEST(StudyStability, NonFiniteGuardFiresWhenTheStateOverflows) {
+  // dt = 1e200 t_s (Validate() bypassed): the first steps overflow the wall positions to inf.
+  lab::BiaxialDef d = Small(64);
+  d.numerics.dt = 1e200;
+  d.walls.damping_time = 1e210;
+  d.stages[0].until.check_every = 1e200;
+  d.output.sample_interval = 1e200;
+  const std::string e = RunErrorOf(d);
+  EXPECT_NE(e.find("not finite"), std::string::npos) << e;
+}
+
 TEST(StudyStability, RunawayWallGuardFiresOnATensileConfinement) {
   // A confining "pressure" that pulls (P0 < 0, which Validate() refuses: built here without
   // it): the mobile walls accelerate outwards and leave the sample.
