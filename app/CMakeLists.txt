@@ -6,7 +6,8 @@ add_library(ratchet_io
   io/yaml_reader.cc
   io/csv.cc
   io/atomic_file.cc
-  io/plot.cc)
+  io/plot.cc
+  io/quoted.cc)
 target_include_directories(ratchet_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ratchet_io PUBLIC yaml-cpp)
 ratchet_warnings(ratchet_io)

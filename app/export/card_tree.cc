@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/io/csv.h"
+#include "app/io/quoted.h"
 
 namespace exporter {
 
@@ -18,33 +19,10 @@ CardNode CardNode::Number(double x) {
 
 namespace {
 
-// JSON string escaping; the result is also a valid YAML double-quoted scalar.
-std::string Quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned char>(c));
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
 std::string Scalar(const CardNode& n) {
   switch (n.kind) {
     case CardNode::Kind::kNull: return "null";
-    case CardNode::Kind::kString: return Quoted(n.text);
+    case CardNode::Kind::kString: return rio::DoubleQuoted(n.text);
     case CardNode::Kind::kNumber:
       // inf is not JSON; the material reader refuses non-finite numbers, so this cannot occur
       // for a valid material, but keep the output parseable.
@@ -145,7 +123,7 @@ void Json(const CardNode& n, int indent, std::ostringstream& o) {
     }
     o << "{\n";
     for (std::size_t i = 0; i < n.entries.size(); ++i) {
-      o << pad << Quoted(n.entries[i].first) << ": ";
+      o << pad << rio::DoubleQuoted(n.entries[i].first) << ": ";
       Json(n.entries[i].second, indent + 2, o);
       o << (i + 1 < n.entries.size() ? ",\n" : "\n");
     }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "app/io/atomic_file.h"
+#include "app/io/quoted.h"
 #include "app/io/csv.h"
 #include "app/io/diagnostics.h"
 #include "app/io/yaml_reader.h"
@@ -268,27 +269,8 @@ MaterialFile ParseMaterialFile(const std::string& text, const std::string& name)
 
 namespace {
 
-// Always double-quoted, so that no value is re-typed on reading ("no", "1e3", "P0: x").
-std::string Q(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned char>(c));
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
+// Always double-quoted (rio::DoubleQuoted), so that no value is re-typed on reading.
+std::string Q(const std::string& s) { return rio::DoubleQuoted(s); }
 
 std::string Num(double x) { return rio::FormatDouble(x); }
 
