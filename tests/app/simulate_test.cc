@@ -20,6 +20,7 @@
 #include "app/commands.h"
 #include "app/io/atomic_file.h"
 #include "app/scene_yaml.h"
+#include "tests/app/process_util.h"
 
 namespace app {
 namespace {
@@ -182,42 +183,18 @@ TEST(Simulate, ResumeRefusesADifferentScene) {
 }
 
 int RunBinary(const std::vector<std::string>& args, std::string* err) {
-  const std::string err_path = Dir("stderr.txt");
-  std::string cmd = std::string(RATCHET_BINARY_DIR) + "/ratchet";
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " > /dev/null 2> '" + err_path + "'";
-  const int status = std::system(cmd.c_str());
-  if (err) *err = Read(err_path);
-  return WEXITSTATUS(status);
+  return testutil::RunRatchet(args, Dir("stderr.txt"), err);
 }
 
 TEST(Simulate, KillMinus9ThenResumeIsIdenticalToAStraightRun) {
   const std::string d = Dir("killed");
   const std::string scene = Dir("kill_scene.yaml");
   rio::WriteFileAtomically(scene, kScene);
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string bin = std::string(RATCHET_BINARY_DIR) + "/ratchet";
-    execl(bin.c_str(), bin.c_str(), "simulate", scene.c_str(), "--out", d.c_str(), "--quiet",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  // Kill as soon as a checkpoint from the cyclic stage exists (the second one written).
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  bool killed = false;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (fs::exists(d + "/cycles.csv")) {
-      kill(pid, SIGKILL);
-      killed = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(killed) << "the run ended before it could be killed";
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before the kill";
+  // Kill as soon as the first cycle of the cyclic stage is complete (cycles.csv written).
+  const testutil::KillOutcome k = testutil::RunRatchetAndKillWhen(
+      {"simulate", scene, "--out", d, "--quiet"}, [&] { return fs::exists(d + "/cycles.csv"); });
+  ASSERT_TRUE(k.killed) << "the run ended before it could be killed";
+  ASSERT_TRUE(k.signalled) << "the run finished before the kill";
   ASSERT_FALSE(fs::exists(d + "/summary.yaml"));
   std::string err;
   ASSERT_EQ(RunBinary({"simulate", scene, "--out", d, "--resume", "--quiet"}, &err), 0) << err;

@@ -19,6 +19,7 @@
 #include "app/io/csv.h"
 #include "app/io/diagnostics.h"
 #include "app/sweep_def.h"
+#include "tests/app/process_util.h"
 
 namespace app {
 namespace {
@@ -101,18 +102,11 @@ const std::string& StraightSweep() {
   return dir;
 }
 
-std::string Bin() { return std::string(RATCHET_BINARY_DIR) + "/ratchet"; }
-
 int RunBinary(const std::vector<std::string>& args,
               std::string* err,
               const std::string& prefix = "") {
-  const std::string err_path = Dir("stderr_" + std::to_string(std::rand()) + ".txt");
-  std::string cmd = prefix + Bin();
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " > /dev/null 2> '" + err_path + "'";
-  const int status = std::system(cmd.c_str());
-  if (err) *err = rio::ReadWholeFile(err_path);
-  return WEXITSTATUS(status);
+  return testutil::RunRatchet(args, Dir("stderr_" + std::to_string(std::rand()) + ".txt"), err,
+                              prefix);
 }
 
 std::string ErrorOf(const std::string& sweep_text) {
@@ -360,38 +354,14 @@ TEST(Sweep, BadSweepFileFailsWithFileLineAndKey) {
 TEST(Sweep, KillMinus9ThenResumeGivesTheIndexOfAStraightSweep) {
   const std::string sweep = WriteSweep("killed", kSweep);
   const std::string out = Dir("killed_out");
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string bin = Bin();
-    execl(bin.c_str(),
-          bin.c_str(),
-          "sweep",
-          sweep.c_str(),
-          "--out",
-          out.c_str(),
-          "--jobs",
-          "1",
-          "--quiet",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
   // Kill once the index shows a member done and the next one has a checkpoint to resume from.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  bool killed = false;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (fs::exists(out + "/members/m0001/checkpoint.bin") && fs::exists(out + "/index.csv") &&
-        rio::ReadWholeFile(out + "/index.csv").find(",done,") != std::string::npos) {
-      kill(pid, SIGKILL);
-      killed = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(killed) << "the sweep ended before it could be killed";
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before the kill";
+  const testutil::KillOutcome k = testutil::RunRatchetAndKillWhen(
+      {"sweep", sweep, "--out", out, "--jobs", "1", "--quiet"}, [&] {
+        return fs::exists(out + "/members/m0001/checkpoint.bin") && fs::exists(out + "/index.csv") &&
+               rio::ReadWholeFile(out + "/index.csv").find(",done,") != std::string::npos;
+      });
+  ASSERT_TRUE(k.killed) << "the sweep ended before it could be killed";
+  ASSERT_TRUE(k.signalled) << "the sweep finished before the kill";
   EXPECT_EQ(Column(out, 0, "status"), "done");
   EXPECT_EQ(Column(out, 1, "status"), "running");
   EXPECT_EQ(Column(out, 3, "status"), "pending");
