@@ -26,7 +26,6 @@ void RegisterSimulate(CLI::App& cli) {
                                     : ReadScene(args->scene);
     SimulateOptions opt;
     opt.out_dir = args->out;
-    opt.scene_source = args->scene;
     opt.resume = args->resume;
     opt.quiet = args->quiet;
     const SimulateOutcome r = Simulate(def, opt);

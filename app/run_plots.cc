@@ -10,8 +10,7 @@ namespace app {
 
 namespace fs = std::filesystem;
 
-bool WriteRunPlots(const lab::BiaxialDef& def, const std::string& run_dir) {
-  (void)def;
+bool WriteRunPlots(const std::string& run_dir) {
   if (!rio::GnuplotAvailable()) {
     std::cerr << "ratchet: warning: gnuplot not found; no plots written\n";
     return false;

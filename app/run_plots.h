@@ -6,12 +6,10 @@
 
 #include <string>
 
-#include "dem/lab/biaxial_def.h"
-
 namespace app {
 
 // Writes the plots; when gnuplot is missing or fails, prints a warning to stderr and returns
 // false (the run's numbers are unaffected).
-bool WriteRunPlots(const lab::BiaxialDef& def, const std::string& run_dir);
+bool WriteRunPlots(const std::string& run_dir);
 
 }  // namespace app

@@ -198,8 +198,6 @@ class RunWriter : public lab::BiaxialObserver {
   CycleSnapshot snapshot_;
 };
 
-bool cycles_empty(const lab::BiaxialTest& test) { return test.cycles().empty(); }
-
 bool ReadCheckpoint(const std::string& path, CheckpointHeader* h, std::string* body) {
   if (!fs::exists(path)) return false;
   const std::string data = rio::ReadWholeFile(path);
@@ -280,10 +278,10 @@ SimulateOutcome Simulate(const lab::BiaxialDef& def, const SimulateOptions& opt)
   }
   rio::WriteFileAtomically((dir / "cycles.csv").string(), CyclesCsv(test.cycles()));
   rio::WriteFileAtomically(outcome.summary_path, SummaryYaml(def, test.cycles(), facts));
-  if (def.output.plots) WriteRunPlots(def, opt.out_dir);
+  if (def.output.plots) WriteRunPlots(opt.out_dir);
   // The hysteresis block of summary.yaml: `ratchet fit DIR`, with its defaults (steady window of
   // the summary, loading.dsigma). A run too short or too noisy for the fit keeps `{}` and says why.
-  if (!cycles_empty(test)) {
+  if (!test.cycles().empty()) {
     try {
       FitArgs fit;
       fit.input = opt.out_dir;

@@ -10,7 +10,6 @@ namespace app {
 
 struct SimulateOptions {
   std::string out_dir;
-  std::string scene_source;  // where the scene came from, for provenance ("data/scenes/x.yaml")
   bool resume = false;       // continue from DIR/checkpoint.bin if there is one
   bool quiet = false;        // no progress even on a terminal
   // Stop (as a kill would) after this many checkpoints have been written; 0 = never. For tests

@@ -84,14 +84,12 @@ std::string Reason(const std::exception& e) {
 
 // Runs one member into its run directory; never throws.
 // `skipped`: the member was complete already (--resume), so it took no time now.
-SweepRow RunMember(
-    const SweepDef& def, const SweepMember& m, const std::string& dir, bool resume, bool* skipped) {
+SweepRow RunMember(const SweepMember& m, const std::string& dir, bool resume, bool* skipped) {
   *skipped = false;
   if (!m.def) return StatusRow("failed: " + OneLine(m.error));
   try {
     SimulateOptions o;
     o.out_dir = dir;
-    o.scene_source = (def.source.empty() ? def.name : def.source) + " member " + m.id;
     o.resume = resume;
     o.quiet = true;
     const SimulateOutcome r = Simulate(*m.def, o);
@@ -237,7 +235,7 @@ SweepResult RunSweep(const SweepDef& def, const SweepOptions& opt) {
       }
       cv.notify_one();
       bool skipped = false;
-      SweepRow row = RunMember(def, def.members[i], result.members[i].dir, opt.resume, &skipped);
+      SweepRow row = RunMember(def.members[i], result.members[i].dir, opt.resume, &skipped);
       {
         std::lock_guard<std::mutex> lock(mu);
         events.push_back({i, std::move(row), skipped});
