@@ -30,6 +30,9 @@ add_library(ratchet_app
   cmd_fit.cc
   fit_loops.cc
   study_stability.cc
+  convergence_analysis.cc
+  study_convergence.cc
+  study_convergence_io.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cc)
 target_include_directories(ratchet_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ratchet_app PRIVATE RATCHET_VERSION_STRING="${RATCHET_VERSION}")

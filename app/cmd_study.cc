@@ -1,17 +1,19 @@
-// ratchet study stability [--out DIR] [--quick]   (DESIGN §9; docs/numerics.md)
-// (`ratchet study convergence SCENE.yaml --out DIR` is planned, issue 7, and not built yet.)
+// ratchet study stability [--out DIR] [--quick]                      (DESIGN §9; docs/numerics.md)
+// ratchet study convergence SCENE.yaml --out DIR [--tolerance T] [--quick] [--jobs K] [--resume]
 #include <filesystem>
 #include <iostream>
 
 #include "app/commands.h"
 #include "app/io/atomic_file.h"
+#include "app/scene_yaml.h"
+#include "app/study_convergence.h"
 #include "app/study_stability.h"
 
 namespace app {
 
-void RegisterStudy(CLI::App& cli) {
-  auto* study = cli.add_subcommand("study", "Numerical studies: stability (convergence: planned)");
-  study->require_subcommand(1);
+namespace {
+
+void RegisterStability(CLI::App* study) {
   struct Args {
     std::string out = "study";
     bool quick = false;
@@ -35,6 +37,74 @@ void RegisterStudy(CLI::App& cli) {
                          "see the rows marked failed in " + csv);
     }
   });
+}
+
+void RegisterConvergence(CLI::App* study) {
+  struct Args {
+    std::string scene, out;
+    ConvergenceOptions opt;
+    bool quick = false;
+    std::vector<std::string> integrators, results;
+    std::vector<double> dt, t0, n;
+    int replicas = 0;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = study->add_subcommand(
+      "convergence",
+      "Error of every result against run time over ladders of dt, t0, N and the integrator, "
+      "with the statistical errors beside; names the cheapest setting within --tolerance");
+  cmd->add_option("scene", args->scene, "scene file (docs/scenes.md); 'default' for the built-in")
+      ->required();
+  cmd->add_option("--out", args->opt.out_dir, "study directory to write (docs/numerics.md)")
+      ->required();
+  cmd->add_option("--tolerance", args->opt.tolerance,
+                  "relative error a setting must stay within (default 0.05)");
+  cmd->add_option("--jobs", args->opt.jobs, "runs at once (default: the number of cores)");
+  cmd->add_flag("--resume", args->opt.resume, "continue an interrupted study");
+  cmd->add_flag("--quiet", args->opt.quiet, "no progress display");
+  cmd->add_flag("--quick", args->quick, "three rungs per ladder and three replicas");
+  cmd->add_option("--integrators", args->integrators, "integrators of the dt ladder (gear5,verlet)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"gear5", "verlet"}));
+  cmd->add_option("--dt-fractions", args->dt, "dt ladder, fractions of the stability limit")
+      ->delimiter(',');
+  cmd->add_option("--t0-factors", args->t0, "t0 ladder, factors on the scene's loading period")
+      ->delimiter(',');
+  cmd->add_option("--n-factors", args->n, "N ladder, factors on the scene's particles")
+      ->delimiter(',');
+  cmd->add_option("--replicas", args->replicas, "seeds of the replica spread (>= 2)");
+  cmd->add_option("--results", args->results,
+                  "results that enter the tolerance (default: M_R,zeta,B_L,B_U,A_H_fit,"
+                  "strain_rate)")
+      ->delimiter(',');
+  cmd->callback([args]() {
+    const lab::BiaxialDef scene = args->scene == "default"
+                                      ? ParseScene(DefaultSceneYaml(), "default scene")
+                                      : ReadScene(args->scene);
+    ConvergenceLadders l = args->quick ? ConvergenceLadders::Quick() : ConvergenceLadders{};
+    if (!args->integrators.empty()) {
+      l.integrators.clear();
+      for (const std::string& s : args->integrators) {
+        l.integrators.push_back(s == "verlet" ? lab::IntegratorKind::kVerlet
+                                              : lab::IntegratorKind::kGear5);
+      }
+    }
+    if (!args->dt.empty()) l.dt_fractions = args->dt;
+    if (!args->t0.empty()) l.t0_factors = args->t0;
+    if (!args->n.empty()) l.n_factors = args->n;
+    if (args->replicas != 0) l.replicas = args->replicas;
+    if (!args->results.empty()) l.results = args->results;
+    RunConvergenceStudy(scene, l, args->opt, &std::cout);
+  });
+}
+
+}  // namespace
+
+void RegisterStudy(CLI::App& cli) {
+  auto* study = cli.add_subcommand("study", "Numerical studies: convergence and stability");
+  study->require_subcommand(1);
+  RegisterConvergence(study);
+  RegisterStability(study);
 }
 
 }  // namespace app

@@ -9,3 +9,6 @@ ratchet_add_test(NAME demo_test SOURCES demo_test.cc LIBS ratchet_io LABELS veri
 add_dependencies(demo_test ratchet)
 ratchet_add_test(NAME study_test SOURCES study_test.cc LIBS ratchet_app LABELS verification)
 add_dependencies(study_test ratchet)
+ratchet_add_test(NAME convergence_analysis_test SOURCES convergence_analysis_test.cc LIBS ratchet_app LABELS unit)
+ratchet_add_test(NAME study_convergence_test SOURCES study_convergence_test.cc LIBS ratchet_app LABELS verification)
+add_dependencies(study_convergence_test ratchet)

@@ -1,0 +1,220 @@
+// `ratchet study convergence SCENE.yaml --out DIR` (issue 7; DESIGN §9; docs/numerics.md): the
+// error of every result against the run time it took.
+//
+// The scene is run over one-at-a-time ladders around it:
+//   dt   a fraction of the integrator's stability limit (ValidateDtLimit), for each integrator;
+//   t0   a factor on the scene's loading periods (the quasi-static error);
+//   N    a factor on the number of particles;
+//   seed replicas of the scene itself (replica-to-replica statistical error).
+// The t0 and N ladders and the replicas share the scene itself as a rung ("base"). Every case is a
+// member of a sweep (app/sweep.h) in DIR, so the study runs on threads, resumes and isolates a
+// failing case like any sweep. For every result (M_R, zeta, B_L, B_U, A_H_fit, strain_rate) and
+// every rung it reports the relative error against the ladder's reference (convergence_analysis.h)
+// beside the cycle-to-cycle standard error of the run and the replica-to-replica spread, and it
+// names the cheapest rung of each ladder within a tolerance.
+//
+// DIR holds, besides the sweep's index.csv, sweep.resolved.yaml and members/<id>/:
+//   study.yaml           the ladders, the results counted and the tolerance (read back by
+//                        `ratchet simulate --tolerance --study DIR`)
+//   scene.resolved.yaml  the scene studied
+//   convergence.csv      one row per rung and result (kConvergenceColumns)
+//   convergence.png      work-precision: the largest counted error against wall time, one curve
+//                        per knob and integrator (and convergence_<result>.png per result)
+//   recommended.yaml     the cheapest setting within the tolerance
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "app/convergence_analysis.h"
+#include "dem/lab/biaxial_def.h"
+
+namespace app {
+
+// The results a study measures, in their column order, and the summary.yaml keys they come from.
+inline constexpr std::size_t kNumResults = 6;
+inline constexpr std::array<const char*, kNumResults> kConvergenceResults = {
+    "M_R", "zeta", "B_L", "B_U", "A_H_fit", "strain_rate"};
+
+enum class Knob { kDt, kT0, kN, kReplica };
+std::string ToString(Knob k);
+
+struct ConvergenceLadders {
+  std::vector<lab::IntegratorKind> integrators{lab::IntegratorKind::kGear5,
+                                               lab::IntegratorKind::kVerlet};
+  std::vector<double> dt_fractions{0.8, 0.4, 0.2, 0.1};  // of each integrator's dt limit
+  std::vector<double> t0_factors{0.5, 1.0, 2.0, 4.0};    // times the scene's cyclic periods
+  std::vector<double> n_factors{0.25, 0.5, 1.0, 2.0};    // times the scene's particles
+  int replicas = 4;                                       // seeds: scene seed + 0 .. replicas-1
+  // The results that enter the tolerance (all six are measured and written).
+  std::vector<std::string> results{kConvergenceResults.begin(), kConvergenceResults.end()};
+  // Three rungs per ladder and three replicas: about half the cost.
+  static ConvergenceLadders Quick();
+};
+
+// What is wrong with the ladders (empty when nothing): values out of range, repeated values,
+// fewer than two replicas, unknown result names.
+std::vector<std::string> LadderProblems(const ConvergenceLadders& ladders);
+
+struct ConvergenceCase {
+  std::string id;  // "base", "dt-gear5-0.4", "t0-x2", "N-x0.5", "seed-2"
+  lab::BiaxialDef def;
+  std::string refused;  // why def fails Validate(), else ""
+};
+
+// A rung of a ladder: which case runs it and its step h (convergence_analysis.h).
+struct LadderEntry {
+  Knob knob = Knob::kDt;
+  lab::IntegratorKind integrator = lab::IntegratorKind::kGear5;
+  double setting = 0.0;  // dt fraction, t0 factor, N factor, or the seed
+  double h = 0.0;        // dt [t_s], 1/t0 [1/t_s], 1/N; 0 for replicas
+  std::size_t case_index = 0;
+};
+
+struct ConvergencePlan {
+  lab::BiaxialDef scene;
+  ConvergenceLadders ladders;
+  std::vector<ConvergenceCase> cases;  // distinct runs, "base" first
+  std::vector<LadderEntry> entries;    // ladder order: dt per integrator, t0, N, replicas
+};
+
+// Throws app::CommandError when the scene has no cyclic stage or the ladders are bad.
+ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceLadders& ladders);
+
+// What one finished case measured (summary.yaml and hysteresis_cycles.csv of its run directory).
+struct CaseResult {
+  std::string status = "pending";  // "done" or "failed: <reason>"
+  std::string regime;              // permanent.regime
+  double wall_time_s;
+  double steps;
+  std::array<double, kNumResults> value;
+  std::array<double, kNumResults> cycle_stderr;  // cycle to cycle in the steady window
+};
+// Reads DIR/summary.yaml (and DIR/hysteresis_cycles.csv for the per-cycle B_L, B_U, A_H_fit);
+// absent figures are NaN. Throws rio::InputError naming the file when it cannot be read.
+CaseResult ReadCaseResult(const std::string& run_dir);
+
+struct ResultSummary {
+  std::string result;
+  // Enters the tolerance: measured on the scene itself, more than kNoiseSigmas cycle-to-cycle
+  // standard errors away from 0 and, for the strain rate, not in shakedown (where the rate is
+  // zero by classification and a relative error means nothing).
+  bool counted = false;
+  std::string note;      // why not counted
+  double base_value;
+  double rel_cycle_error;    // base cycle stderr / |base value|
+  double rel_replica_error;  // replica std / |replica mean|
+};
+
+struct ConvergenceRow {
+  std::size_t entry = 0;  // into ConvergencePlan::entries
+  std::size_t result = 0;
+  double value, cycle_stderr;
+  Reference reference;
+  // This rung is the reference itself (the finest rung, no extrapolation): its error is not
+  // known, rel_error is NaN and the rung is not a candidate for the tolerance.
+  bool is_reference = false;
+  double rel_error;  // against the reference (the replica mean for replicas)
+};
+
+struct ConvergenceAnalysis {
+  std::vector<CaseResult> cases;  // per plan case
+  std::vector<ResultSummary> results;  // per kConvergenceResults
+  std::vector<ConvergenceRow> rows;    // entry-major, kNumResults per entry
+  // The largest relative error over the counted results of an entry (NaN if the case did not
+  // finish, a counted result is missing, or the rung is the reference of a counted result).
+  std::vector<double> max_error;  // per entry
+};
+
+// `case_dirs[i]` is the run directory of plan.cases[i]; `status[i]` its sweep status.
+ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
+                                       const std::vector<std::string>& case_dirs,
+                                       const std::vector<std::string>& status);
+
+// The cheapest rung of a ladder (by wall time) whose counted errors are all within tolerance.
+struct KnobPick {
+  bool found = false;
+  std::size_t entry = 0;  // valid when found (else the most accurate finished rung, if any)
+  bool any = false;       // some rung finished
+  double error;           // its largest counted error
+};
+
+struct Recommendation {
+  double tolerance = 0.0;
+  KnobPick dt, t0, n;
+  bool within() const { return dt.found && t0.found && n.found; }
+  double estimated_error;  // dt.error + t0.error + n.error (errors of one-at-a-time ladders add)
+};
+Recommendation Recommend(const ConvergencePlan& plan, const ConvergenceAnalysis& a, double tol);
+
+// Files of DIR (see the top of this file). convergence.csv has one row per rung and result:
+//   knob, integrator, setting (dt fraction, t0 or N factor, or the seed), case, status, dt [t_s],
+//   t0 [t_s], particles, seed, wall_time_s, steps, result, counted (1: enters the tolerance),
+//   value, cycle_stderr, reference, reference_kind (richardson | finest | replica_mean),
+//   observed_order, rel_error, rel_cycle_error (cycle_stderr / |reference|), rel_replica_error
+//   (replica std / |replica mean|), dominant (discretisation | statistical), reference_note.
+// clang-format off
+inline constexpr const char* kConvergenceColumns[] = {
+    "knob", "integrator", "setting", "case", "status", "dt", "t0", "particles", "seed",
+    "wall_time_s", "steps", "result", "counted", "value", "cycle_stderr", "reference",
+    "reference_kind", "observed_order", "rel_error", "rel_cycle_error", "rel_replica_error",
+    "dominant", "reference_note"};
+// clang-format on
+std::string ConvergenceCsv(const ConvergencePlan& plan, const ConvergenceAnalysis& a);
+std::string RecommendationYaml(const ConvergencePlan& plan,
+                               const ConvergenceAnalysis& a,
+                               const Recommendation& r);
+std::string StudyYaml(const ConvergencePlan& plan, double tolerance);
+// Fixed-width report for the terminal.
+std::string ConvergenceReport(const ConvergencePlan& plan,
+                              const ConvergenceAnalysis& a,
+                              const Recommendation& r);
+
+struct ConvergenceOptions {
+  std::string out_dir;
+  double tolerance = 0.05;  // relative
+  int jobs = 0;             // threads (0 = hardware concurrency)
+  bool resume = false;
+  bool quiet = false;
+};
+
+struct ConvergenceOutcome {
+  ConvergencePlan plan;
+  ConvergenceAnalysis analysis;
+  Recommendation recommendation;
+};
+
+// Runs (or, with resume, completes) the study and writes DIR. Prints the report on `out` unless
+// null. Throws CommandError / rio::InputError.
+ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
+                                       const ConvergenceLadders& ladders,
+                                       const ConvergenceOptions& options,
+                                       std::ostream* out);
+
+// The plan of a study directory (study.yaml + scene.resolved.yaml), finished or not. Throws
+// rio::InputError naming the file and key.
+ConvergencePlan ReadConvergencePlan(const std::string& dir);
+
+// A finished study directory read back: its plan (study.yaml + scene.resolved.yaml) and the
+// analysis of its members. Throws rio::InputError naming the file and key, or CommandError when
+// members have not finished.
+struct StudyOnDisk {
+  ConvergencePlan plan;
+  ConvergenceAnalysis analysis;
+};
+StudyOnDisk ReadConvergenceStudy(const std::string& dir);
+
+// `ratchet simulate --tolerance`: the scene with the integrator, dt and cyclic periods of the
+// cheapest setting within `tol`. Throws CommandError when the study's scene differs from `scene`
+// in anything but name, seed, cycle counts, particles, numerics and output, or when no rung of
+// the dt or t0 ladder is within tol. `chosen` gets a one-line account.
+lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
+                               const StudyOnDisk& study,
+                               const std::string& study_dir,
+                               double tol,
+                               std::string* chosen);
+
+}  // namespace app
