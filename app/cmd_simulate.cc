@@ -1,9 +1,13 @@
 // ratchet simulate SCENE.yaml --out DIR [--resume] [--quiet]   (DESIGN §9)
+//          [--tolerance T [--study STUDY_DIR] [--jobs K]]     (issue 7; docs/numerics.md)
+#include <filesystem>
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/io/atomic_file.h"
 #include "app/scene_yaml.h"
 #include "app/simulate.h"
+#include "app/study_convergence.h"
 
 namespace app {
 
@@ -11,8 +15,10 @@ void RegisterSimulate(CLI::App& cli) {
   auto* cmd = cli.add_subcommand(
       "simulate", "Run one virtual biaxial test (scene YAML) into a run directory");
   struct Args {
-    std::string scene, out;
+    std::string scene, out, study;
     bool resume = false, quiet = false;
+    double tolerance = 0.0;
+    int jobs = 0;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("scene", args->scene, "scene file (docs/scenes.md); 'default' for the built-in")
@@ -20,10 +26,40 @@ void RegisterSimulate(CLI::App& cli) {
   cmd->add_option("--out", args->out, "run directory to write (DESIGN §8)")->required();
   cmd->add_flag("--resume", args->resume, "continue an interrupted run from its last checkpoint");
   cmd->add_flag("--quiet", args->quiet, "no progress display");
-  cmd->callback([args]() {
-    const lab::BiaxialDef def = args->scene == "default"
-                                    ? ParseScene(DefaultSceneYaml(), "default scene")
-                                    : ReadScene(args->scene);
+  auto* tol = cmd->add_option(
+      "--tolerance", args->tolerance,
+      "target relative error: take the integrator, dt and t0 of the cheapest setting within it "
+      "from a convergence study (--study, or one run first into DIR/convergence)");
+  cmd->add_option("--study", args->study,
+                  "directory of a finished `ratchet study convergence` of this scene")
+      ->needs(tol);
+  cmd->add_option("--jobs", args->jobs,
+                  "runs at once for the study that --tolerance runs without --study")
+      ->needs(tol);
+  cmd->callback([args, tol]() {
+    lab::BiaxialDef def = args->scene == "default"
+                              ? ParseScene(DefaultSceneYaml(), "default scene")
+                              : ReadScene(args->scene);
+    if (tol->count() > 0) {
+      std::string study = args->study;
+      if (study.empty()) {
+        // No study given: run the default one on this scene (resumable) and use it.
+        study = (std::filesystem::path(args->out) / "convergence").string();
+        ConvergenceOptions o;
+        o.out_dir = study;
+        o.tolerance = args->tolerance;
+        o.jobs = args->jobs;
+        o.resume = true;
+        o.quiet = args->quiet;
+        if (!(args->tolerance > 0.0)) throw CommandError("--tolerance must be > 0");
+        std::cout << "no --study given: running the convergence study first into " << study
+                  << "\n";
+        RunConvergenceStudy(def, ConvergenceLadders{}, o, args->quiet ? nullptr : &std::cout);
+      }
+      std::string chosen;
+      def = ApplyTolerance(def, ReadConvergenceStudy(study), study, args->tolerance, &chosen);
+      std::cout << "--tolerance: " << chosen << "\n";
+    }
     SimulateOptions opt;
     opt.out_dir = args->out;
     opt.resume = args->resume;
