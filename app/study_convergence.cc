@@ -13,6 +13,7 @@
 #include "app/commands.h"
 #include "app/io/csv.h"
 #include "app/io/diagnostics.h"
+#include "app/scene_yaml.h"
 #include "app/study_stability.h"
 #include "dem/lab/cycle_analysis.h"
 
@@ -140,8 +141,14 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
   plan.ladders = ladders;
   const double t0 = LastPeriod(scene);
 
-  // A case per distinct definition; the rungs that equal the scene share "base".
+  // A case per distinct definition: a rung that equals the scene, or an earlier rung, shares
+  // its run (a Verlet scene's dt is on the Verlet dt ladder, say).
   auto add_case = [&](const std::string& id, lab::BiaxialDef def) {
+    for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+      lab::BiaxialDef same = def;
+      same.name = plan.cases[i].def.name;
+      if (ResolvedSceneYaml(same) == ResolvedSceneYaml(plan.cases[i].def)) return i;
+    }
     if (id != "base") def.name = scene.name + "/" + id;
     ConvergenceCase c{id, def, ""};
     const std::vector<std::string> problems = def.Validate();
@@ -296,6 +303,10 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
     a.results.push_back(s);
   }
 
+  // With no result counted there is no error to speak of: every entry stays NaN.
+  const bool any_counted = std::any_of(a.results.begin(), a.results.end(),
+                                       [](const ResultSummary& r) { return r.counted; });
+
   // Rows: per ladder, the reference of every result.
   a.max_error.assign(plan.entries.size(), kNaN);
   std::vector<double> max_err(plan.entries.size(), 0.0);
@@ -354,7 +365,7 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
       }
       a.rows.push_back(row);
     }
-    if (c.status == "done" && !bad[e]) a.max_error[e] = max_err[e];
+    if (c.status == "done" && !bad[e] && any_counted) a.max_error[e] = max_err[e];
   }
   return a;
 }

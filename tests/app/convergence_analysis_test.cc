@@ -4,8 +4,12 @@
 #include "app/convergence_analysis.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <limits>
 #include <set>
 
@@ -166,6 +170,22 @@ TEST(ConvergencePlan, LaddersAroundTheSceneShareItsRun) {
   EXPECT_EQ(base_uses, 3);  // t0 x1, N x1, replica 0
 }
 
+TEST(ConvergencePlan, ARungEqualToTheSceneSharesItsRun) {
+  lab::BiaxialDef scene = Scene();
+  scene.numerics.integrator = lab::IntegratorKind::kVerlet;
+  scene.numerics.dt = 0.1 * ValidateDtLimit(scene);
+  const ConvergencePlan plan = PlanConvergence(scene, ConvergenceLadders{});
+  EXPECT_EQ(plan.cases.size(), 17u);
+  int shared = 0;
+  for (const LadderEntry& e : plan.entries) {
+    if (e.knob == Knob::kDt && e.integrator == lab::IntegratorKind::kVerlet && e.setting == 0.1) {
+      EXPECT_EQ(e.case_index, 0u);
+      ++shared;
+    }
+  }
+  EXPECT_EQ(shared, 1);
+}
+
 TEST(ConvergencePlan, RefusesASceneWithoutCyclesAndBadLadders) {
   lab::BiaxialDef d = Scene();
   d.stages.resize(1);
@@ -231,6 +251,100 @@ TEST(ConvergenceRecommendation, TakesTheCheapestRungWithinTheTolerance) {
   ASSERT_TRUE(r.dt.any);
   EXPECT_EQ(plan.cases[plan.entries[r.dt.entry].case_index].id, "dt-gear5-0.1");  // most accurate
   EXPECT_FALSE(r.within());
+}
+
+// Run directories with a summary.yaml each, written from a model of the results.
+std::vector<std::string> WriteSummaries(const ConvergencePlan& plan,
+                                        const std::string& name,
+                                        const std::function<double(const lab::BiaxialDef&)>& m_r) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(::testing::TempDir()) /
+                        ("ratchet_analysis_" + std::to_string(getpid()) + "_" + name);
+  fs::remove_all(root);
+  std::vector<std::string> dirs;
+  for (const ConvergenceCase& c : plan.cases) {
+    const fs::path d = root / c.id;
+    fs::create_directories(d);
+    const double steps = c.def.stages[1].period * c.def.stages[1].cycles / c.def.numerics.dt;
+    std::ofstream f(d / "summary.yaml");
+    f.precision(17);
+    f << "run: {steps: " << steps << ", wall_time_s: " << steps * c.def.sample.particles * 1e-7
+      << "}\nresilient:\n  M_R: {value: " << m_r(c.def) << ", stderr: 1e-6}\n"
+      << "  zeta: {value: 0.3, stderr: 1e-6}\n"
+      << "permanent:\n  strain_rate: {value: 0, stderr: 0}\n  regime: shakedown\n"
+      << "hysteresis: {}\n";
+    dirs.push_back(d.string());
+  }
+  return dirs;
+}
+
+ConvergenceLadders GearOnly() {
+  ConvergenceLadders l;
+  l.integrators = {lab::IntegratorKind::kGear5};
+  l.t0_factors = {1.0, 2.0, 4.0};
+  l.n_factors = {1.0, 2.0};
+  l.replicas = 3;
+  return l;
+}
+
+// M_R = 100 (1 + 50 dt^2) (1 + 100 / t0) (1 + 0.01 (seed - 1)): second order in dt, first order
+// in 1/t0, a 1 % spread over seeds; zeta constant; the strain rate 0 (shakedown).
+TEST(ConvergenceAnalysis, ExtrapolatesCleanLaddersThroughTheRunSummaries) {
+  const ConvergencePlan plan = PlanConvergence(Scene(), GearOnly());
+  const auto m_r = [](const lab::BiaxialDef& d) {
+    return 100.0 * (1.0 + 50.0 * d.numerics.dt * d.numerics.dt) *
+           (1.0 + 100.0 / d.stages[1].period) * (1.0 + 0.01 * (static_cast<double>(d.seed) - 1));
+  };
+  const std::vector<std::string> dirs = WriteSummaries(plan, "clean", m_r);
+  const ConvergenceAnalysis a =
+      AnalyseConvergence(plan, dirs, std::vector<std::string>(plan.cases.size(), "done"));
+  ASSERT_EQ(a.rows.size(), plan.entries.size() * kNumResults);
+  EXPECT_TRUE(a.results[0].counted);   // M_R
+  EXPECT_TRUE(a.results[1].counted);   // zeta
+  EXPECT_FALSE(a.results[5].counted);  // strain_rate: 0, shakedown
+  EXPECT_NEAR(a.results[0].rel_replica_error, 0.01 / 1.01, 1e-12);
+  EXPECT_NEAR(a.results[0].rel_cycle_error, 1e-6 / a.results[0].base_value, 1e-15);
+  for (const ConvergenceRow& row : a.rows) {
+    const LadderEntry& e = plan.entries[row.entry];
+    if (row.result != 0 || e.knob == Knob::kReplica || e.knob == Knob::kN) continue;
+    ASSERT_EQ(row.reference.kind, ReferenceKind::kRichardson) << row.reference.why;
+    const lab::BiaxialDef& d = plan.cases[e.case_index].def;
+    if (e.knob == Knob::kDt) {
+      EXPECT_NEAR(row.reference.order, 2.0, 1e-6);
+      EXPECT_NEAR(row.reference.value, 105.0, 1e-8);  // dt -> 0 at t0 = 2000
+      EXPECT_NEAR(row.rel_error, 50.0 * d.numerics.dt * d.numerics.dt, 1e-9);
+    } else {
+      EXPECT_NEAR(row.reference.order, 1.0, 1e-6);
+      EXPECT_NEAR(row.reference.value, 100.0 * (1.0 + 50.0 * 0.05 * 0.05), 1e-8);
+      EXPECT_NEAR(row.rel_error, 100.0 / d.stages[1].period, 1e-9);
+    }
+  }
+  // The cheapest within 4.9 %: dt = 0.4 of the limit (0.03 t_s: 4.5 %), t0 x 2 (2.5 %; x 1 is
+  // 5 %), and N x 1 (the results do not depend on N: 0 against N x 2, the reference).
+  const Recommendation r = Recommend(plan, a, 0.049);
+  ASSERT_TRUE(r.dt.found && r.t0.found && r.n.found);
+  EXPECT_EQ(plan.entries[r.dt.entry].setting, 0.4);
+  EXPECT_EQ(plan.entries[r.t0.entry].setting, 2.0);
+  EXPECT_EQ(plan.entries[r.n.entry].setting, 1.0);
+  EXPECT_EQ(r.n.error, 0.0);
+  EXPECT_NEAR(r.estimated_error, 50.0 * 0.03 * 0.03 + 100.0 / 4000.0, 1e-9);
+  std::filesystem::remove_all(std::filesystem::path(dirs[0]).parent_path());
+}
+
+TEST(ConvergenceAnalysis, NothingMeasuredMeansNoSettingIsWithinAnyTolerance) {
+  ConvergenceLadders only_m_r = GearOnly();
+  only_m_r.results = {"M_R"};
+  const ConvergencePlan plan = PlanConvergence(Scene(), only_m_r);
+  const std::vector<std::string> dirs = WriteSummaries(
+      plan, "nothing", [](const lab::BiaxialDef&) { return std::nan(""); });
+  const ConvergenceAnalysis a =
+      AnalyseConvergence(plan, dirs, std::vector<std::string>(plan.cases.size(), "done"));
+  for (double e : a.max_error) EXPECT_TRUE(std::isnan(e));
+  const Recommendation r = Recommend(plan, a, 1e9);
+  EXPECT_FALSE(r.dt.found);
+  EXPECT_FALSE(r.dt.any);
+  EXPECT_FALSE(r.within());
+  std::filesystem::remove_all(std::filesystem::path(dirs[0]).parent_path());
 }
 
 }  // namespace

@@ -57,7 +57,8 @@ std::vector<std::string> Args(std::vector<std::string> head, const std::vector<s
   return head;
 }
 
-// The study, run once for the whole file.
+// The study, run once for the whole file (CTest runs each TEST in a process of its own, so the
+// checks that need it are steps of one TEST).
 struct Study {
   std::string scene, dir;
   int status = -1;
@@ -84,9 +85,7 @@ const std::string& Text(const rio::CsvTable& t, std::size_t row, const std::stri
   return t.rows[row][t.ColumnIndex(col)];
 }
 
-TEST(StudyConvergence, WritesTheErrorOfEveryResultBesideItsStatisticalError) {
-  const Study& s = TheStudy();
-  ASSERT_EQ(s.status, 0) << s.err;
+void WritesTheErrorOfEveryResultBesideItsStatisticalError(const Study& s) {
   const rio::CsvTable t = rio::ReadCsv(s.dir + "/convergence.csv");
   ASSERT_EQ(t.header, std::vector<std::string>(std::begin(kConvergenceColumns),
                                                std::end(kConvergenceColumns)));
@@ -135,9 +134,7 @@ TEST(StudyConvergence, WritesTheErrorOfEveryResultBesideItsStatisticalError) {
   }
 }
 
-TEST(StudyConvergence, ReadsBackAndResumesWithoutRunningAgain) {
-  const Study& s = TheStudy();
-  ASSERT_EQ(s.status, 0) << s.err;
+void ReadsBackAndResumesWithoutRunningAgain(const Study& s) {
   const std::string csv = rio::ReadWholeFile(s.dir + "/convergence.csv");
   std::string err;
   // Without --resume the directory is refused.
@@ -169,9 +166,7 @@ TEST(StudyConvergence, ReadsBackAndResumesWithoutRunningAgain) {
   EXPECT_EQ(ConvergenceCsv(back.plan, back.analysis), csv);
 }
 
-TEST(StudyConvergence, SimulateWithAToleranceTakesTheStudysSetting) {
-  const Study& s = TheStudy();
-  ASSERT_EQ(s.status, 0) << s.err;
+void SimulateWithAToleranceTakesTheStudysSetting(const Study& s) {
   const StudyOnDisk study = ReadConvergenceStudy(s.dir);
   const lab::BiaxialDef scene = ReadScene(s.scene);
   // A tolerance loose enough for a rung of each ladder of so small a sample (N = 100).
@@ -200,9 +195,7 @@ TEST(StudyConvergence, SimulateWithAToleranceTakesTheStudysSetting) {
   fs::remove_all(run);
 }
 
-TEST(StudyConvergence, SimulateRefusesAToleranceTheStudyCannotMeetOrAnotherScene) {
-  const Study& s = TheStudy();
-  ASSERT_EQ(s.status, 0) << s.err;
+void SimulateRefusesAToleranceTheStudyCannotMeetOrAnotherScene(const Study& s) {
   const std::string run = Dir("refused_run");
   std::string err;
   EXPECT_NE(RunRatchet({"simulate", s.scene, "--out", run, "--quiet", "--tolerance", "1e-9",
@@ -230,6 +223,27 @@ TEST(StudyConvergence, SimulateRefusesAToleranceTheStudyCannotMeetOrAnotherScene
   EXPECT_NE(err.find("study.yaml"), std::string::npos) << err;
 }
 
+TEST(StudyConvergence, WritesReadsBackResumesAndGuidesSimulate) {
+  const Study& s = TheStudy();
+  ASSERT_EQ(s.status, 0) << s.err;
+  {
+    SCOPED_TRACE("the error of every result beside its statistical error");
+    WritesTheErrorOfEveryResultBesideItsStatisticalError(s);
+  }
+  {
+    SCOPED_TRACE("read back, and resumed without running again");
+    ReadsBackAndResumesWithoutRunningAgain(s);
+  }
+  {
+    SCOPED_TRACE("simulate --tolerance takes the study's setting");
+    SimulateWithAToleranceTakesTheStudysSetting(s);
+  }
+  {
+    SCOPED_TRACE("simulate --tolerance refuses what the study cannot meet, and another scene");
+    SimulateRefusesAToleranceTheStudyCannotMeetOrAnotherScene(s);
+  }
+}
+
 TEST(StudyConvergence, BadArgumentsAreRefusedBeforeAnyRun) {
   const std::string scene = SceneFile("bad_args", kScene);
   const std::string dir = Dir("bad_args_out");
@@ -254,6 +268,19 @@ TEST(StudyConvergence, BadArgumentsAreRefusedBeforeAnyRun) {
   EXPECT_NE(err.find("no cyclic stage"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir + "/members"));
 }
+
+// Removes what the tests wrote (the study is shared by the whole file).
+class CleanUp : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    const fs::path tmp(::testing::TempDir());
+    const std::string prefix = "ratchet_convergence_" + std::to_string(getpid()) + "_";
+    for (const auto& e : fs::directory_iterator(tmp)) {
+      if (e.path().filename().string().rfind(prefix, 0) == 0) fs::remove_all(e.path());
+    }
+  }
+};
+const auto* const kCleanUp = ::testing::AddGlobalTestEnvironment(new CleanUp);
 
 }  // namespace
 }  // namespace app
