@@ -46,7 +46,7 @@ void RegisterConvergence(CLI::App* study) {
     bool quick = false;
     std::vector<std::string> integrators, results;
     std::vector<double> dt, t0, n;
-    int replicas = 0;
+    int replicas = 0, seeds_per_rung = 0;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = study->add_subcommand(
@@ -73,6 +73,9 @@ void RegisterConvergence(CLI::App* study) {
   cmd->add_option("--n-factors", args->n, "N ladder, factors on the scene's particles")
       ->delimiter(',');
   cmd->add_option("--replicas", args->replicas, "seeds of the replica spread (>= 2)");
+  cmd->add_option("--seeds-per-rung", args->seeds_per_rung,
+                  "seeds averaged at every rung (default 1): resolves errors below one run's "
+                  "seed-to-seed spread, at that many times the cost");
   cmd->add_option("--results", args->results,
                   "results that enter the tolerance (default: M_R,zeta,B_L,B_U,A_H_fit,"
                   "strain_rate)")
@@ -93,6 +96,7 @@ void RegisterConvergence(CLI::App* study) {
     if (!args->t0.empty()) l.t0_factors = args->t0;
     if (!args->n.empty()) l.n_factors = args->n;
     if (args->replicas != 0) l.replicas = args->replicas;
+    if (args->seeds_per_rung != 0) l.seeds_per_rung = args->seeds_per_rung;
     if (!args->results.empty()) l.results = args->results;
     RunConvergenceStudy(scene, l, args->opt, &std::cout);
   });

@@ -47,11 +47,12 @@ std::string ToString(ReferenceKind k) {
 Reference EstimateReference(std::vector<Rung> rungs) {
   std::erase_if(rungs, [](const Rung& g) { return !std::isfinite(g.value) || !(g.h > 0); });
   std::sort(rungs.begin(), rungs.end(), [](const Rung& a, const Rung& b) { return a.h > b.h; });
-  Reference ref{ReferenceKind::kNone, kNaN, kNaN, "no finished rung"};
+  Reference ref{ReferenceKind::kNone, kNaN, kNaN, kNaN, "no finished rung"};
   const std::size_t n = rungs.size();
   if (n == 0) return ref;
   ref.kind = ReferenceKind::kFinest;
   ref.value = rungs.back().value;
+  ref.stat_error = rungs.back().stat_error;
   if (n < 3) {
     ref.why = "fewer than three rungs";
     return ref;
@@ -91,8 +92,10 @@ Reference EstimateReference(std::vector<Rung> rungs) {
     }
   }
   // Eq.: f(h) = f* + C h^p  =>  f* = f3 + (f3 - f2) / (r^p - 1).
+  const double k = 1.0 / (std::pow(r, ref.order) - 1.0);
   ref.kind = ReferenceKind::kRichardson;
-  ref.value = c.value + (c.value - b.value) / (std::pow(r, ref.order) - 1.0);
+  ref.value = c.value + (c.value - b.value) * k;
+  ref.stat_error = std::hypot(c.stat_error * (1.0 + k), b.stat_error * k);
   ref.why.clear();
   return ref;
 }

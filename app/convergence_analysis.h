@@ -24,6 +24,9 @@ std::string ToString(ReferenceKind k);
 struct Reference {
   ReferenceKind kind = ReferenceKind::kNone;
   double value;  // the reference (NaN for kNone)
+  // Its statistical error from the rungs' (the finest rung's, or propagated through the
+  // extrapolation: hypot(s3 (1 + c), s2 c) with c = 1 / (r^p - 1)).
+  double stat_error;
   double order;  // observed order p of the three finest rungs (NaN where undefined)
   std::string why;  // for kFinest: why the extrapolation was not used
 };

@@ -116,6 +116,7 @@ std::vector<std::string> LadderProblems(const ConvergenceLadders& l) {
   if (HasRepeats(l.t0_factors)) p.push_back("the t0 ladder repeats a value");
   if (HasRepeats(l.n_factors)) p.push_back("the N ladder repeats a value");
   if (l.replicas < 2) p.push_back("replicas must be >= 2 (for a replica-to-replica spread)");
+  if (l.seeds_per_rung < 1) p.push_back("seeds per rung must be >= 1");
   if (l.results.empty()) p.push_back("no result to measure");
   for (const std::string& r : l.results) {
     if (std::find(kConvergenceResults.begin(), kConvergenceResults.end(), r) ==
@@ -156,9 +157,25 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
     plan.cases.push_back(std::move(c));
     return plan.cases.size() - 1;
   };
-  const std::size_t base = add_case("base", scene);
-  auto entry = [&](Knob k, lab::IntegratorKind in, double setting, double h, std::size_t ci) {
-    plan.entries.push_back({k, in, setting, h, ci});
+  // The scene and its other seeds first, so that the rungs that equal them share their ids.
+  const int k_seeds = std::max(ladders.replicas, ladders.seeds_per_rung);
+  std::vector<std::size_t> scene_seeds;
+  for (int k = 0; k < k_seeds; ++k) {
+    lab::BiaxialDef d = scene;
+    d.seed = scene.seed + static_cast<std::uint64_t>(k);
+    scene_seeds.push_back(add_case(k == 0 ? "base" : "seed-" + std::to_string(d.seed), d));
+  }
+  // A rung: the definition at seeds_per_rung seeds.
+  auto rung = [&](Knob knob, lab::IntegratorKind in, double setting, double h,
+                  const std::string& id, const lab::BiaxialDef& def) {
+    LadderEntry e{knob, in, setting, h, 0, {}};
+    for (int k = 0; k < ladders.seeds_per_rung; ++k) {
+      lab::BiaxialDef d = def;
+      d.seed = def.seed + static_cast<std::uint64_t>(k);
+      e.cases.push_back(add_case(k == 0 ? id : id + "-seed" + std::to_string(d.seed), d));
+    }
+    e.case_index = e.cases.front();
+    plan.entries.push_back(e);
   };
 
   for (lab::IntegratorKind in : ladders.integrators) {
@@ -167,42 +184,26 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
     const double limit = ValidateDtLimit(d);  // [t_s]
     for (double f : ladders.dt_fractions) {
       d.numerics.dt = f * limit;
-      entry(Knob::kDt, in, f, d.numerics.dt,
-            add_case("dt-" + lab::ToString(in) + "-" + Setting(f), d));
+      rung(Knob::kDt, in, f, d.numerics.dt, "dt-" + lab::ToString(in) + "-" + Setting(f), d);
     }
   }
   const lab::IntegratorKind in0 = scene.numerics.integrator;
   for (double f : ladders.t0_factors) {
-    if (f == 1.0) {
-      entry(Knob::kT0, in0, f, 1.0 / t0, base);
-      continue;
-    }
     lab::BiaxialDef d = scene;
     for (lab::StageDef& s : d.stages) {
       if (s.kind == lab::StageKind::kCyclic) s.period *= f;
     }
-    entry(Knob::kT0, in0, f, 1.0 / (f * t0), add_case("t0-x" + Setting(f), d));
+    rung(Knob::kT0, in0, f, 1.0 / (f * t0), "t0-x" + Setting(f), d);
   }
   for (double f : ladders.n_factors) {
-    const int n = std::max(2, static_cast<int>(std::lround(f * scene.sample.particles)));
-    if (n == scene.sample.particles) {
-      entry(Knob::kN, in0, f, 1.0 / n, base);
-      continue;
-    }
     lab::BiaxialDef d = scene;
-    d.sample.particles = n;
-    entry(Knob::kN, in0, f, 1.0 / n, add_case("N-x" + Setting(f), d));
+    d.sample.particles = std::max(2, static_cast<int>(std::lround(f * scene.sample.particles)));
+    rung(Knob::kN, in0, f, 1.0 / d.sample.particles, "N-x" + Setting(f), d);
   }
   for (int k = 0; k < ladders.replicas; ++k) {
-    const std::uint64_t seed = scene.seed + static_cast<std::uint64_t>(k);
-    if (k == 0) {
-      entry(Knob::kReplica, in0, static_cast<double>(seed), 0.0, base);
-      continue;
-    }
-    lab::BiaxialDef d = scene;
-    d.seed = seed;
-    entry(Knob::kReplica, in0, static_cast<double>(seed), 0.0,
-          add_case("seed-" + std::to_string(seed), d));
+    const std::size_t c = scene_seeds[static_cast<std::size_t>(k)];
+    plan.entries.push_back({Knob::kReplica, in0, static_cast<double>(plan.cases[c].def.seed), 0.0,
+                            c, {c}});
   }
   return plan;
 }
@@ -277,6 +278,7 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
 
   // Statistical errors and which results enter the tolerance.
   const CaseResult& base = a.cases[0];
+  std::array<double, kNumResults> replica_std;
   for (std::size_t j = 0; j < kNumResults; ++j) {
     ResultSummary s;
     s.result = kConvergenceResults[j];
@@ -286,6 +288,7 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
       if (e.knob == Knob::kReplica) reps.push_back(a.cases[e.case_index].value[j]);
     }
     const Spread sp = SampleSpread(reps);
+    replica_std[j] = sp.std_dev;
     s.rel_cycle_error = std::abs(base.cycle_stderr[j] / base.value[j]);
     s.rel_replica_error = std::abs(sp.std_dev / sp.mean);
     if (!asked(j)) {
@@ -303,14 +306,54 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
     a.results.push_back(s);
   }
 
+  // Every rung: the mean over its seeds, with its statistical error.
+  for (const LadderEntry& e : plan.entries) {
+    EntryResult r;
+    r.status = "done";
+    r.wall_time_s = r.steps = 0.0;
+    std::array<double, kNumResults> sum{}, se2{};
+    std::array<int, kNumResults> n{};
+    for (std::size_t ci : e.cases) {
+      const CaseResult& c = a.cases[ci];
+      if (c.status != "done") {
+        if (r.status == "done") r.status = c.status;
+        continue;
+      }
+      ++r.seeds;
+      r.wall_time_s += c.wall_time_s;
+      r.steps += c.steps;
+      for (std::size_t j = 0; j < kNumResults; ++j) {
+        if (!std::isfinite(c.value[j])) continue;
+        sum[j] += c.value[j];
+        se2[j] += c.cycle_stderr[j] * c.cycle_stderr[j];
+        ++n[j];
+      }
+    }
+    r.wall_time_s = r.seeds ? r.wall_time_s / r.seeds : kNaN;
+    r.steps = r.seeds ? r.steps / r.seeds : kNaN;
+    const double size = std::sqrt(static_cast<double>(plan.scene.sample.particles) /
+                                  plan.cases[e.case_index].def.sample.particles);
+    for (std::size_t j = 0; j < kNumResults; ++j) {
+      // A result missing at one seed of a rung makes the rung's value NaN: a mean over fewer
+      // seeds than the other rungs' would not compare like with like.
+      const bool all = r.status == "done" && n[j] == static_cast<int>(e.cases.size());
+      r.value[j] = all ? sum[j] / n[j] : kNaN;
+      const double cycle = std::sqrt(se2[j]) / n[j];
+      r.stat_error[j] = std::isfinite(replica_std[j])
+                            ? replica_std[j] * size / std::sqrt(static_cast<double>(n[j]))
+                            : cycle;
+    }
+    if (e.knob == Knob::kReplica) r.stat_error = base.cycle_stderr;
+    a.entries.push_back(r);
+  }
+
   // With no result counted there is no error to speak of: every entry stays NaN.
   const bool any_counted = std::any_of(a.results.begin(), a.results.end(),
                                        [](const ResultSummary& r) { return r.counted; });
 
   // Rows: per ladder, the reference of every result.
   a.max_error.assign(plan.entries.size(), kNaN);
-  std::vector<double> max_err(plan.entries.size(), 0.0);
-  std::vector<bool> bad(plan.entries.size(), false);
+  a.max_bound.assign(plan.entries.size(), kNaN);
   auto ladder_of = [&](std::size_t e) {
     std::vector<std::size_t> v;
     for (std::size_t i = 0; i < plan.entries.size(); ++i) {
@@ -324,48 +367,56 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
   };
   for (std::size_t e = 0; e < plan.entries.size(); ++e) {
     const LadderEntry& entry = plan.entries[e];
-    const CaseResult& c = a.cases[entry.case_index];
+    const EntryResult& c = a.entries[e];
     const std::vector<std::size_t> ladder = ladder_of(e);
+    double max_err = 0.0, max_bound = 0.0;
+    bool bad = false;
     for (std::size_t j = 0; j < kNumResults; ++j) {
       ConvergenceRow row;
       row.entry = e;
       row.result = j;
       row.value = c.value[j];
-      row.cycle_stderr = c.cycle_stderr[j];
+      row.cycle_stderr = a.cases[entry.case_index].cycle_stderr[j];
+      row.rel_error_bound = kNaN;
       if (entry.knob == Knob::kReplica) {
         std::vector<double> reps;
-        for (std::size_t i : ladder) reps.push_back(a.cases[plan.entries[i].case_index].value[j]);
+        for (std::size_t i : ladder) reps.push_back(a.entries[i].value[j]);
         const Spread sp = SampleSpread(reps);
-        row.reference = {ReferenceKind::kNone, sp.mean, kNaN, "replica mean"};
+        row.reference = {ReferenceKind::kNone, sp.mean, kNaN, kNaN, "replica mean"};
+        row.rel_error = RelativeError(row.value, row.reference.value);
       } else {
         std::vector<Rung> rungs;
-        for (std::size_t i : ladder) {
-          const CaseResult& ci = a.cases[plan.entries[i].case_index];
-          rungs.push_back({plan.entries[i].h, ci.value[j], ci.cycle_stderr[j]});
-        }
-        row.reference = EstimateReference(rungs);
         double h_min = entry.h;
         for (std::size_t i : ladder) {
-          if (a.cases[plan.entries[i].case_index].status == "done" &&
-              std::isfinite(a.cases[plan.entries[i].case_index].value[j])) {
-            h_min = std::min(h_min, plan.entries[i].h);
-          }
+          rungs.push_back({plan.entries[i].h, a.entries[i].value[j], a.entries[i].stat_error[j]});
+          if (std::isfinite(a.entries[i].value[j])) h_min = std::min(h_min, plan.entries[i].h);
         }
+        row.reference = EstimateReference(rungs);
         row.is_reference = row.reference.kind == ReferenceKind::kFinest && entry.h == h_min &&
                            std::isfinite(row.value);
-      }
-      row.rel_error =
-          row.is_reference ? kNaN : RelativeError(row.value, row.reference.value);
-      if (a.results[j].counted && entry.knob != Knob::kReplica) {
-        if (std::isfinite(row.rel_error)) {
-          max_err[e] = std::max(max_err[e], row.rel_error);
+        if (!row.is_reference) {
+          row.rel_error = RelativeError(row.value, row.reference.value);
+          row.rel_error_bound =
+              row.rel_error + kNoiseSigmas * std::hypot(c.stat_error[j], row.reference.stat_error) /
+                                  std::abs(row.reference.value);
         } else {
-          bad[e] = true;
+          row.rel_error = kNaN;
+        }
+        if (a.results[j].counted) {
+          if (std::isfinite(row.rel_error) && std::isfinite(row.rel_error_bound)) {
+            max_err = std::max(max_err, row.rel_error);
+            max_bound = std::max(max_bound, row.rel_error_bound);
+          } else {
+            bad = true;
+          }
         }
       }
       a.rows.push_back(row);
     }
-    if (c.status == "done" && !bad[e] && any_counted) a.max_error[e] = max_err[e];
+    if (entry.knob != Knob::kReplica && c.status == "done" && !bad && any_counted) {
+      a.max_error[e] = max_err;
+      a.max_bound[e] = max_bound;
+    }
   }
   return a;
 }
@@ -374,17 +425,17 @@ Recommendation Recommend(const ConvergencePlan& plan, const ConvergenceAnalysis&
   Recommendation r;
   r.tolerance = tol;
   auto pick = [&](Knob knob) {
-    KnobPick p{false, 0, false, kNaN};
+    KnobPick p{false, 0, false, kNaN, kNaN};
     double best_time = std::numeric_limits<double>::infinity();
     for (std::size_t e = 0; e < plan.entries.size(); ++e) {
-      if (plan.entries[e].knob != knob || !std::isfinite(a.max_error[e])) continue;
-      const double err = a.max_error[e];
-      const double time = a.cases[plan.entries[e].case_index].wall_time_s;
-      if (err <= tol && (!p.found || time < best_time)) {
-        p = {true, e, true, err};
+      if (plan.entries[e].knob != knob || !std::isfinite(a.max_bound[e])) continue;
+      const double bound = a.max_bound[e];
+      const double time = a.entries[e].wall_time_s;
+      if (bound <= tol && (!p.found || time < best_time)) {
+        p = {true, e, true, a.max_error[e], bound};
         best_time = time;
-      } else if (!p.found && (!p.any || err < p.error)) {
-        p = {false, e, true, err};  // the most accurate so far
+      } else if (!p.found && (!p.any || bound < p.bound)) {
+        p = {false, e, true, a.max_error[e], bound};  // the tightest so far
       }
     }
     return p;
@@ -393,6 +444,7 @@ Recommendation Recommend(const ConvergencePlan& plan, const ConvergenceAnalysis&
   r.t0 = pick(Knob::kT0);
   r.n = pick(Knob::kN);
   r.estimated_error = r.dt.error + r.t0.error + r.n.error;
+  r.error_bound = r.dt.bound + r.t0.bound + r.n.bound;
   return r;
 }
 

@@ -49,6 +49,10 @@ struct ConvergenceLadders {
   std::vector<double> t0_factors{0.5, 1.0, 2.0, 4.0};    // times the scene's cyclic periods
   std::vector<double> n_factors{0.25, 0.5, 1.0, 2.0};    // times the scene's particles
   int replicas = 4;                                       // seeds: scene seed + 0 .. replicas-1
+  // Seeds run at every rung of the dt, t0 and N ladders (scene seed + 0 .. k-1); a rung's value
+  // is their mean, whose statistical error falls as 1/sqrt(k). More than one resolves a
+  // discretisation error smaller than the seed-to-seed spread of a single run.
+  int seeds_per_rung = 1;
   // The results that enter the tolerance (all six are measured and written).
   std::vector<std::string> results{kConvergenceResults.begin(), kConvergenceResults.end()};
   // Three rungs per ladder and three replicas: about half the cost.
@@ -65,13 +69,14 @@ struct ConvergenceCase {
   std::string refused;  // why def fails Validate(), else ""
 };
 
-// A rung of a ladder: which case runs it and its step h (convergence_analysis.h).
+// A rung of a ladder: which cases run it and its step h (convergence_analysis.h).
 struct LadderEntry {
   Knob knob = Knob::kDt;
   lab::IntegratorKind integrator = lab::IntegratorKind::kGear5;
   double setting = 0.0;  // dt fraction, t0 factor, N factor, or the seed
   double h = 0.0;        // dt [t_s], 1/t0 [1/t_s], 1/N; 0 for replicas
-  std::size_t case_index = 0;
+  std::size_t case_index = 0;       // the run at the first seed (whose settings are shown)
+  std::vector<std::size_t> cases;   // every seed's run (seeds_per_rung; one for replicas)
 };
 
 struct ConvergencePlan {
@@ -97,6 +102,18 @@ struct CaseResult {
 // absent figures are NaN. Throws rio::InputError naming the file when it cannot be read.
 CaseResult ReadCaseResult(const std::string& run_dir);
 
+// A rung's figures: the mean over its seeds' runs.
+struct EntryResult {
+  std::string status;  // "done" when every seed's run is, else the first failure or "pending"
+  double wall_time_s;  // mean over the seeds (the cost of one run at this setting)
+  double steps;
+  int seeds = 0;                                  // finished runs
+  std::array<double, kNumResults> value;          // mean over the finished seeds
+  // Statistical error of `value`: the replica spread of one run, scaled by sqrt(N_scene / N)
+  // for the rung's size, over sqrt(seeds); the cycle-to-cycle stderr when there is no spread.
+  std::array<double, kNumResults> stat_error;
+};
+
 struct ResultSummary {
   std::string result;
   // Enters the tolerance: measured on the scene itself, more than kNoiseSigmas cycle-to-cycle
@@ -118,15 +135,20 @@ struct ConvergenceRow {
   // known, rel_error is NaN and the rung is not a candidate for the tolerance.
   bool is_reference = false;
   double rel_error;  // against the reference (the replica mean for replicas)
+  // rel_error + kNoiseSigmas sqrt(stat^2 + stat_ref^2) / |reference|: what the error may be
+  // given the statistical errors of the rung and of the reference (NaN for replicas).
+  double rel_error_bound;
 };
 
 struct ConvergenceAnalysis {
   std::vector<CaseResult> cases;  // per plan case
+  std::vector<EntryResult> entries;  // per plan entry
   std::vector<ResultSummary> results;  // per kConvergenceResults
   std::vector<ConvergenceRow> rows;    // entry-major, kNumResults per entry
   // The largest relative error over the counted results of an entry (NaN if the case did not
   // finish, a counted result is missing, or the rung is the reference of a counted result).
   std::vector<double> max_error;  // per entry
+  std::vector<double> max_bound;  // per entry, the same for rel_error_bound
 };
 
 // `case_dirs[i]` is the run directory of plan.cases[i]; `status[i]` its sweep status.
@@ -134,12 +156,14 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
                                        const std::vector<std::string>& case_dirs,
                                        const std::vector<std::string>& status);
 
-// The cheapest rung of a ladder (by wall time) whose counted errors are all within tolerance.
+// The cheapest rung of a ladder (by wall time) whose counted error bounds are all within the
+// tolerance: an error the statistical noise could hide does not count as small.
 struct KnobPick {
   bool found = false;
-  std::size_t entry = 0;  // valid when found (else the most accurate finished rung, if any)
+  std::size_t entry = 0;  // valid when found (else the rung with the smallest bound, if any)
   bool any = false;       // some rung finished
   double error;           // its largest counted error
+  double bound;           // its largest counted error bound
 };
 
 struct Recommendation {
@@ -147,21 +171,25 @@ struct Recommendation {
   KnobPick dt, t0, n;
   bool within() const { return dt.found && t0.found && n.found; }
   double estimated_error;  // dt.error + t0.error + n.error (errors of one-at-a-time ladders add)
+  double error_bound;      // the same for the bounds
 };
 Recommendation Recommend(const ConvergencePlan& plan, const ConvergenceAnalysis& a, double tol);
 
 // Files of DIR (see the top of this file). convergence.csv has one row per rung and result:
-//   knob, integrator, setting (dt fraction, t0 or N factor, or the seed), case, status, dt [t_s],
-//   t0 [t_s], particles, seed, wall_time_s, steps, result, counted (1: enters the tolerance),
-//   value, cycle_stderr, reference, reference_kind (richardson | finest | replica_mean),
-//   observed_order, rel_error, rel_cycle_error (cycle_stderr / |reference|), rel_replica_error
-//   (replica std / |replica mean|), dominant (discretisation | statistical), reference_note.
+//   knob, integrator, setting (dt fraction, t0 or N factor, or the seed), case (the first seed's
+//   run), seeds, status, dt [t_s], t0 [t_s], particles, seed, wall_time_s and steps (mean over
+//   the seeds), result, counted (1: enters the tolerance), value (mean over the seeds),
+//   stat_error (EntryResult::stat_error), cycle_stderr (of the first seed's run), reference,
+//   reference_stat_error, reference_kind (richardson | finest | replica_mean), observed_order,
+//   rel_error, rel_error_bound, rel_cycle_error (cycle_stderr / |reference|), rel_replica_error
+//   (replica std / |replica mean|, one run's spread), dominant (discretisation when rel_error
+//   exceeds kNoiseSigmas combined statistical errors, else statistical), reference_note.
 // clang-format off
 inline constexpr const char* kConvergenceColumns[] = {
-    "knob", "integrator", "setting", "case", "status", "dt", "t0", "particles", "seed",
-    "wall_time_s", "steps", "result", "counted", "value", "cycle_stderr", "reference",
-    "reference_kind", "observed_order", "rel_error", "rel_cycle_error", "rel_replica_error",
-    "dominant", "reference_note"};
+    "knob", "integrator", "setting", "case", "seeds", "status", "dt", "t0", "particles", "seed",
+    "wall_time_s", "steps", "result", "counted", "value", "stat_error", "cycle_stderr",
+    "reference", "reference_stat_error", "reference_kind", "observed_order", "rel_error",
+    "rel_error_bound", "rel_cycle_error", "rel_replica_error", "dominant", "reference_note"};
 // clang-format on
 std::string ConvergenceCsv(const ConvergencePlan& plan, const ConvergenceAnalysis& a);
 std::string RecommendationYaml(const ConvergencePlan& plan,

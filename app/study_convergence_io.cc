@@ -68,15 +68,6 @@ std::string Curve(const LadderEntry& e) {
   return ToString(e.knob) + " (" + lab::ToString(e.integrator) + ")";
 }
 
-// Whether the difference from the reference is larger than the statistical errors.
-std::string Dominant(double rel_error, double rel_cycle, double rel_replica) {
-  if (!std::isfinite(rel_error)) return "";
-  double stat = 0.0;
-  if (std::isfinite(rel_cycle)) stat = std::max(stat, rel_cycle);
-  if (std::isfinite(rel_replica)) stat = std::max(stat, rel_replica);
-  return rel_error > stat ? "discretisation" : "statistical";
-}
-
 void WritePlots(const ConvergencePlan& plan,
                 const ConvergenceAnalysis& a,
                 const Recommendation& rec,
@@ -90,7 +81,7 @@ void WritePlots(const ConvergencePlan& plan,
     }
   }
   double t_min = std::numeric_limits<double>::infinity(), t_max = 0.0;
-  for (const CaseResult& c : a.cases) {
+  for (const EntryResult& c : a.entries) {
     if (std::isfinite(c.wall_time_s) && c.wall_time_s > 0) {
       t_min = std::min(t_min, c.wall_time_s);
       t_max = std::max(t_max, c.wall_time_s);
@@ -112,7 +103,7 @@ void WritePlots(const ConvergencePlan& plan,
       for (std::size_t e = 0; e < plan.entries.size(); ++e) {
         if (plan.entries[e].knob == Knob::kReplica || Curve(plan.entries[e]) != curve) continue;
         const double y = error(e);
-        const double x = a.cases[plan.entries[e].case_index].wall_time_s;
+        const double x = a.entries[e].wall_time_s;
         if (std::isfinite(y) && y > 0 && std::isfinite(x) && x > 0) {
           s.x.push_back(x);
           s.y.push_back(y);
@@ -149,14 +140,23 @@ std::string ConvergenceCsv(const ConvergencePlan& plan, const ConvergenceAnalysi
   for (const ConvergenceRow& row : a.rows) {
     const LadderEntry& e = plan.entries[row.entry];
     const ConvergenceCase& c = plan.cases[e.case_index];
-    const CaseResult& r = a.cases[e.case_index];
+    const EntryResult& r = a.entries[row.entry];
     const ResultSummary& s = a.results[row.result];
-    const double rel_cycle = std::abs(row.cycle_stderr / row.reference.value);
+    const double ref = std::abs(row.reference.value);
     const bool replica = e.knob == Knob::kReplica;
+    std::string dominant = "statistical", note;
+    if (!replica) {
+      const double noise = std::hypot(r.stat_error[row.result], row.reference.stat_error) / ref;
+      dominant = !std::isfinite(row.rel_error) ? ""
+                 : row.rel_error > kNoiseSigmas * noise ? "discretisation"
+                                                        : "statistical";
+      note = row.is_reference ? "this rung is the reference" : row.reference.why;
+    }
     out += rio::CsvLine({ToString(e.knob),
                          lab::ToString(e.integrator),
                          replica ? std::to_string(c.def.seed) : F(e.setting),
                          c.id,
+                         std::to_string(e.cases.size()),
                          r.status,
                          F(c.def.numerics.dt),
                          F(LastPeriod(c.def)),
@@ -167,18 +167,18 @@ std::string ConvergenceCsv(const ConvergencePlan& plan, const ConvergenceAnalysi
                          kConvergenceResults[row.result],
                          s.counted ? "1" : "0",
                          F(row.value),
+                         F(r.stat_error[row.result]),
                          F(row.cycle_stderr),
                          F(row.reference.value),
+                         F(row.reference.stat_error),
                          replica ? "replica_mean" : ToString(row.reference.kind),
                          F(row.reference.order),
                          F(row.rel_error),
-                         F(rel_cycle),
+                         F(row.rel_error_bound),
+                         F(std::abs(row.cycle_stderr) / ref),
                          F(s.rel_replica_error),
-                         replica ? "statistical"
-                                 : Dominant(row.rel_error, rel_cycle, s.rel_replica_error),
-                         replica ? ""
-                         : row.is_reference ? "this rung is the reference"
-                                            : row.reference.why}) +
+                         dominant,
+                         note}) +
            "\n";
   }
   return out;
@@ -204,6 +204,7 @@ std::string StudyYaml(const ConvergencePlan& plan, double tolerance) {
   list("t0_factors", l.t0_factors);
   list("n_factors", l.n_factors);
   e << YAML::Key << "replicas" << YAML::Value << l.replicas;
+  e << YAML::Key << "seeds_per_rung" << YAML::Value << l.seeds_per_rung;
   e << YAML::EndMap;
   e << YAML::Key << "results" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (const std::string& r : l.results) e << r;
@@ -233,6 +234,7 @@ std::string RecommendationYaml(const ConvergencePlan& plan,
   e << YAML::Key << "tolerance" << YAML::Value << F(r.tolerance);
   e << YAML::Key << "within_tolerance" << YAML::Value << r.within();
   e << YAML::Key << "estimated_error" << YAML::Value << F(r.estimated_error);
+  e << YAML::Key << "error_bound" << YAML::Value << F(r.error_bound);
   auto knob = [&](const char* key, const KnobPick& p) {
     e << YAML::Key << key << YAML::Value << YAML::BeginMap;
     e << YAML::Key << "found" << YAML::Value << p.found;
@@ -246,7 +248,8 @@ std::string RecommendationYaml(const ConvergencePlan& plan,
       e << YAML::Key << "t0" << YAML::Value << F(LastPeriod(c.def));
       e << YAML::Key << "particles" << YAML::Value << c.def.sample.particles;
       e << YAML::Key << "error" << YAML::Value << F(p.error);
-      e << YAML::Key << "wall_time_s" << YAML::Value << F(a.cases[en.case_index].wall_time_s);
+      e << YAML::Key << "error_bound" << YAML::Value << F(p.bound);
+      e << YAML::Key << "wall_time_s" << YAML::Value << F(a.entries[p.entry].wall_time_s);
     }
     e << YAML::EndMap;
   };
@@ -272,60 +275,82 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
                               const ConvergenceAnalysis& a,
                               const Recommendation& r) {
   std::ostringstream o;
-  o << "relative error against the reference of each ladder (counted results; '-' not measured)\n";
-  o << std::left << std::setw(18) << "ladder" << std::setw(14) << "case" << std::right
-    << std::setw(10) << "dt [t_s]" << std::setw(9) << "t0 [t_s]" << std::setw(7) << "N"
+  o << "relative error against each ladder's reference, +- " << kNoiseSigmas
+    << " statistical errors (counted results; 'ref' the reference itself)\n";
+  o << std::left << std::setw(13) << "ladder" << std::setw(18) << "case" << std::right
+    << std::setw(9) << "dt [t_s]" << std::setw(9) << "t0 [t_s]" << std::setw(7) << "N"
     << std::setw(10) << "wall [s]";
   for (const ResultSummary& s : a.results) {
-    if (s.counted) o << std::setw(12) << s.result;
+    if (s.counted) o << std::setw(14) << s.result;
   }
-  o << std::setw(10) << "largest" << "\n";
+  o << std::setw(10) << "bound" << "\n";
   for (std::size_t e = 0; e < plan.entries.size(); ++e) {
     const LadderEntry& en = plan.entries[e];
     if (en.knob == Knob::kReplica) continue;
     const ConvergenceCase& c = plan.cases[en.case_index];
-    const CaseResult& res = a.cases[en.case_index];
-    o << std::left << std::setw(18) << Curve(en) << std::setw(14) << c.id << std::right
-      << std::setw(10) << Short(c.def.numerics.dt) << std::setw(9) << Short(LastPeriod(c.def))
+    const EntryResult& res = a.entries[e];
+    o << std::left << std::setw(13) << Curve(en) << std::setw(18) << c.id << std::right
+      << std::setw(9) << Short(c.def.numerics.dt) << std::setw(9) << Short(LastPeriod(c.def))
       << std::setw(7) << c.def.sample.particles << std::setw(10) << Short(res.wall_time_s);
     if (res.status != "done") {
       o << "  " << res.status << "\n";
       continue;
     }
     for (std::size_t k = 0; k < a.results.size(); ++k) {
-      const ConvergenceRow& row = a.rows[e * a.results.size() + k];
-      if (a.results[k].counted) o << std::setw(12) << (row.is_reference ? "ref" : Pct(row.rel_error));
+      const ConvergenceRow& row = a.rows[e * kNumResults + k];
+      if (!a.results[k].counted) continue;
+      std::string cell = "ref";
+      if (!row.is_reference) {
+        cell = Pct(row.rel_error);
+        if (std::isfinite(row.rel_error_bound)) {
+          cell.pop_back();
+          cell += "+-" + Pct(row.rel_error_bound - row.rel_error);
+        }
+      }
+      o << std::setw(14) << cell;
     }
-    o << std::setw(10) << Pct(a.max_error[e]) << "\n";
+    o << std::setw(10) << Pct(a.max_bound[e]) << "\n";
   }
-  o << "\nstatistical error of the scene itself (relative):\n";
+  o << "\nstatistical error of one run of the scene (relative):\n";
   o << std::left << std::setw(14) << "result" << std::right << std::setw(14) << "value"
-    << std::setw(14) << "cycle-cycle" << std::setw(16) << "replica spread" << "\n";
+    << std::setw(14) << "cycle-cycle" << std::setw(16) << "seed-to-seed" << "\n";
+  double worst_spread = 0.0;
+  std::string worst;
   for (const ResultSummary& s : a.results) {
     o << std::left << std::setw(14) << s.result << std::right << std::setw(14)
       << Short(s.base_value) << std::setw(14) << Pct(s.rel_cycle_error) << std::setw(16)
       << Pct(s.rel_replica_error) << (s.counted ? "" : "   not counted: " + s.note) << "\n";
+    if (s.counted && std::isfinite(s.rel_replica_error) && s.rel_replica_error > worst_spread) {
+      worst_spread = s.rel_replica_error;
+      worst = s.result;
+    }
   }
-  o << "\ncheapest setting within " << Pct(r.tolerance) << ":\n";
+  o << "\ncheapest setting whose error bound is within " << Pct(r.tolerance) << ":\n";
   auto line = [&](const char* what, const KnobPick& p) {
     o << "  " << std::left << std::setw(4) << what << std::right;
     if (!p.any) {
-      o << "no rung finished\n";
+      o << "no rung measured\n";
       return;
     }
     const LadderEntry& en = plan.entries[p.entry];
     const ConvergenceCase& c = plan.cases[en.case_index];
-    o << (p.found ? "" : "NOT WITHIN TOLERANCE; most accurate: ") << c.id << " ("
+    o << (p.found ? "" : "NOT WITHIN TOLERANCE; tightest: ") << c.id << " ("
       << lab::ToString(c.def.numerics.integrator) << ", dt " << Short(c.def.numerics.dt)
       << " t_s, t0 " << Short(LastPeriod(c.def)) << " t_s, N " << c.def.sample.particles
-      << "), error " << Pct(p.error) << ", " << Short(a.cases[en.case_index].wall_time_s)
-      << " s\n";
+      << "): error " << Pct(p.error) << ", bound " << Pct(p.bound) << ", "
+      << Short(a.entries[p.entry].wall_time_s) << " s a run\n";
   };
   line("dt", r.dt);
   line("t0", r.t0);
   line("N", r.n);
-  o << "  estimated error of the combination (sum): " << Pct(r.estimated_error)
+  o << "  combined (sum): error " << Pct(r.estimated_error) << ", bound " << Pct(r.error_bound)
     << (r.within() ? "" : "  (some ladder has no rung within the tolerance)") << "\n";
+  if (!r.within() && worst_spread > r.tolerance) {
+    o << "  note: one run's seed-to-seed spread (" << Pct(worst_spread) << " for " << worst
+      << ") exceeds the tolerance; it hides discretisation errors smaller than itself. More\n"
+         "  seeds per rung (--seeds-per-rung) resolve them; more particles or replicas reduce\n"
+         "  the spread itself.\n";
+  }
   return o.str();
 }
 
@@ -454,6 +479,7 @@ ConvergencePlan ReadConvergencePlan(const std::string& dir) {
   l.t0_factors = ln.Required("t0_factors").AsDoubleList();
   l.n_factors = ln.Required("n_factors").AsDoubleList();
   l.replicas = static_cast<int>(ln.RequiredInt("replicas", rio::Range::AtLeast(2)));
+  l.seeds_per_rung = static_cast<int>(ln.Int("seeds_per_rung", 1, rio::Range::AtLeast(1)));
   ln.Finish();
   l.results.clear();
   for (const rio::YamlNode& n : root.Required("results").Items()) l.results.push_back(n.AsString());
@@ -538,8 +564,9 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
   auto refuse = [&](const char* knob, const KnobPick& p) {
     std::string best = "no rung finished";
     if (p.any) {
-      best = "the most accurate rung, " + study.plan.cases[study.plan.entries[p.entry].case_index].id +
-             ", is off by " + Pct(p.error);
+      best = "the tightest rung, " +
+             study.plan.cases[study.plan.entries[p.entry].case_index].id + ", has an error of " +
+             Pct(p.error) + " and a bound of " + Pct(p.bound);
     }
     throw CommandError(std::string("no ") + knob + " setting of the study in " + study_dir +
                            " is within the tolerance " + Pct(tol),
@@ -559,9 +586,11 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
     std::ostringstream o;
     o << "from " << study_dir << " at tolerance " << Pct(tol) << ": integrator "
       << lab::ToString(d.numerics.integrator) << ", dt " << Short(d.numerics.dt) << " t_s ("
-      << Short(dt.setting) << " of the limit; error " << Pct(r.dt.error) << "), t0 "
+      << Short(dt.setting) << " of the limit; error " << Pct(r.dt.error) << ", bound "
+      << Pct(r.dt.bound) << "), t0 "
       << Short(LastPeriod(d)) << " t_s (x" << Short(t0.setting) << "; error " << Pct(r.t0.error)
-      << "), estimated error " << Pct(r.dt.error + r.t0.error);
+      << ", bound " << Pct(r.t0.bound) << "), estimated error " << Pct(r.dt.error + r.t0.error)
+      << ", bound " << Pct(r.dt.bound + r.t0.bound);
     *chosen = o.str();
   }
   return d;

@@ -223,6 +223,10 @@ TEST(ConvergenceRecommendation, TakesTheCheapestRungWithinTheTolerance) {
   a.max_error.assign(plan.entries.size(), kNaN);
   for (std::size_t e = 0; e < plan.entries.size(); ++e) {
     const LadderEntry& en = plan.entries[e];
+    EntryResult er;
+    er.status = "done";
+    er.wall_time_s = a.cases[en.case_index].wall_time_s;
+    a.entries.push_back(er);
     const double v = a.cases[en.case_index].value[0];
     if (en.knob == Knob::kDt) {
       const double ref = 100.0 * (1.0 + 200.0 / 2000.0);  // dt -> 0
@@ -234,6 +238,8 @@ TEST(ConvergenceRecommendation, TakesTheCheapestRungWithinTheTolerance) {
       a.max_error[e] = en.setting == 2.0 ? kNaN : 0.01;  // the largest N is the reference
     }
   }
+  // No statistical error: the bounds are the errors.
+  a.max_bound = a.max_error;
   // The dt errors are dt itself (0.06, 0.03, 0.015, 0.0075), the t0 errors 200 / t0 (0.2, 0.1,
   // 0.05, 0.025).
   Recommendation r = Recommend(plan, a, 0.035);
@@ -287,13 +293,14 @@ ConvergenceLadders GearOnly() {
   return l;
 }
 
-// M_R = 100 (1 + 50 dt^2) (1 + 100 / t0) (1 + 0.01 (seed - 1)): second order in dt, first order
-// in 1/t0, a 1 % spread over seeds; zeta constant; the strain rate 0 (shakedown).
+// M_R = 100 (1 + 50 dt^2) (1 + 100 / t0) (1 + 1e-4 (seed - 1)): second order in dt, first order
+// in 1/t0, a 1e-4 spread over seeds (well below the differences between rungs); zeta constant;
+// the strain rate 0 (shakedown).
 TEST(ConvergenceAnalysis, ExtrapolatesCleanLaddersThroughTheRunSummaries) {
   const ConvergencePlan plan = PlanConvergence(Scene(), GearOnly());
   const auto m_r = [](const lab::BiaxialDef& d) {
     return 100.0 * (1.0 + 50.0 * d.numerics.dt * d.numerics.dt) *
-           (1.0 + 100.0 / d.stages[1].period) * (1.0 + 0.01 * (static_cast<double>(d.seed) - 1));
+           (1.0 + 100.0 / d.stages[1].period) * (1.0 + 1e-4 * (static_cast<double>(d.seed) - 1));
   };
   const std::vector<std::string> dirs = WriteSummaries(plan, "clean", m_r);
   const ConvergenceAnalysis a =
@@ -302,7 +309,7 @@ TEST(ConvergenceAnalysis, ExtrapolatesCleanLaddersThroughTheRunSummaries) {
   EXPECT_TRUE(a.results[0].counted);   // M_R
   EXPECT_TRUE(a.results[1].counted);   // zeta
   EXPECT_FALSE(a.results[5].counted);  // strain_rate: 0, shakedown
-  EXPECT_NEAR(a.results[0].rel_replica_error, 0.01 / 1.01, 1e-12);
+  EXPECT_NEAR(a.results[0].rel_replica_error, 1e-4 / (1.0 + 1e-4), 1e-12);
   EXPECT_NEAR(a.results[0].rel_cycle_error, 1e-6 / a.results[0].base_value, 1e-15);
   for (const ConvergenceRow& row : a.rows) {
     const LadderEntry& e = plan.entries[row.entry];
@@ -313,6 +320,12 @@ TEST(ConvergenceAnalysis, ExtrapolatesCleanLaddersThroughTheRunSummaries) {
       EXPECT_NEAR(row.reference.order, 2.0, 1e-6);
       EXPECT_NEAR(row.reference.value, 105.0, 1e-8);  // dt -> 0 at t0 = 2000
       EXPECT_NEAR(row.rel_error, 50.0 * d.numerics.dt * d.numerics.dt, 1e-9);
+      // The bound adds two statistical errors of the rung and of the extrapolated reference.
+      const double sigma = a.entries[row.entry].stat_error[0];
+      EXPECT_NEAR(sigma, 1e-4 * a.results[0].base_value, 1e-6);
+      EXPECT_NEAR(row.rel_error_bound - row.rel_error,
+                  2.0 * std::hypot(sigma, row.reference.stat_error) / row.reference.value, 1e-12);
+      EXPECT_GT(row.reference.stat_error, sigma);  // extrapolation amplifies the noise
     } else {
       EXPECT_NEAR(row.reference.order, 1.0, 1e-6);
       EXPECT_NEAR(row.reference.value, 100.0 * (1.0 + 50.0 * 0.05 * 0.05), 1e-8);
@@ -328,6 +341,8 @@ TEST(ConvergenceAnalysis, ExtrapolatesCleanLaddersThroughTheRunSummaries) {
   EXPECT_EQ(plan.entries[r.n.entry].setting, 1.0);
   EXPECT_EQ(r.n.error, 0.0);
   EXPECT_NEAR(r.estimated_error, 50.0 * 0.03 * 0.03 + 100.0 / 4000.0, 1e-9);
+  EXPECT_GT(r.error_bound, r.estimated_error);
+  EXPECT_LT(r.error_bound, r.estimated_error + 2e-3);  // three bounds of 2e-4 .. 5e-4 each
   std::filesystem::remove_all(std::filesystem::path(dirs[0]).parent_path());
 }
 

@@ -169,11 +169,21 @@ void ReadsBackAndResumesWithoutRunningAgain(const Study& s) {
 void SimulateWithAToleranceTakesTheStudysSetting(const Study& s) {
   const StudyOnDisk study = ReadConvergenceStudy(s.dir);
   const lab::BiaxialDef scene = ReadScene(s.scene);
-  // A tolerance loose enough for a rung of each ladder of so small a sample (N = 100).
-  const Recommendation rec = Recommend(study.plan, study.analysis, 1.0);
+  // So small a sample (N = 100) scatters by tens of percent from seed to seed, and the error
+  // bounds with it: take the tolerance that admits the cheapest rung of the dt and t0 ladders.
+  const Recommendation any = Recommend(study.plan, study.analysis, 1e9);
+  ASSERT_TRUE(any.dt.found && any.t0.found);
+  const double tol = std::max(any.dt.bound, any.t0.bound);
+  const Recommendation rec = Recommend(study.plan, study.analysis, tol);
   ASSERT_TRUE(rec.dt.found && rec.t0.found);
+  EXPECT_EQ(rec.dt.entry, any.dt.entry);
+  EXPECT_EQ(rec.t0.entry, any.t0.entry);
+  // Just below it the cheaper of the two picks is no longer admitted.
+  const Recommendation tighter = Recommend(study.plan, study.analysis, 0.999 * tol);
+  EXPECT_FALSE(tighter.dt.found && tighter.t0.found &&
+               tighter.dt.entry == rec.dt.entry && tighter.t0.entry == rec.t0.entry);
   std::string chosen;
-  const lab::BiaxialDef d = ApplyTolerance(scene, study, s.dir, 1.0, &chosen);
+  const lab::BiaxialDef d = ApplyTolerance(scene, study, s.dir, tol, &chosen);
   EXPECT_EQ(d.numerics.dt, study.plan.cases[study.plan.entries[rec.dt.entry].case_index]
                                .def.numerics.dt);
   EXPECT_EQ(d.stages[1].period,
@@ -182,7 +192,8 @@ void SimulateWithAToleranceTakesTheStudysSetting(const Study& s) {
 
   const std::string run = Dir("tolerant_run");
   std::string err;
-  ASSERT_EQ(RunRatchet({"simulate", s.scene, "--out", run, "--quiet", "--tolerance", "1",
+  ASSERT_EQ(RunRatchet({"simulate", s.scene, "--out", run, "--quiet", "--tolerance",
+                        rio::FormatDouble(tol),
                         "--study", s.dir},
                        run + ".stderr", &err),
             0)
