@@ -62,7 +62,7 @@ void RegisterConvergence(CLI::App* study) {
   cmd->add_option("--jobs", args->opt.jobs, "runs at once (default: the number of cores)");
   cmd->add_flag("--resume", args->opt.resume, "continue an interrupted study");
   cmd->add_flag("--quiet", args->opt.quiet, "no progress display");
-  cmd->add_flag("--quick", args->quick, "three rungs per ladder and three replicas");
+  cmd->add_flag("--quick", args->quick, "three rungs per ladder and four replicas");
   cmd->add_option("--integrators", args->integrators, "integrators of the dt ladder (gear5,verlet)")
       ->delimiter(',')
       ->check(CLI::IsMember({"gear5", "verlet"}));
@@ -72,7 +72,7 @@ void RegisterConvergence(CLI::App* study) {
       ->delimiter(',');
   cmd->add_option("--n-factors", args->n, "N ladder, factors on the scene's particles")
       ->delimiter(',');
-  cmd->add_option("--replicas", args->replicas, "seeds of the replica spread (>= 2)");
+  cmd->add_option("--replicas", args->replicas, "seeds of the seed-to-seed spread (>= 2; default 8)");
   cmd->add_option("--seeds-per-rung", args->seeds_per_rung,
                   "seeds averaged at every rung (default 1): resolves errors below one run's "
                   "seed-to-seed spread, at that many times the cost");

@@ -93,7 +93,7 @@ ConvergenceLadders ConvergenceLadders::Quick() {
   l.dt_fractions = {0.8, 0.4, 0.2};
   l.t0_factors = {0.5, 1.0, 2.0};
   l.n_factors = {0.5, 1.0, 2.0};
-  l.replicas = 3;
+  l.replicas = 4;
   return l;
 }
 

@@ -48,14 +48,16 @@ struct ConvergenceLadders {
   std::vector<double> dt_fractions{0.8, 0.4, 0.2, 0.1};  // of each integrator's dt limit
   std::vector<double> t0_factors{0.5, 1.0, 2.0, 4.0};    // times the scene's cyclic periods
   std::vector<double> n_factors{0.25, 0.5, 1.0, 2.0};    // times the scene's particles
-  int replicas = 4;                                       // seeds: scene seed + 0 .. replicas-1
+  // Seeds of the scene itself (scene seed + 0 .. replicas-1) for the seed-to-seed spread. The
+  // spread of n runs is itself uncertain by about 1/sqrt(2 (n - 1)): 8 gives +-27 %.
+  int replicas = 8;
   // Seeds run at every rung of the dt, t0 and N ladders (scene seed + 0 .. k-1); a rung's value
   // is their mean, whose statistical error falls as 1/sqrt(k). More than one resolves a
   // discretisation error smaller than the seed-to-seed spread of a single run.
   int seeds_per_rung = 1;
   // The results that enter the tolerance (all six are measured and written).
   std::vector<std::string> results{kConvergenceResults.begin(), kConvergenceResults.end()};
-  // Three rungs per ladder and three replicas: about half the cost.
+  // Three rungs per ladder and four replicas: about half the cost.
   static ConvergenceLadders Quick();
 };
 

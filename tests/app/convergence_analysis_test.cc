@@ -130,11 +130,11 @@ lab::BiaxialDef Scene() {
 TEST(ConvergencePlan, LaddersAroundTheSceneShareItsRun) {
   const lab::BiaxialDef scene = Scene();
   const ConvergencePlan plan = PlanConvergence(scene, ConvergenceLadders{});
-  // 4 dt rungs x 2 integrators, t0 and N ladders of 4 with the scene as one rung, 4 replicas
-  // with the scene as one: 8 + 3 + 3 + 3 distinct runs and the scene itself.
-  ASSERT_EQ(plan.cases.size(), 18u);
+  // 4 dt rungs x 2 integrators, t0 and N ladders of 4 with the scene as one rung, 8 replicas
+  // with the scene as one: 8 + 3 + 3 + 7 distinct runs and the scene itself.
+  ASSERT_EQ(plan.cases.size(), 22u);
   EXPECT_EQ(plan.cases[0].id, "base");
-  EXPECT_EQ(plan.entries.size(), 8u + 4u + 4u + 4u);
+  EXPECT_EQ(plan.entries.size(), 8u + 4u + 4u + 8u);
   std::set<std::string> ids;
   for (const ConvergenceCase& c : plan.cases) {
     EXPECT_TRUE(ids.insert(c.id).second) << "repeated id " << c.id;
@@ -175,7 +175,7 @@ TEST(ConvergencePlan, ARungEqualToTheSceneSharesItsRun) {
   scene.numerics.integrator = lab::IntegratorKind::kVerlet;
   scene.numerics.dt = 0.1 * ValidateDtLimit(scene);
   const ConvergencePlan plan = PlanConvergence(scene, ConvergenceLadders{});
-  EXPECT_EQ(plan.cases.size(), 17u);
+  EXPECT_EQ(plan.cases.size(), 21u);
   int shared = 0;
   for (const LadderEntry& e : plan.entries) {
     if (e.knob == Knob::kDt && e.integrator == lab::IntegratorKind::kVerlet && e.setting == 0.1) {
@@ -184,6 +184,29 @@ TEST(ConvergencePlan, ARungEqualToTheSceneSharesItsRun) {
     }
   }
   EXPECT_EQ(shared, 1);
+}
+
+TEST(ConvergencePlan, SeedsPerRungRunEveryRungAtEverySeed) {
+  ConvergenceLadders l;
+  l.seeds_per_rung = 2;
+  const ConvergencePlan plan = PlanConvergence(Scene(), l);
+  // 8 dt rungs and 3 t0 and 3 N rungs off the scene at 2 seeds, the scene at its 8 seeds.
+  EXPECT_EQ(plan.cases.size(), 2u * (8u + 3u + 3u) + 8u);
+  for (const LadderEntry& e : plan.entries) {
+    if (e.knob == Knob::kReplica) {
+      EXPECT_EQ(e.cases.size(), 1u);
+      continue;
+    }
+    ASSERT_EQ(e.cases.size(), 2u);
+    const lab::BiaxialDef& a = plan.cases[e.cases[0]].def;
+    const lab::BiaxialDef& b = plan.cases[e.cases[1]].def;
+    EXPECT_EQ(b.seed, a.seed + 1);
+    EXPECT_EQ(a.numerics.dt, b.numerics.dt);
+    EXPECT_EQ(a.stages[1].period, b.stages[1].period);
+    EXPECT_EQ(a.sample.particles, b.sample.particles);
+    if (e.case_index == 0) EXPECT_EQ(plan.cases[e.cases[1]].id, "seed-2");  // shared
+  }
+  EXPECT_EQ(plan.cases[plan.entries[0].cases[1]].id, "dt-gear5-0.8-seed2");
 }
 
 TEST(ConvergencePlan, RefusesASceneWithoutCyclesAndBadLadders) {
