@@ -5,6 +5,8 @@
 
 #include "app/commands.h"
 #include "app/io/atomic_file.h"
+#include "app/io/csv.h"
+#include "app/io/quoted.h"
 #include "app/scene_yaml.h"
 #include "app/simulate.h"
 #include "app/study_convergence.h"
@@ -59,6 +61,12 @@ void RegisterSimulate(CLI::App& cli) {
       std::string chosen;
       def = ApplyTolerance(def, ReadConvergenceStudy(study), study, args->tolerance, &chosen);
       std::cout << "--tolerance: " << chosen << "\n";
+      // The choice beside the run (its scene.resolved.yaml holds the settings themselves).
+      std::filesystem::create_directories(args->out);
+      rio::WriteFileAtomically((std::filesystem::path(args->out) / "tolerance.yaml").string(),
+                               "study: " + rio::DoubleQuoted(study) +
+                                   "\ntolerance: " + rio::FormatDouble(args->tolerance) +
+                                   "\nchosen: " + rio::DoubleQuoted(chosen) + "\n");
     }
     SimulateOptions opt;
     opt.out_dir = args->out;

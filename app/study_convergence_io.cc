@@ -568,9 +568,19 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
              study.plan.cases[study.plan.entries[p.entry].case_index].id + ", has an error of " +
              Pct(p.error) + " and a bound of " + Pct(p.bound);
     }
+    std::string spread;
+    for (const ResultSummary& s : study.analysis.results) {
+      if (s.counted && s.rel_replica_error > tol) {
+        spread = "; one run's seed-to-seed spread of " + s.result + " is " +
+                 Pct(s.rel_replica_error) + ", more than the tolerance (--seeds-per-rung in "
+                 "the study resolves errors below it)";
+        break;
+      }
+    }
     throw CommandError(std::string("no ") + knob + " setting of the study in " + study_dir +
                            " is within the tolerance " + Pct(tol),
-                       best + "; loosen --tolerance or extend the study's " + knob + " ladder");
+                       best + spread + "; loosen --tolerance or extend the study's " + knob +
+                           " ladder");
   };
   if (!r.dt.found) refuse("dt", r.dt);
   if (!r.t0.found) refuse("t0", r.t0);

@@ -255,6 +255,51 @@ TEST(StudyConvergence, WritesReadsBackResumesAndGuidesSimulate) {
   }
 }
 
+// Without --study, simulate --tolerance runs the default study into DIR/convergence first (on a
+// tiny scene here: 22 runs of N <= 60, six cycles of t0 <= 1200 t_s), and a second call reuses it.
+TEST(StudyConvergence, SimulateWithoutAStudyRunsOneFirstAndReusesIt) {
+  const std::string scene = SceneFile("tiny", R"(
+name: tiny
+sample: {particles: 30}
+loading:
+  stages:
+    - type: compression
+    - {type: cyclic, dsigma: 0.14, period: 300, cycles: 6}
+output: {samples_per_cycle: 40, plots: false}
+)");
+  const std::string run = Dir("auto_study_run");
+  std::string err;
+  // So small a sample cannot meet 5 %: refused after the study, and no run is written.
+  EXPECT_NE(RunRatchet({"simulate", scene, "--out", run, "--quiet", "--tolerance", "0.05",
+                        "--jobs", "2"},
+                       run + ".stderr", &err),
+            0);
+  EXPECT_NE(err.find("within the tolerance 5%"), std::string::npos) << err;
+  EXPECT_NE(err.find("seed-to-seed spread"), std::string::npos) << err;
+  ASSERT_TRUE(fs::exists(run + "/convergence/convergence.csv"));
+  EXPECT_FALSE(fs::exists(run + "/summary.yaml"));
+  const StudyOnDisk study = ReadConvergenceStudy(run + "/convergence");
+  EXPECT_EQ(study.plan.cases.size(), 22u);  // the default ladders
+  const auto base_time = fs::last_write_time(run + "/convergence/members/base/summary.yaml");
+
+  // Any tolerance the study can meet: the study is reused (no run again) and the run written.
+  const Recommendation any = Recommend(study.plan, study.analysis, 1e300);
+  ASSERT_TRUE(any.dt.found && any.t0.found);
+  const double tol = std::max(any.dt.bound, any.t0.bound);
+  ASSERT_EQ(RunRatchet({"simulate", scene, "--out", run, "--quiet", "--tolerance",
+                        rio::FormatDouble(tol)},
+                       run + ".stderr", &err),
+            0)
+      << err;
+  EXPECT_EQ(fs::last_write_time(run + "/convergence/members/base/summary.yaml"), base_time);
+  const lab::BiaxialDef ran = ReadScene(run + "/scene.resolved.yaml");
+  EXPECT_EQ(ran.numerics.dt,
+            study.plan.cases[study.plan.entries[any.dt.entry].case_index].def.numerics.dt);
+  EXPECT_EQ(ran.stages[1].period, 300.0 * study.plan.entries[any.t0.entry].setting);
+  EXPECT_NE(rio::ReadWholeFile(run + "/tolerance.yaml").find("chosen: "), std::string::npos);
+  EXPECT_TRUE(fs::exists(run + "/summary.yaml"));
+}
+
 TEST(StudyConvergence, BadArgumentsAreRefusedBeforeAnyRun) {
   const std::string scene = SceneFile("bad_args", kScene);
   const std::string dir = Dir("bad_args_out");
