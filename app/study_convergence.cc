@@ -339,7 +339,11 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
       const bool all = r.status == "done" && n[j] == static_cast<int>(e.cases.size());
       r.value[j] = all ? sum[j] / n[j] : kNaN;
       const double cycle = std::sqrt(se2[j]) / n[j];
-      r.stat_error[j] = std::isfinite(replica_std[j])
+      // The rungs of the t0 ladder share their compressed packing bit for bit (t0 changes only
+      // the cyclic stages), so their differences carry the noise within a run, not the
+      // seed-to-seed spread. A change of dt or N changes the packing: another realisation.
+      const bool shared_packing = e.knob == Knob::kT0;
+      r.stat_error[j] = std::isfinite(replica_std[j]) && !shared_packing
                             ? replica_std[j] * size / std::sqrt(static_cast<double>(n[j]))
                             : cycle;
     }

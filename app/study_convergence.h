@@ -112,7 +112,8 @@ struct EntryResult {
   int seeds = 0;                                  // finished runs
   std::array<double, kNumResults> value;          // mean over the finished seeds
   // Statistical error of `value`: the replica spread of one run, scaled by sqrt(N_scene / N)
-  // for the rung's size, over sqrt(seeds); the cycle-to-cycle stderr when there is no spread.
+  // for the rung's size, over sqrt(seeds) (dt and N rungs: another packing); the cycle-to-cycle
+  // stderr for t0 rungs (they share the compressed packing) or when there is no spread.
   std::array<double, kNumResults> stat_error;
 };
 

@@ -125,6 +125,20 @@ void WritesTheErrorOfEveryResultBesideItsStatisticalError(const Study& s) {
     EXPECT_GT(fs::file_size(s.dir + "/convergence.png"), 1000u);
     EXPECT_TRUE(fs::exists(s.dir + "/convergence_M_R.png"));
   }
+  // The t0 rungs share the compressed packing bit for bit (so their differences carry only the
+  // noise within a run); a dt rung's compression is another trajectory.
+  auto compression = [&](const std::string& id) {
+    const rio::CsvTable ts = rio::ReadCsv(s.dir + "/members/" + id + "/timeseries.csv");
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& row : ts.rows) {
+      if (row[ts.ColumnIndex("stage")] == "0") rows.push_back(row);
+    }
+    return rows;
+  };
+  const auto base = compression("base");
+  ASSERT_GT(base.size(), 10u);
+  EXPECT_EQ(compression("t0-x2"), base);
+  EXPECT_NE(compression("dt-gear5-0.8"), base);
   // The dt rungs are the fractions of the stability limit.
   const lab::BiaxialDef scene = ReadScene(s.scene);
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
