@@ -14,8 +14,8 @@
 namespace app {
 
 void RegisterSimulate(CLI::App& cli) {
-  auto* cmd = cli.add_subcommand(
-      "simulate", "Run one virtual biaxial test (scene YAML) into a run directory");
+  auto* cmd = cli.add_subcommand("simulate",
+                                 "Run one virtual biaxial test (scene YAML) into a run directory");
   struct Args {
     std::string scene, out, study;
     bool resume = false, quiet = false;
@@ -29,19 +29,20 @@ void RegisterSimulate(CLI::App& cli) {
   cmd->add_flag("--resume", args->resume, "continue an interrupted run from its last checkpoint");
   cmd->add_flag("--quiet", args->quiet, "no progress display");
   auto* tol = cmd->add_option(
-      "--tolerance", args->tolerance,
+      "--tolerance",
+      args->tolerance,
       "target relative error: take the integrator, dt and t0 of the cheapest setting within it "
       "from a convergence study (--study, or one run first into DIR/convergence)");
-  cmd->add_option("--study", args->study,
+  cmd->add_option("--study",
+                  args->study,
                   "directory of a finished `ratchet study convergence` of this scene")
       ->needs(tol);
-  cmd->add_option("--jobs", args->jobs,
-                  "runs at once for the study that --tolerance runs without --study")
+  cmd->add_option(
+         "--jobs", args->jobs, "runs at once for the study that --tolerance runs without --study")
       ->needs(tol);
   cmd->callback([args, tol]() {
-    lab::BiaxialDef def = args->scene == "default"
-                              ? ParseScene(DefaultSceneYaml(), "default scene")
-                              : ReadScene(args->scene);
+    lab::BiaxialDef def = args->scene == "default" ? ParseScene(DefaultSceneYaml(), "default scene")
+                                                   : ReadScene(args->scene);
     if (tol->count() > 0) {
       std::string study = args->study;
       if (study.empty()) {
@@ -54,8 +55,7 @@ void RegisterSimulate(CLI::App& cli) {
         o.resume = true;
         o.quiet = args->quiet;
         if (!(args->tolerance > 0.0)) throw CommandError("--tolerance must be > 0");
-        std::cout << "no --study given: running the convergence study first into " << study
-                  << "\n";
+        std::cout << "no --study given: running the convergence study first into " << study << "\n";
         RunConvergenceStudy(def, ConvergenceLadders{}, o, args->quiet ? nullptr : &std::cout);
       }
       std::string chosen;

@@ -20,8 +20,9 @@ void RegisterStability(CLI::App* study) {
   };
   auto args = std::make_shared<Args>();
   auto* stab = study->add_subcommand(
-      "stability", "Suite of stiff and extreme virtual-lab cases; one row per case (passed, "
-                   "refused: <reason> or failed: <diagnosis>); exit 1 if any failed");
+      "stability",
+      "Suite of stiff and extreme virtual-lab cases; one row per case (passed, "
+      "refused: <reason> or failed: <diagnosis>); exit 1 if any failed");
   stab->add_option("--out", args->out, "directory for stability.csv (default: study)");
   stab->add_flag("--quick", args->quick, "leave out the slow cases (N = 20000)");
   stab->callback([args]() {
@@ -57,10 +58,14 @@ void RegisterConvergence(CLI::App* study) {
       ->required();
   cmd->add_option("--out", args->opt.out_dir, "study directory to write (docs/numerics.md)")
       ->required();
-  cmd->add_option("--tolerance", args->opt.tolerance,
+  cmd->add_option("--tolerance",
+                  args->opt.tolerance,
                   "relative error a setting must stay within (default 0.05)");
   cmd->add_option("--jobs", args->opt.jobs, "runs at once (default: the number of cores)");
-  cmd->add_flag("--resume", args->opt.resume, "continue an interrupted study");
+  cmd->add_flag("--resume",
+                args->opt.resume,
+                "continue an interrupted study, or analyse a finished one again (--tolerance "
+                "and --results may change)");
   cmd->add_flag("--quiet", args->opt.quiet, "no progress display");
   cmd->add_flag("--quick", args->quick, "three rungs per ladder and four replicas");
   cmd->add_option("--integrators", args->integrators, "integrators of the dt ladder (gear5,verlet)")
@@ -72,11 +77,14 @@ void RegisterConvergence(CLI::App* study) {
       ->delimiter(',');
   cmd->add_option("--n-factors", args->n, "N ladder, factors on the scene's particles")
       ->delimiter(',');
-  cmd->add_option("--replicas", args->replicas, "seeds of the seed-to-seed spread (>= 2; default 8)");
-  cmd->add_option("--seeds-per-rung", args->seeds_per_rung,
+  cmd->add_option(
+      "--replicas", args->replicas, "seeds of the seed-to-seed spread (>= 2; default 8)");
+  cmd->add_option("--seeds-per-rung",
+                  args->seeds_per_rung,
                   "seeds averaged at every rung (default 1): resolves errors below one run's "
                   "seed-to-seed spread, at that many times the cost");
-  cmd->add_option("--results", args->results,
+  cmd->add_option("--results",
+                  args->results,
                   "results that enter the tolerance (default: M_R,zeta,B_L,B_U,A_H_fit,"
                   "strain_rate)")
       ->delimiter(',');

@@ -37,9 +37,12 @@ std::string Str(double v) {
 
 std::string ToString(ReferenceKind k) {
   switch (k) {
-    case ReferenceKind::kRichardson: return "richardson";
-    case ReferenceKind::kFinest: return "finest";
-    case ReferenceKind::kNone: return "none";
+    case ReferenceKind::kRichardson:
+      return "richardson";
+    case ReferenceKind::kFinest:
+      return "finest";
+    case ReferenceKind::kNone:
+      return "none";
   }
   return "none";
 }
@@ -86,8 +89,8 @@ Reference EstimateReference(std::vector<Rung> rungs) {
     const double p2 = Ratio(z, a, r) ? ObservedOrder(z, a, b, r) : kNaN;
     if (!std::isfinite(p2) ||
         std::abs(p2 - ref.order) > kOrderAgreement * std::max(p2, ref.order)) {
-      ref.why = "the coarser rungs give another order (" + Str(p2) + " against " +
-                Str(ref.order) + ")";
+      ref.why =
+          "the coarser rungs give another order (" + Str(p2) + " against " + Str(ref.order) + ")";
       return ref;
     }
   }

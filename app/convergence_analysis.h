@@ -3,6 +3,7 @@
 // clean, else the finest rung), and the statistics of replicas. Pure functions, no I/O.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,11 +24,12 @@ std::string ToString(ReferenceKind k);
 
 struct Reference {
   ReferenceKind kind = ReferenceKind::kNone;
-  double value;  // the reference (NaN for kNone)
+  double value = std::numeric_limits<double>::quiet_NaN();  // NaN for kNone
   // Its statistical error from the rungs' (the finest rung's, or propagated through the
   // extrapolation: hypot(s3 (1 + c), s2 c) with c = 1 / (r^p - 1)).
-  double stat_error;
-  double order;  // observed order p of the three finest rungs (NaN where undefined)
+  double stat_error = std::numeric_limits<double>::quiet_NaN();
+  // The observed order p of the three finest rungs (NaN where undefined).
+  double order = std::numeric_limits<double>::quiet_NaN();
   std::string why;  // for kFinest: why the extrapolation was not used
 };
 
@@ -53,8 +55,8 @@ double RelativeError(double value, double reference);
 
 // Mean and sample standard deviation (n - 1) of the finite values (NaN std under two).
 struct Spread {
-  double mean;
-  double std_dev;
+  double mean = std::numeric_limits<double>::quiet_NaN();
+  double std_dev = std::numeric_limits<double>::quiet_NaN();
   int n = 0;
 };
 Spread SampleSpread(const std::vector<double>& values);

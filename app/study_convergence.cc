@@ -2,13 +2,14 @@
 // (study_convergence.h); the files and the runs are in study_convergence_io.cc.
 #include "app/study_convergence.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 #include "app/commands.h"
 #include "app/io/csv.h"
@@ -37,8 +38,9 @@ bool HasRepeats(std::vector<double> v) {
 }
 
 bool HasCyclicStage(const lab::BiaxialDef& d) {
-  return std::any_of(d.stages.begin(), d.stages.end(),
-                     [](const lab::StageDef& s) { return s.kind == lab::StageKind::kCyclic; });
+  return std::any_of(d.stages.begin(), d.stages.end(), [](const lab::StageDef& s) {
+    return s.kind == lab::StageKind::kCyclic;
+  });
 }
 
 // The loading period that t0 refers to: the last cyclic stage's (the one summary.yaml analyses).
@@ -80,10 +82,14 @@ void Figure(const YAML::Node& root,
 
 std::string ToString(Knob k) {
   switch (k) {
-    case Knob::kDt: return "dt";
-    case Knob::kT0: return "t0";
-    case Knob::kN: return "N";
-    case Knob::kReplica: return "replica";
+    case Knob::kDt:
+      return "dt";
+    case Knob::kT0:
+      return "t0";
+    case Knob::kN:
+      return "N";
+    case Knob::kReplica:
+      return "replica";
   }
   return "dt";
 }
@@ -166,8 +172,12 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
     scene_seeds.push_back(add_case(k == 0 ? "base" : "seed-" + std::to_string(d.seed), d));
   }
   // A rung: the definition at seeds_per_rung seeds.
-  auto rung = [&](Knob knob, lab::IntegratorKind in, double setting, double h,
-                  const std::string& id, const lab::BiaxialDef& def) {
+  auto rung = [&](Knob knob,
+                  lab::IntegratorKind in,
+                  double setting,
+                  double h,
+                  const std::string& id,
+                  const lab::BiaxialDef& def) {
     LadderEntry e{knob, in, setting, h, 0, {}};
     for (int k = 0; k < ladders.seeds_per_rung; ++k) {
       lab::BiaxialDef d = def;
@@ -202,8 +212,8 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
   }
   for (int k = 0; k < ladders.replicas; ++k) {
     const std::size_t c = scene_seeds[static_cast<std::size_t>(k)];
-    plan.entries.push_back({Knob::kReplica, in0, static_cast<double>(plan.cases[c].def.seed), 0.0,
-                            c, {c}});
+    plan.entries.push_back(
+        {Knob::kReplica, in0, static_cast<double>(plan.cases[c].def.seed), 0.0, c, {c}});
   }
   return plan;
 }
@@ -306,11 +316,28 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
     a.results.push_back(s);
   }
 
+  // Wall time per particle-step of each integrator: the median over the finished runs.
+  std::map<lab::IntegratorKind, double> rate;
+  for (lab::IntegratorKind in : {lab::IntegratorKind::kGear5, lab::IntegratorKind::kVerlet}) {
+    std::vector<double> v;
+    for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+      const CaseResult& c = a.cases[i];
+      const lab::BiaxialDef& d = plan.cases[i].def;
+      if (d.numerics.integrator == in && c.status == "done" && c.wall_time_s > 0 && c.steps > 0) {
+        v.push_back(c.wall_time_s / (c.steps * d.sample.particles));
+      }
+    }
+    if (v.empty()) continue;
+    std::sort(v.begin(), v.end());
+    rate[in] = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  }
+
   // Every rung: the mean over its seeds, with its statistical error.
   for (const LadderEntry& e : plan.entries) {
     EntryResult r;
     r.status = "done";
     r.wall_time_s = r.steps = 0.0;
+    r.cost_s = kNaN;
     std::array<double, kNumResults> sum{}, se2{};
     std::array<int, kNumResults> n{};
     for (std::size_t ci : e.cases) {
@@ -331,6 +358,9 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
     }
     r.wall_time_s = r.seeds ? r.wall_time_s / r.seeds : kNaN;
     r.steps = r.seeds ? r.steps / r.seeds : kNaN;
+    const lab::BiaxialDef& d0 = plan.cases[e.case_index].def;
+    const auto it = rate.find(d0.numerics.integrator);
+    r.cost_s = it == rate.end() ? kNaN : r.steps * d0.sample.particles * it->second;
     const double size = std::sqrt(static_cast<double>(plan.scene.sample.particles) /
                                   plan.cases[e.case_index].def.sample.particles);
     for (std::size_t j = 0; j < kNumResults; ++j) {
@@ -352,8 +382,8 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
   }
 
   // With no result counted there is no error to speak of: every entry stays NaN.
-  const bool any_counted = std::any_of(a.results.begin(), a.results.end(),
-                                       [](const ResultSummary& r) { return r.counted; });
+  const bool any_counted = std::any_of(
+      a.results.begin(), a.results.end(), [](const ResultSummary& r) { return r.counted; });
 
   // Rows: per ladder, the reference of every result.
   a.max_error.assign(plan.entries.size(), kNaN);
@@ -434,7 +464,7 @@ Recommendation Recommend(const ConvergencePlan& plan, const ConvergenceAnalysis&
     for (std::size_t e = 0; e < plan.entries.size(); ++e) {
       if (plan.entries[e].knob != knob || !std::isfinite(a.max_bound[e])) continue;
       const double bound = a.max_bound[e];
-      const double time = a.entries[e].wall_time_s;
+      const double time = a.entries[e].cost_s;
       if (bound <= tol && (!p.found || time < best_time)) {
         p = {true, e, true, a.max_error[e], bound};
         best_time = time;

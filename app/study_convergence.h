@@ -26,6 +26,7 @@
 #include <array>
 #include <cstdint>
 #include <iosfwd>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,11 @@ namespace app {
 inline constexpr std::size_t kNumResults = 6;
 inline constexpr std::array<const char*, kNumResults> kConvergenceResults = {
     "M_R", "zeta", "B_L", "B_U", "A_H_fit", "strain_rate"};
+
+inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+constexpr std::array<double, kNumResults> NoValues() {
+  return {kNoValue, kNoValue, kNoValue, kNoValue, kNoValue, kNoValue};
+}
 
 enum class Knob { kDt, kT0, kN, kReplica };
 std::string ToString(Knob k);
@@ -75,10 +81,10 @@ struct ConvergenceCase {
 struct LadderEntry {
   Knob knob = Knob::kDt;
   lab::IntegratorKind integrator = lab::IntegratorKind::kGear5;
-  double setting = 0.0;  // dt fraction, t0 factor, N factor, or the seed
-  double h = 0.0;        // dt [t_s], 1/t0 [1/t_s], 1/N; 0 for replicas
-  std::size_t case_index = 0;       // the run at the first seed (whose settings are shown)
-  std::vector<std::size_t> cases;   // every seed's run (seeds_per_rung; one for replicas)
+  double setting = 0.0;            // dt fraction, t0 factor, N factor, or the seed
+  double h = 0.0;                  // dt [t_s], 1/t0 [1/t_s], 1/N; 0 for replicas
+  std::size_t case_index = 0;      // the run at the first seed (whose settings are shown)
+  std::vector<std::size_t> cases;  // every seed's run (seeds_per_rung; one for replicas)
 };
 
 struct ConvergencePlan {
@@ -95,10 +101,10 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
 struct CaseResult {
   std::string status = "pending";  // "done" or "failed: <reason>"
   std::string regime;              // permanent.regime
-  double wall_time_s;
-  double steps;
-  std::array<double, kNumResults> value;
-  std::array<double, kNumResults> cycle_stderr;  // cycle to cycle in the steady window
+  double wall_time_s = kNoValue;
+  double steps = kNoValue;
+  std::array<double, kNumResults> value = NoValues();
+  std::array<double, kNumResults> cycle_stderr = NoValues();  // cycle to cycle in the steady window
 };
 // Reads DIR/summary.yaml (and DIR/hysteresis_cycles.csv for the per-cycle B_L, B_U, A_H_fit);
 // absent figures are NaN. Throws rio::InputError naming the file when it cannot be read.
@@ -107,14 +113,18 @@ CaseResult ReadCaseResult(const std::string& run_dir);
 // A rung's figures: the mean over its seeds' runs.
 struct EntryResult {
   std::string status;  // "done" when every seed's run is, else the first failure or "pending"
-  double wall_time_s;  // mean over the seeds (the cost of one run at this setting)
-  double steps;
-  int seeds = 0;                                  // finished runs
-  std::array<double, kNumResults> value;          // mean over the finished seeds
+  double wall_time_s = kNoValue;  // mean over the seeds, as measured
+  double steps = kNoValue;
+  // The cost of one run at this setting [s]: its particle-steps (steps x N, mean over the
+  // seeds) times the median wall time per particle-step of the study's runs with the same
+  // integrator. Robust against a run that shared the machine; the tolerance ranks by it.
+  double cost_s = kNoValue;
+  int seeds = 0;                                       // finished runs
+  std::array<double, kNumResults> value = NoValues();  // mean over the finished seeds
   // Statistical error of `value`: the replica spread of one run, scaled by sqrt(N_scene / N)
   // for the rung's size, over sqrt(seeds) (dt and N rungs: another packing); the cycle-to-cycle
   // stderr for t0 rungs (they share the compressed packing) or when there is no spread.
-  std::array<double, kNumResults> stat_error;
+  std::array<double, kNumResults> stat_error = NoValues();
 };
 
 struct ResultSummary {
@@ -123,29 +133,29 @@ struct ResultSummary {
   // standard errors away from 0 and, for the strain rate, not in shakedown (where the rate is
   // zero by classification and a relative error means nothing).
   bool counted = false;
-  std::string note;      // why not counted
-  double base_value;
-  double rel_cycle_error;    // base cycle stderr / |base value|
-  double rel_replica_error;  // replica std / |replica mean|
+  std::string note;  // why not counted
+  double base_value = kNoValue;
+  double rel_cycle_error = kNoValue;    // base cycle stderr / |base value|
+  double rel_replica_error = kNoValue;  // replica std / |replica mean|
 };
 
 struct ConvergenceRow {
   std::size_t entry = 0;  // into ConvergencePlan::entries
   std::size_t result = 0;
-  double value, cycle_stderr;
+  double value = kNoValue, cycle_stderr = kNoValue;
   Reference reference;
   // This rung is the reference itself (the finest rung, no extrapolation): its error is not
   // known, rel_error is NaN and the rung is not a candidate for the tolerance.
   bool is_reference = false;
-  double rel_error;  // against the reference (the replica mean for replicas)
+  double rel_error = kNoValue;  // against the reference (the replica mean for replicas)
   // rel_error + kNoiseSigmas sqrt(stat^2 + stat_ref^2) / |reference|: what the error may be
   // given the statistical errors of the rung and of the reference (NaN for replicas).
-  double rel_error_bound;
+  double rel_error_bound = kNoValue;
 };
 
 struct ConvergenceAnalysis {
-  std::vector<CaseResult> cases;  // per plan case
-  std::vector<EntryResult> entries;  // per plan entry
+  std::vector<CaseResult> cases;       // per plan case
+  std::vector<EntryResult> entries;    // per plan entry
   std::vector<ResultSummary> results;  // per kConvergenceResults
   std::vector<ConvergenceRow> rows;    // entry-major, kNumResults per entry
   // The largest relative error over the counted results of an entry (NaN if the case did not
@@ -159,38 +169,40 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
                                        const std::vector<std::string>& case_dirs,
                                        const std::vector<std::string>& status);
 
-// The cheapest rung of a ladder (by wall time) whose counted error bounds are all within the
-// tolerance: an error the statistical noise could hide does not count as small.
+// The cheapest rung of a ladder (by EntryResult::cost_s) whose counted error bounds are all within
+// the tolerance: an error the statistical noise could hide does not count as small.
 struct KnobPick {
   bool found = false;
-  std::size_t entry = 0;  // valid when found (else the rung with the smallest bound, if any)
-  bool any = false;       // some rung finished
-  double error;           // its largest counted error
-  double bound;           // its largest counted error bound
+  std::size_t entry = 0;    // valid when found (else the rung with the smallest bound, if any)
+  bool any = false;         // some rung finished
+  double error = kNoValue;  // its largest counted error
+  double bound = kNoValue;  // its largest counted error bound
 };
 
 struct Recommendation {
   double tolerance = 0.0;
   KnobPick dt, t0, n;
   bool within() const { return dt.found && t0.found && n.found; }
-  double estimated_error;  // dt.error + t0.error + n.error (errors of one-at-a-time ladders add)
-  double error_bound;      // the same for the bounds
+  // dt.error + t0.error + n.error (the errors of one-at-a-time ladders add), and the bounds.
+  double estimated_error = kNoValue;
+  double error_bound = kNoValue;
 };
 Recommendation Recommend(const ConvergencePlan& plan, const ConvergenceAnalysis& a, double tol);
 
 // Files of DIR (see the top of this file). convergence.csv has one row per rung and result:
 //   knob, integrator, setting (dt fraction, t0 or N factor, or the seed), case (the first seed's
-//   run), seeds, status, dt [t_s], t0 [t_s], particles, seed, wall_time_s and steps (mean over
-//   the seeds), result, counted (1: enters the tolerance), value (mean over the seeds),
-//   stat_error (EntryResult::stat_error), cycle_stderr (of the first seed's run), reference,
-//   reference_stat_error, reference_kind (richardson | finest | replica_mean), observed_order,
-//   rel_error, rel_error_bound, rel_cycle_error (cycle_stderr / |reference|), rel_replica_error
-//   (replica std / |replica mean|, one run's spread), dominant (discretisation when rel_error
-//   exceeds kNoiseSigmas combined statistical errors, else statistical), reference_note.
+//   run), seeds, status, dt [t_s], t0 [t_s], particles, seed, wall_time_s, cost_s
+//   (EntryResult::cost_s) and steps (mean over the seeds), result, counted (1: enters the
+//   tolerance), value (mean over the seeds), stat_error (EntryResult::stat_error), cycle_stderr (of
+//   the first seed's run), reference, reference_stat_error, reference_kind (richardson | finest |
+//   replica_mean), observed_order, rel_error, rel_error_bound, rel_cycle_error (cycle_stderr /
+//   |reference|), rel_replica_error (replica std / |replica mean|, one run's spread), dominant
+//   (discretisation when rel_error exceeds kNoiseSigmas combined statistical errors, else
+//   statistical), reference_note.
 // clang-format off
 inline constexpr const char* kConvergenceColumns[] = {
     "knob", "integrator", "setting", "case", "seeds", "status", "dt", "t0", "particles", "seed",
-    "wall_time_s", "steps", "result", "counted", "value", "stat_error", "cycle_stderr",
+    "wall_time_s", "cost_s", "steps", "result", "counted", "value", "stat_error", "cycle_stderr",
     "reference", "reference_stat_error", "reference_kind", "observed_order", "rel_error",
     "rel_error_bound", "rel_cycle_error", "rel_replica_error", "dominant", "reference_note"};
 // clang-format on

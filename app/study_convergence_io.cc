@@ -1,5 +1,7 @@
 // The files and the runs of `ratchet study convergence` (study_convergence.h), and the read-back
 // that `ratchet simulate --tolerance --study DIR` uses.
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -8,8 +10,6 @@
 #include <map>
 #include <ostream>
 #include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 #include "app/commands.h"
 #include "app/io/atomic_file.h"
@@ -75,8 +75,8 @@ void WritePlots(const ConvergencePlan& plan,
   // Curves in ladder order: one per knob and integrator (the replicas are a level, not a curve).
   std::vector<std::string> curves;
   for (const LadderEntry& e : plan.entries) {
-    if (e.knob != Knob::kReplica && std::find(curves.begin(), curves.end(), Curve(e)) ==
-                                        curves.end()) {
+    if (e.knob != Knob::kReplica &&
+        std::find(curves.begin(), curves.end(), Curve(e)) == curves.end()) {
       curves.push_back(Curve(e));
     }
   }
@@ -121,18 +121,22 @@ void WritePlots(const ConvergencePlan& plan,
       replica_max = std::max(replica_max, s.rel_replica_error);
     }
   }
-  plot("largest relative error of the counted results",
-       [&](std::size_t e) { return a.max_error[e]; }, replica_max, "convergence.png");
+  plot(
+      "largest relative error of the counted results",
+      [&](std::size_t e) { return a.max_error[e]; },
+      replica_max,
+      "convergence.png");
   for (std::size_t k = 0; k < a.results.size(); ++k) {
     if (!std::isfinite(a.results[k].base_value)) continue;
-    plot("relative error of " + a.results[k].result,
-         [&](std::size_t e) { return a.rows[e * a.results.size() + k].rel_error; },
-         a.results[k].rel_replica_error, "convergence_" + a.results[k].result + ".png");
+    plot(
+        "relative error of " + a.results[k].result,
+        [&](std::size_t e) { return a.rows[e * a.results.size() + k].rel_error; },
+        a.results[k].rel_replica_error,
+        "convergence_" + a.results[k].result + ".png");
   }
 }
 
 }  // namespace
-
 
 std::string ConvergenceCsv(const ConvergencePlan& plan, const ConvergenceAnalysis& a) {
   std::string out = rio::CsvLine({std::begin(kConvergenceColumns), std::end(kConvergenceColumns)});
@@ -147,7 +151,7 @@ std::string ConvergenceCsv(const ConvergencePlan& plan, const ConvergenceAnalysi
     std::string dominant = "statistical", note;
     if (!replica) {
       const double noise = std::hypot(r.stat_error[row.result], row.reference.stat_error) / ref;
-      dominant = !std::isfinite(row.rel_error) ? ""
+      dominant = !std::isfinite(row.rel_error)          ? ""
                  : row.rel_error > kNoiseSigmas * noise ? "discretisation"
                                                         : "statistical";
       note = row.is_reference ? "this rung is the reference" : row.reference.why;
@@ -163,6 +167,7 @@ std::string ConvergenceCsv(const ConvergencePlan& plan, const ConvergenceAnalysi
                          std::to_string(c.def.sample.particles),
                          std::to_string(c.def.seed),
                          F(r.wall_time_s),
+                         F(r.cost_s),
                          F(r.steps),
                          kConvergenceResults[row.result],
                          s.counted ? "1" : "0",
@@ -250,6 +255,7 @@ std::string RecommendationYaml(const ConvergencePlan& plan,
       e << YAML::Key << "error" << YAML::Value << F(p.error);
       e << YAML::Key << "error_bound" << YAML::Value << F(p.bound);
       e << YAML::Key << "wall_time_s" << YAML::Value << F(a.entries[p.entry].wall_time_s);
+      e << YAML::Key << "cost_s" << YAML::Value << F(a.entries[p.entry].cost_s);
     }
     e << YAML::EndMap;
   };
@@ -279,11 +285,12 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
     << " statistical errors (counted results; 'ref' the reference itself)\n";
   o << std::left << std::setw(13) << "ladder" << std::setw(18) << "case" << std::right
     << std::setw(9) << "dt [t_s]" << std::setw(9) << "t0 [t_s]" << std::setw(7) << "N"
-    << std::setw(10) << "wall [s]";
+    << std::setw(10) << "wall [s]" << std::setw(10) << "cost [s]";
   for (const ResultSummary& s : a.results) {
     if (s.counted) o << std::setw(14) << s.result;
   }
-  o << std::setw(10) << "bound" << "\n";
+  o << std::setw(10) << "bound"
+    << "\n";
   for (std::size_t e = 0; e < plan.entries.size(); ++e) {
     const LadderEntry& en = plan.entries[e];
     if (en.knob == Knob::kReplica) continue;
@@ -291,7 +298,8 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
     const EntryResult& res = a.entries[e];
     o << std::left << std::setw(13) << Curve(en) << std::setw(18) << c.id << std::right
       << std::setw(9) << Short(c.def.numerics.dt) << std::setw(9) << Short(LastPeriod(c.def))
-      << std::setw(7) << c.def.sample.particles << std::setw(10) << Short(res.wall_time_s);
+      << std::setw(7) << c.def.sample.particles << std::setw(10) << Short(res.wall_time_s)
+      << std::setw(10) << Short(res.cost_s);
     if (res.status != "done") {
       o << "  " << res.status << "\n";
       continue;
@@ -313,7 +321,8 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
   }
   o << "\nstatistical error of one run of the scene (relative):\n";
   o << std::left << std::setw(14) << "result" << std::right << std::setw(14) << "value"
-    << std::setw(14) << "cycle-cycle" << std::setw(16) << "seed-to-seed" << "\n";
+    << std::setw(14) << "cycle-cycle" << std::setw(16) << "seed-to-seed"
+    << "\n";
   double worst_spread = 0.0;
   std::string worst;
   for (const ResultSummary& s : a.results) {
@@ -338,7 +347,7 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
       << lab::ToString(c.def.numerics.integrator) << ", dt " << Short(c.def.numerics.dt)
       << " t_s, t0 " << Short(LastPeriod(c.def)) << " t_s, N " << c.def.sample.particles
       << "): error " << Pct(p.error) << ", bound " << Pct(p.bound) << ", "
-      << Short(a.entries[p.entry].wall_time_s) << " s a run\n";
+      << Short(a.entries[p.entry].cost_s) << " s a run\n";
   };
   line("dt", r.dt);
   line("t0", r.t0);
@@ -347,9 +356,9 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
     << (r.within() ? "" : "  (some ladder has no rung within the tolerance)") << "\n";
   if (!r.within() && worst_spread > r.tolerance) {
     o << "  note: one run's seed-to-seed spread (" << Pct(worst_spread) << " for " << worst
-      << ") exceeds the tolerance; it hides discretisation errors smaller than itself. More\n"
-         "  seeds per rung (--seeds-per-rung) resolve them; more particles or replicas reduce\n"
-         "  the spread itself.\n";
+      << ") exceeds the tolerance;\n"
+         "  it hides the dt and N errors smaller than itself. More seeds per rung\n"
+         "  (--seeds-per-rung) resolve them; more particles or replicas reduce the spread.\n";
   }
   return o.str();
 }
@@ -373,13 +382,15 @@ ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
       throw CommandError(opt.out_dir + " holds a convergence study already",
                          "use --resume to continue it, or choose another --out directory");
     }
-    // The tolerance may change on resume; the ladders and the scene may not.
-    const ConvergencePlan prev = ReadConvergencePlan(opt.out_dir);
+    // The tolerance and the results that enter it may change on resume (they change no run);
+    // the ladders and the scene may not.
+    ConvergencePlan prev = ReadConvergencePlan(opt.out_dir);
+    prev.ladders.results = plan.ladders.results;
     if (StudyYaml(prev, opt.tolerance) != study_yaml ||
         rio::ReadWholeFile(scene_path.string()) != scene_yaml) {
       throw CommandError(opt.out_dir + ": the study differs from the one that ran there",
-                         "compare the scene and the ladders with " + study_path.string() +
-                             " and " + scene_path.string());
+                         "compare the scene and the ladders with " + study_path.string() + " and " +
+                             scene_path.string());
     }
   }
   fs::create_directories(dir);
@@ -400,8 +411,10 @@ ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
   for (const ConvergenceCase& c : plan.cases) {
     SweepMember m;
     m.id = c.id;
-    m.values = {lab::ToString(c.def.numerics.integrator), F(c.def.numerics.dt),
-                std::to_string(c.def.sample.particles), std::to_string(c.def.seed),
+    m.values = {lab::ToString(c.def.numerics.integrator),
+                F(c.def.numerics.dt),
+                std::to_string(c.def.sample.particles),
+                std::to_string(c.def.seed),
                 F(c.def.stages[last].period)};
     for (std::size_t k = 0; k < sweep.axes.size(); ++k) sweep.axes[k].values.push_back(m.values[k]);
     m.seed = c.def.seed;
@@ -414,8 +427,8 @@ ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
     sweep.members.push_back(std::move(m));
   }
   if (out) {
-    *out << "ratchet study convergence: " << plan.cases.size() << " runs of scene '"
-         << scene.name << "' into " << opt.out_dir << "\n";
+    *out << "ratchet study convergence: " << plan.cases.size() << " runs of scene '" << scene.name
+         << "' into " << opt.out_dir << "\n";
   }
   SweepOptions so;
   so.out_dir = opt.out_dir;
@@ -564,23 +577,23 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
   auto refuse = [&](const char* knob, const KnobPick& p) {
     std::string best = "no rung finished";
     if (p.any) {
-      best = "the tightest rung, " +
-             study.plan.cases[study.plan.entries[p.entry].case_index].id + ", has an error of " +
-             Pct(p.error) + " and a bound of " + Pct(p.bound);
+      best = "the tightest rung, " + study.plan.cases[study.plan.entries[p.entry].case_index].id +
+             ", has an error of " + Pct(p.error) + " and a bound of " + Pct(p.bound);
     }
     std::string spread;
     for (const ResultSummary& s : study.analysis.results) {
       if (s.counted && s.rel_replica_error > tol) {
         spread = "; one run's seed-to-seed spread of " + s.result + " is " +
-                 Pct(s.rel_replica_error) + ", more than the tolerance (--seeds-per-rung in "
+                 Pct(s.rel_replica_error) +
+                 ", more than the tolerance (--seeds-per-rung in "
                  "the study resolves errors below it)";
         break;
       }
     }
-    throw CommandError(std::string("no ") + knob + " setting of the study in " + study_dir +
-                           " is within the tolerance " + Pct(tol),
-                       best + spread + "; loosen --tolerance or extend the study's " + knob +
-                           " ladder");
+    throw CommandError(
+        std::string("no ") + knob + " setting of the study in " + study_dir +
+            " is within the tolerance " + Pct(tol),
+        best + spread + "; loosen --tolerance or extend the study's " + knob + " ladder");
   };
   if (!r.dt.found) refuse("dt", r.dt);
   if (!r.t0.found) refuse("t0", r.t0);
@@ -597,10 +610,9 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
     o << "from " << study_dir << " at tolerance " << Pct(tol) << ": integrator "
       << lab::ToString(d.numerics.integrator) << ", dt " << Short(d.numerics.dt) << " t_s ("
       << Short(dt.setting) << " of the limit; error " << Pct(r.dt.error) << ", bound "
-      << Pct(r.dt.bound) << "), t0 "
-      << Short(LastPeriod(d)) << " t_s (x" << Short(t0.setting) << "; error " << Pct(r.t0.error)
-      << ", bound " << Pct(r.t0.bound) << "), estimated error " << Pct(r.dt.error + r.t0.error)
-      << ", bound " << Pct(r.dt.bound + r.t0.bound);
+      << Pct(r.dt.bound) << "), t0 " << Short(LastPeriod(d)) << " t_s (x" << Short(t0.setting)
+      << "; error " << Pct(r.t0.error) << ", bound " << Pct(r.t0.bound) << "), estimated error "
+      << Pct(r.dt.error + r.t0.error) << ", bound " << Pct(r.dt.bound + r.t0.bound);
     *chosen = o.str();
   }
   return d;

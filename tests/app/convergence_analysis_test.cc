@@ -204,7 +204,9 @@ TEST(ConvergencePlan, SeedsPerRungRunEveryRungAtEverySeed) {
     EXPECT_EQ(a.numerics.dt, b.numerics.dt);
     EXPECT_EQ(a.stages[1].period, b.stages[1].period);
     EXPECT_EQ(a.sample.particles, b.sample.particles);
-    if (e.case_index == 0) EXPECT_EQ(plan.cases[e.cases[1]].id, "seed-2");  // shared
+    if (e.case_index == 0) {
+      EXPECT_EQ(plan.cases[e.cases[1]].id, "seed-2");  // shared with the replicas
+    }
   }
   EXPECT_EQ(plan.cases[plan.entries[0].cases[1]].id, "dt-gear5-0.8-seed2");
 }
@@ -248,7 +250,7 @@ TEST(ConvergenceRecommendation, TakesTheCheapestRungWithinTheTolerance) {
     const LadderEntry& en = plan.entries[e];
     EntryResult er;
     er.status = "done";
-    er.wall_time_s = a.cases[en.case_index].wall_time_s;
+    er.wall_time_s = er.cost_s = a.cases[en.case_index].wall_time_s;
     a.entries.push_back(er);
     const double v = a.cases[en.case_index].value[0];
     if (en.knob == Knob::kDt) {
@@ -347,12 +349,19 @@ TEST(ConvergenceAnalysis, ExtrapolatesCleanLaddersThroughTheRunSummaries) {
       const double sigma = a.entries[row.entry].stat_error[0];
       EXPECT_NEAR(sigma, 1e-4 * a.results[0].base_value, 1e-6);
       EXPECT_NEAR(row.rel_error_bound - row.rel_error,
-                  2.0 * std::hypot(sigma, row.reference.stat_error) / row.reference.value, 1e-12);
+                  2.0 * std::hypot(sigma, row.reference.stat_error) / row.reference.value,
+                  1e-12);
       EXPECT_GT(row.reference.stat_error, sigma);  // extrapolation amplifies the noise
     } else {
       EXPECT_NEAR(row.reference.order, 1.0, 1e-6);
       EXPECT_NEAR(row.reference.value, 100.0 * (1.0 + 50.0 * 0.05 * 0.05), 1e-8);
       EXPECT_NEAR(row.rel_error, 100.0 / d.stages[1].period, 1e-9);
+    }
+  }
+  // Every run's wall time is 1e-7 s a particle-step: the cost is the wall time.
+  for (const EntryResult& er : a.entries) {
+    if (er.status == "done") {
+      EXPECT_NEAR(er.cost_s, er.wall_time_s, 1e-12 * er.wall_time_s);
     }
   }
   // The cheapest within 4.9 %: dt = 0.4 of the limit (0.03 t_s: 4.5 %), t0 x 2 (2.5 %; x 1 is
@@ -373,8 +382,8 @@ TEST(ConvergenceAnalysis, NothingMeasuredMeansNoSettingIsWithinAnyTolerance) {
   ConvergenceLadders only_m_r = GearOnly();
   only_m_r.results = {"M_R"};
   const ConvergencePlan plan = PlanConvergence(Scene(), only_m_r);
-  const std::vector<std::string> dirs = WriteSummaries(
-      plan, "nothing", [](const lab::BiaxialDef&) { return std::nan(""); });
+  const std::vector<std::string> dirs =
+      WriteSummaries(plan, "nothing", [](const lab::BiaxialDef&) { return std::nan(""); });
   const ConvergenceAnalysis a =
       AnalyseConvergence(plan, dirs, std::vector<std::string>(plan.cases.size(), "done"));
   for (double e : a.max_error) EXPECT_TRUE(std::isnan(e));

@@ -1,5 +1,7 @@
 // `ratchet study convergence` and `ratchet simulate --tolerance` end to end on a small scene
 // (issue 7; docs/numerics.md).
+#include "app/study_convergence.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,7 +14,6 @@
 #include "app/io/csv.h"
 #include "app/io/plot.h"
 #include "app/scene_yaml.h"
-#include "app/study_convergence.h"
 #include "app/study_stability.h"
 #include "process_util.h"
 
@@ -35,9 +36,18 @@ output: {samples_per_cycle: 100}
 
 // Seven runs: the scene, dt at 0.8, 0.4 and 0.2 of the Gear-5 limit, t0 x 2, N x 0.5, seed 2.
 // The tolerance counts M_R and zeta (so small a sample has noisy loops and strain rates).
-const std::vector<std::string> kLadders = {
-    "--integrators", "gear5", "--dt-fractions", "0.8,0.4,0.2", "--t0-factors", "1,2",
-    "--n-factors", "0.5,1", "--replicas", "2", "--results", "M_R,zeta"};
+const std::vector<std::string> kLadders = {"--integrators",
+                                           "gear5",
+                                           "--dt-fractions",
+                                           "0.8,0.4,0.2",
+                                           "--t0-factors",
+                                           "1,2",
+                                           "--n-factors",
+                                           "0.5,1",
+                                           "--replicas",
+                                           "2",
+                                           "--results",
+                                           "M_R,zeta"};
 
 std::string Dir(const std::string& name) {
   const fs::path d = fs::path(::testing::TempDir()) /
@@ -65,17 +75,17 @@ struct Study {
   std::string err;
 };
 const Study& TheStudy() {
-  static const Study s = [] {
+  static const Study study = [] {
     Study s;
     s.scene = SceneFile("scene", kScene);
     s.dir = Dir("study");
-    s.status = RunRatchet(Args({"study", "convergence", s.scene, "--out", s.dir, "--jobs", "2",
-                                "--quiet"},
-                               kLadders),
-                          s.dir + ".stderr", &s.err);
+    s.status = RunRatchet(
+        Args({"study", "convergence", s.scene, "--out", s.dir, "--jobs", "2", "--quiet"}, kLadders),
+        s.dir + ".stderr",
+        &s.err);
     return s;
   }();
-  return s;
+  return study;
 }
 
 double Cell(const rio::CsvTable& t, std::size_t row, const std::string& col) {
@@ -87,8 +97,9 @@ const std::string& Text(const rio::CsvTable& t, std::size_t row, const std::stri
 
 void WritesTheErrorOfEveryResultBesideItsStatisticalError(const Study& s) {
   const rio::CsvTable t = rio::ReadCsv(s.dir + "/convergence.csv");
-  ASSERT_EQ(t.header, std::vector<std::string>(std::begin(kConvergenceColumns),
-                                               std::end(kConvergenceColumns)));
+  ASSERT_EQ(
+      t.header,
+      std::vector<std::string>(std::begin(kConvergenceColumns), std::end(kConvergenceColumns)));
   // (3 dt + 2 t0 + 2 N + 2 replica rungs) x 6 results.
   ASSERT_EQ(t.rows.size(), 9u * kNumResults);
   int references = 0, dt_rows = 0;
@@ -152,27 +163,29 @@ void ReadsBackAndResumesWithoutRunningAgain(const Study& s) {
   const std::string csv = rio::ReadWholeFile(s.dir + "/convergence.csv");
   std::string err;
   // Without --resume the directory is refused.
-  EXPECT_NE(RunRatchet(Args({"study", "convergence", s.scene, "--out", s.dir, "--quiet"},
-                            kLadders),
-                       s.dir + ".stderr2", &err),
+  EXPECT_NE(RunRatchet(Args({"study", "convergence", s.scene, "--out", s.dir, "--quiet"}, kLadders),
+                       s.dir + ".stderr2",
+                       &err),
             0);
   EXPECT_NE(err.find("holds a convergence study already"), std::string::npos) << err;
   // With --resume every run is complete: the same table (wall times come from the summaries).
-  ASSERT_EQ(RunRatchet(Args({"study", "convergence", s.scene, "--out", s.dir, "--resume",
-                             "--quiet"},
-                            kLadders),
-                       s.dir + ".stderr3", &err),
-            0)
+  ASSERT_EQ(
+      RunRatchet(
+          Args({"study", "convergence", s.scene, "--out", s.dir, "--resume", "--quiet"}, kLadders),
+          s.dir + ".stderr3",
+          &err),
+      0)
       << err;
   EXPECT_EQ(rio::ReadWholeFile(s.dir + "/convergence.csv"), csv);
   // Other ladders in the same directory are refused.
   std::vector<std::string> other = kLadders;
   other[3] = "0.8,0.4";
-  EXPECT_NE(RunRatchet(Args({"study", "convergence", s.scene, "--out", s.dir, "--resume",
-                             "--quiet"},
-                            other),
-                       s.dir + ".stderr4", &err),
-            0);
+  EXPECT_NE(
+      RunRatchet(
+          Args({"study", "convergence", s.scene, "--out", s.dir, "--resume", "--quiet"}, other),
+          s.dir + ".stderr4",
+          &err),
+      0);
   EXPECT_NE(err.find("differs from the one that ran there"), std::string::npos) << err;
   // The library reads the same plan and analysis back.
   const StudyOnDisk back = ReadConvergenceStudy(s.dir);
@@ -194,22 +207,28 @@ void SimulateWithAToleranceTakesTheStudysSetting(const Study& s) {
   EXPECT_EQ(rec.t0.entry, any.t0.entry);
   // Just below it the cheaper of the two picks is no longer admitted.
   const Recommendation tighter = Recommend(study.plan, study.analysis, 0.999 * tol);
-  EXPECT_FALSE(tighter.dt.found && tighter.t0.found &&
-               tighter.dt.entry == rec.dt.entry && tighter.t0.entry == rec.t0.entry);
+  EXPECT_FALSE(tighter.dt.found && tighter.t0.found && tighter.dt.entry == rec.dt.entry &&
+               tighter.t0.entry == rec.t0.entry);
   std::string chosen;
   const lab::BiaxialDef d = ApplyTolerance(scene, study, s.dir, tol, &chosen);
-  EXPECT_EQ(d.numerics.dt, study.plan.cases[study.plan.entries[rec.dt.entry].case_index]
-                               .def.numerics.dt);
-  EXPECT_EQ(d.stages[1].period,
-            scene.stages[1].period * study.plan.entries[rec.t0.entry].setting);
+  EXPECT_EQ(d.numerics.dt,
+            study.plan.cases[study.plan.entries[rec.dt.entry].case_index].def.numerics.dt);
+  EXPECT_EQ(d.stages[1].period, scene.stages[1].period * study.plan.entries[rec.t0.entry].setting);
   EXPECT_NE(chosen.find("tolerance"), std::string::npos);
 
   const std::string run = Dir("tolerant_run");
   std::string err;
-  ASSERT_EQ(RunRatchet({"simulate", s.scene, "--out", run, "--quiet", "--tolerance",
+  ASSERT_EQ(RunRatchet({"simulate",
+                        s.scene,
+                        "--out",
+                        run,
+                        "--quiet",
+                        "--tolerance",
                         rio::FormatDouble(tol),
-                        "--study", s.dir},
-                       run + ".stderr", &err),
+                        "--study",
+                        s.dir},
+                       run + ".stderr",
+                       &err),
             0)
       << err;
   const lab::BiaxialDef ran = ReadScene(run + "/scene.resolved.yaml");
@@ -223,28 +242,34 @@ void SimulateWithAToleranceTakesTheStudysSetting(const Study& s) {
 void SimulateRefusesAToleranceTheStudyCannotMeetOrAnotherScene(const Study& s) {
   const std::string run = Dir("refused_run");
   std::string err;
-  EXPECT_NE(RunRatchet({"simulate", s.scene, "--out", run, "--quiet", "--tolerance", "1e-9",
-                        "--study", s.dir},
-                       run + ".stderr", &err),
-            0);
+  EXPECT_NE(
+      RunRatchet(
+          {"simulate", s.scene, "--out", run, "--quiet", "--tolerance", "1e-9", "--study", s.dir},
+          run + ".stderr",
+          &err),
+      0);
   EXPECT_NE(err.find("within the tolerance"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(run + "/summary.yaml"));
 
   std::string other = kScene;
   other.replace(other.find("sample:"), 7, "material: {friction: 0.3}\nsample:");
   const std::string other_scene = SceneFile("other_scene", other);
-  EXPECT_NE(RunRatchet({"simulate", other_scene, "--out", run, "--quiet", "--tolerance", "10",
-                        "--study", s.dir},
-                       run + ".stderr", &err),
-            0);
+  EXPECT_NE(
+      RunRatchet(
+          {"simulate", other_scene, "--out", run, "--quiet", "--tolerance", "10", "--study", s.dir},
+          run + ".stderr",
+          &err),
+      0);
   EXPECT_NE(err.find("differs from the scene of the study"), std::string::npos) << err;
   EXPECT_NE(err.find("friction"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(run + "/summary.yaml"));
   // A study directory that is not one.
-  EXPECT_NE(RunRatchet({"simulate", s.scene, "--out", run, "--quiet", "--tolerance", "0.1",
-                        "--study", run},
-                       run + ".stderr", &err),
-            0);
+  EXPECT_NE(
+      RunRatchet(
+          {"simulate", s.scene, "--out", run, "--quiet", "--tolerance", "0.1", "--study", run},
+          run + ".stderr",
+          &err),
+      0);
   EXPECT_NE(err.find("study.yaml"), std::string::npos) << err;
 }
 
@@ -284,10 +309,11 @@ output: {samples_per_cycle: 40, plots: false}
   const std::string run = Dir("auto_study_run");
   std::string err;
   // So small a sample cannot meet 5 %: refused after the study, and no run is written.
-  EXPECT_NE(RunRatchet({"simulate", scene, "--out", run, "--quiet", "--tolerance", "0.05",
-                        "--jobs", "2"},
-                       run + ".stderr", &err),
-            0);
+  EXPECT_NE(
+      RunRatchet({"simulate", scene, "--out", run, "--quiet", "--tolerance", "0.05", "--jobs", "2"},
+                 run + ".stderr",
+                 &err),
+      0);
   EXPECT_NE(err.find("within the tolerance 5%"), std::string::npos) << err;
   EXPECT_NE(err.find("seed-to-seed spread"), std::string::npos) << err;
   ASSERT_TRUE(fs::exists(run + "/convergence/convergence.csv"));
@@ -300,9 +326,10 @@ output: {samples_per_cycle: 40, plots: false}
   const Recommendation any = Recommend(study.plan, study.analysis, 1e300);
   ASSERT_TRUE(any.dt.found && any.t0.found);
   const double tol = std::max(any.dt.bound, any.t0.bound);
-  ASSERT_EQ(RunRatchet({"simulate", scene, "--out", run, "--quiet", "--tolerance",
-                        rio::FormatDouble(tol)},
-                       run + ".stderr", &err),
+  ASSERT_EQ(RunRatchet(
+                {"simulate", scene, "--out", run, "--quiet", "--tolerance", rio::FormatDouble(tol)},
+                run + ".stderr",
+                &err),
             0)
       << err;
   EXPECT_EQ(fs::last_write_time(run + "/convergence/members/base/summary.yaml"), base_time);
@@ -319,20 +346,23 @@ TEST(StudyConvergence, BadArgumentsAreRefusedBeforeAnyRun) {
   const std::string dir = Dir("bad_args_out");
   std::string err;
   EXPECT_NE(RunRatchet({"study", "convergence", scene, "--out", dir, "--dt-fractions", "0.5,1.5"},
-                       dir + ".stderr", &err),
+                       dir + ".stderr",
+                       &err),
             0);
   EXPECT_NE(err.find("1.5"), std::string::npos) << err;
-  EXPECT_NE(RunRatchet({"study", "convergence", scene, "--out", dir, "--tolerance", "0"},
-                       dir + ".stderr", &err),
-            0);
+  EXPECT_NE(
+      RunRatchet(
+          {"study", "convergence", scene, "--out", dir, "--tolerance", "0"}, dir + ".stderr", &err),
+      0);
   EXPECT_NE(err.find("tolerance"), std::string::npos) << err;
   EXPECT_NE(RunRatchet({"study", "convergence", scene, "--out", dir, "--results", "M_R,mr"},
-                       dir + ".stderr", &err),
+                       dir + ".stderr",
+                       &err),
             0);
   EXPECT_NE(err.find("'mr'"), std::string::npos) << err;
   std::string no_cycles = kScene;
-  no_cycles.erase(no_cycles.find("    - {type: cyclic"), no_cycles.find("output:") -
-                                                         no_cycles.find("    - {type: cyclic"));
+  no_cycles.erase(no_cycles.find("    - {type: cyclic"),
+                  no_cycles.find("output:") - no_cycles.find("    - {type: cyclic"));
   const std::string nc = SceneFile("no_cycles", no_cycles);
   EXPECT_NE(RunRatchet({"study", "convergence", nc, "--out", dir}, dir + ".stderr", &err), 0);
   EXPECT_NE(err.find("no cyclic stage"), std::string::npos) << err;
