@@ -107,7 +107,9 @@ void WritesTheErrorOfEveryResultBesideItsStatisticalError(const Study& s) {
     EXPECT_EQ(Text(t, r, "status"), "done") << Text(t, r, "case");
     EXPECT_GT(Cell(t, r, "wall_time_s"), 0.0);
     EXPECT_GT(Cell(t, r, "steps"), 0.0);
-    if (Text(t, r, "result") == "strain_rate") EXPECT_EQ(Text(t, r, "counted"), "0");
+    if (Text(t, r, "result") == "strain_rate") {
+      EXPECT_EQ(Text(t, r, "counted"), "0");
+    }
     if (Text(t, r, "result") != "M_R") continue;
     // M_R is measured on every rung, with both statistical errors beside the discretisation one.
     EXPECT_TRUE(std::isfinite(Cell(t, r, "value")));
