@@ -112,7 +112,7 @@ void WritePlots(const ConvergencePlan& plan,
       if (!s.x.empty()) spec.series.push_back(s);
     }
     level("tolerance " + Pct(rec.tolerance), rec.tolerance, &spec);
-    level("replica spread", replica, &spec);
+    level("seed-to-seed spread (one run)", replica, &spec);
     rio::WritePlot(spec, (fs::path(dir) / png).string());
   };
   double replica_max = 0.0;
