@@ -32,6 +32,7 @@ lab::StageDef ReadStage(const YamlNode& n) {
   const std::string type = n.Enum("type", "", {"compression", "cyclic", "hold"});
   if (!n.Has("type")) n.Error("missing required key 'type' (compression, cyclic or hold)");
   s.name = n.String("name", type);
+  s.dt = n.Double("dt", 0.0, Range::AtLeast(0.0));  // [t_s]; 0 = numerics.dt
   if (type == "compression") {
     s.kind = lab::StageKind::kCompression;
     s.until = ReadUntil(n.Child("until"), s.until);
@@ -254,6 +255,7 @@ std::string ResolvedSceneYaml(const lab::BiaxialDef& d) {
     } else {
       num("duration", s.duration);
     }
+    if (s.dt > 0) num("dt", s.dt);  // only when the stage has its own
     e << YAML::EndMap;
   }
   e << YAML::EndSeq << YAML::EndMap;

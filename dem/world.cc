@@ -238,6 +238,14 @@ void World::EvaluateForces(bool /*rebuild_allowed*/) {
   ledger_.friction += fric_pairs + fric_walls;
 }
 
+void World::SetTimeStep(double dt) {
+  if (!(std::isfinite(dt) && dt > 0)) {
+    throw InputError(
+        {"World::SetTimeStep: time step must be finite and > 0, got " + std::to_string(dt)});
+  }
+  def_.time_step = dt;
+}
+
 void World::Step() {
   const double dt = def_.time_step;
   // Boundary-work bookkeeping needs the wall state at the start of the step.

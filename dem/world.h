@@ -103,6 +103,11 @@ class World {
 
   // --- state
   double time() const { return time_; }  // [s]
+  // Changes the time step [s] from the next step on (a protocol stage with its own dt). The
+  // state needs no conversion: both integrators keep unscaled derivatives. Check the new value
+  // with stability.h; throws InputError unless finite and > 0.
+  void SetTimeStep(double dt);
+  double time_step() const { return def_.time_step; }  // [s]
   std::int64_t step_count() const { return step_; }
   const WorldDef& def() const { return def_; }
   const Particles& particles() const { return particles_; }

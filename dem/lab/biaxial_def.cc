@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cmath>
 #include <sstream>
 
 #include "dem/stability.h"
@@ -75,7 +76,9 @@ std::vector<std::string> BiaxialDef::Validate() const {
   // A wall with a damping time shorter than a few steps would be integrated wrongly (its
   // stiffness against the packing enters the time-step check below).
   require(walls.mass > 0, "walls.mass", "must be > 0", walls.mass);
-  require(walls.damping_time >= 10.0 * numerics.dt, "walls.damping_time",
+  double dt_max = numerics.dt;
+  for (const StageDef& st : stages) dt_max = std::max(dt_max, st.dt);
+  require(walls.damping_time >= 10.0 * dt_max, "walls.damping_time",
           "must be >= 10 time steps", walls.damping_time);
   // Time step against the integrator's stability limit (dem/stability.h): the stiffest contact
   // expected is a disk-wall contact (Eq. 9, linear k_n) or a tangential spring acting on
@@ -91,27 +94,34 @@ std::vector<std::string> BiaxialDef::Validate() const {
                                          ? dem::IntegratorType::kVelocityVerlet
                                          : dem::IntegratorType::kGear5;
     const double limit = dem::StableTimeStepBound(type, k_max, m_min) / CharacteristicTime();
-    if (numerics.dt > limit) {
-      std::ostringstream rule;
-      rule << "must be below the " << ToString(numerics.integrator)
-           << " stability limit " << limit << " t_s for the stiffest expected contact";
-      p.push_back(Got("numerics.dt", rule.str(), numerics.dt));
+    std::ostringstream rule;
+    rule << "must be below the " << ToString(numerics.integrator) << " stability limit "
+         << limit << " t_s for the stiffest expected contact";
+    if (numerics.dt > limit) p.push_back(Got("numerics.dt", rule.str(), numerics.dt));
+    for (std::size_t i = 0; i < stages.size(); ++i) {
+      if (stages[i].dt > limit) {
+        p.push_back(Got("loading.stages[" + std::to_string(i) + "].dt", rule.str(),
+                        stages[i].dt));
+      }
     }
   }
   if (stages.empty()) p.push_back("loading.stages: at least one stage is needed");
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const StageDef& s = stages[i];
     const std::string key = "loading.stages[" + std::to_string(i) + "]";
+    require(s.dt >= 0 && std::isfinite(s.dt), key + ".dt", "must be >= 0 (0: numerics.dt)",
+            s.dt);
+    const double dt = StageDt(i);
     if (s.kind == StageKind::kCyclic) {
       require(s.dsigma > 0 && s.dsigma < 10, key + ".dsigma", "must be in (0, 10)", s.dsigma);
-      require(s.period >= 100.0 * numerics.dt, key + ".period",
-              "must be >= 100 time steps [t_s]", s.period);
+      require(s.period >= 100.0 * dt, key + ".period", "must be >= 100 time steps [t_s]",
+              s.period);
       require(s.cycles >= 1, key + ".cycles", "must be >= 1", s.cycles);
     } else if (s.kind == StageKind::kHold) {
       require(s.duration > 0, key + ".duration", "must be > 0", s.duration);
     } else {
       require(s.until.max_time > 0, key + ".until.max_time", "must be > 0", s.until.max_time);
-      require(s.until.check_every >= numerics.dt, key + ".until.check_every",
+      require(s.until.check_every >= dt, key + ".until.check_every",
               "must be >= one time step", s.until.check_every);
     }
   }

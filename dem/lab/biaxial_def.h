@@ -81,6 +81,10 @@ struct StageDef {
   double period = 2000.0;    // cyclic: t0 [t_s] of Eq. 11
   int cycles = 40;           // cyclic: number of cycles
   double duration = 100.0;   // hold: sigma_1 = sigma_2 = P0 for this long [t_s]
+  // Time step of this stage [t_s]; 0 = numerics.dt. The state carries over unchanged (both
+  // integrators keep unscaled derivatives), so a compression at one dt can be cycled at
+  // another: `ratchet study convergence` uses it to give every dt rung the same packing.
+  double dt = 0.0;
 };
 
 struct OutputDef {
@@ -120,6 +124,8 @@ struct BiaxialDef {
   double CharacteristicTime() const;  // t_s = sqrt(m_mean / k_n) [s]
   double P0() const { return p0_over_kn * material.kn; }  // [N/m]
   double P0Pascal() const { return P0() / sample.thickness; }  // 3D-equivalent [Pa]
+  // The time step of stage k [t_s]: its own dt, or numerics.dt.
+  double StageDt(std::size_t k) const { return stages[k].dt > 0 ? stages[k].dt : numerics.dt; }
 
   // Physics and consistency checks (the shape of the input is checked by the reader). Each
   // problem is "key.path: must ..., got x"; empty when the scene can run. dt is checked against

@@ -156,8 +156,9 @@ std::int64_t BiaxialTest::steps_remaining() const {
   for (int k = stage_; k < static_cast<int>(def_.stages.size()); ++k) {
     const StageDef& s = def_.stages[static_cast<std::size_t>(k)];
     std::int64_t total = 0;
-    if (s.kind == StageKind::kCyclic) total = Steps(s.period, def_.numerics.dt) * s.cycles;
-    if (s.kind == StageKind::kHold) total = Steps(s.duration, def_.numerics.dt);
+    const double dt = def_.StageDt(static_cast<std::size_t>(k));
+    if (s.kind == StageKind::kCyclic) total = Steps(s.period, dt) * s.cycles;
+    if (s.kind == StageKind::kHold) total = Steps(s.duration, dt);
     n += k == stage_ ? std::max<std::int64_t>(0, total - stage_step_) : total;
   }
   return n;
@@ -272,7 +273,7 @@ void BiaxialTest::TakeSample(BiaxialObserver* obs) {
   SampleRow r = Measure();
   const StageDef& s = def_.stages[static_cast<std::size_t>(stage_)];
   if (s.kind == StageKind::kCyclic && stage_step_ > 0) {
-    const std::int64_t spc = Steps(s.period, def_.numerics.dt);
+    const std::int64_t spc = Steps(s.period, StageDt());
     r.cycle = static_cast<int>((stage_step_ - 1) / spc) + 1;
     acc_->sliding_sum += r.sliding_fraction;
     acc_->sliding_count += 1;
@@ -309,7 +310,9 @@ bool BiaxialTest::Equilibrated(const EquilibriumDef& u, std::string* status) con
 void BiaxialTest::EndStage(const std::string& how, BiaxialObserver* obs) {
   StageEnd e;
   e.stage = stage_;
-  e.t_start = static_cast<double>(stage_start_step_) * def_.numerics.dt;
+  // The stage began where the previous one ended (times are world times: stages may have
+  // different time steps).
+  e.t_start = stage_ends_.empty() ? 0.0 : stage_ends_.back().t_end;
   e.t_end = time();
   e.ended = how;
   stage_ends_.push_back(e);
@@ -323,9 +326,9 @@ void BiaxialTest::EndStage(const std::string& how, BiaxialObserver* obs) {
 }
 
 bool BiaxialTest::RunCompression(const StageDef& s, BiaxialObserver* obs) {
-  const std::int64_t check = Steps(s.until.check_every, def_.numerics.dt);
-  const std::int64_t sample = Steps(def_.output.sample_interval, def_.numerics.dt);
-  const std::int64_t max_steps = Steps(s.until.max_time, def_.numerics.dt);
+  const std::int64_t check = Steps(s.until.check_every, StageDt());
+  const std::int64_t sample = Steps(def_.output.sample_interval, StageDt());
+  const std::int64_t max_steps = Steps(s.until.max_time, StageDt());
   if (stage_step_ == 0) TakeSample(obs);
   for (;;) {
     ApplyTargets(1.0, 1.0);
@@ -350,8 +353,8 @@ bool BiaxialTest::RunCompression(const StageDef& s, BiaxialObserver* obs) {
 }
 
 bool BiaxialTest::RunHold(const StageDef& s, BiaxialObserver* obs) {
-  const std::int64_t total = Steps(s.duration, def_.numerics.dt);
-  const std::int64_t sample = Steps(def_.output.sample_interval, def_.numerics.dt);
+  const std::int64_t total = Steps(s.duration, StageDt());
+  const std::int64_t sample = Steps(def_.output.sample_interval, StageDt());
   while (stage_step_ < total) {
     ApplyTargets(1.0, 1.0);
     world_->Step();
@@ -366,7 +369,7 @@ bool BiaxialTest::RunHold(const StageDef& s, BiaxialObserver* obs) {
 }
 
 bool BiaxialTest::RunCyclic(const StageDef& s, BiaxialObserver* obs) {
-  const std::int64_t spc = Steps(s.period, def_.numerics.dt);  // steps per cycle (t0)
+  const std::int64_t spc = Steps(s.period, StageDt());  // steps per cycle (t0)
   const std::int64_t total = spc * s.cycles;
   const std::int64_t stride = std::max<std::int64_t>(1, spc / def_.output.samples_per_cycle);
   if (!cyclic_started_) {
@@ -420,7 +423,7 @@ bool BiaxialTest::RunCyclic(const StageDef& s, BiaxialObserver* obs) {
       CycleRecord c;
       c.stage = stage_;
       c.cycle = static_cast<int>(stage_step_ / spc);
-      c.t_end = static_cast<double>(stage_step_) * def_.numerics.dt;
+      c.t_end = static_cast<double>(stage_step_) * StageDt();
       c.gamma_p = gamma;
       FillResilient(a.eps1_peak, a.eps2_peak, eps1, eps2, s.dsigma, &c);
       c.A_H_loop = a.a_h;
@@ -453,9 +456,17 @@ bool BiaxialTest::RunCyclic(const StageDef& s, BiaxialObserver* obs) {
   return true;
 }
 
+double BiaxialTest::StageDt() const {
+  const int last = static_cast<int>(def_.stages.size()) - 1;
+  return def_.StageDt(static_cast<std::size_t>(std::min(stage_, last)));
+}
+
+void BiaxialTest::UseStageDt() { world_->SetTimeStep(StageDt() * t_s_); }
+
 bool BiaxialTest::Run(BiaxialObserver* obs) {
   while (!done()) {
     const StageDef& s = def_.stages[static_cast<std::size_t>(stage_)];
+    UseStageDt();
     bool finished = false;
     switch (s.kind) {
       case StageKind::kCompression: finished = RunCompression(s, obs); break;
@@ -513,6 +524,7 @@ void BiaxialTest::Restore(std::istream& in) {
     e.ended = GetString(in);
   }
   Get(in, acc_.get());
+  UseStageDt();  // the world was saved running the stage under way, at its dt
   world_->Restore(in);
   ke_ref_valid_ = false;
 }

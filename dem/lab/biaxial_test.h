@@ -110,6 +110,10 @@ class BiaxialTest {
   // applied stresses are constant): see kKineticGrowthFactor in biaxial_test.cc.
   void CheckKineticGrowth();
   bool Equilibrated(const EquilibriumDef& until, std::string* status) const;
+  // The time step of the stage under way [t_s] (StageDef::dt or numerics.dt), and putting it
+  // into the world.
+  double StageDt() const;
+  void UseStageDt();
 
   BiaxialDef def_;
   std::unique_ptr<dem::World> world_;

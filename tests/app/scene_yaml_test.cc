@@ -49,10 +49,13 @@ TEST(SceneYaml, ResolvedSceneReadsBackToTheSameDefinition) {
   hold.kind = lab::StageKind::kHold;
   hold.name = "rest";
   hold.duration = 12.5;
+  hold.dt = 0.025;  // a stage with its own time step
   d.stages.push_back(hold);
   const std::string y = ResolvedSceneYaml(d);
   const lab::BiaxialDef back = ParseScene(y, "resolved");
   EXPECT_EQ(ResolvedSceneYaml(back), y);
+  EXPECT_EQ(back.stages.back().dt, 0.025);
+  EXPECT_EQ(back.StageDt(0), d.numerics.dt);  // the others keep numerics.dt
   EXPECT_EQ(back.material.friction, 0.3);
   EXPECT_EQ(back.numerics.integrator, lab::IntegratorKind::kVerlet);
   EXPECT_EQ(back.stages.back().duration, 12.5);
@@ -94,6 +97,12 @@ TEST(SceneYaml, PhysicsChecksPointAtTheKey) {
   const std::string e = ErrorOf(
       "numerics: {dt: 0.05}\nwalls:\n  mass: 20\n  damping_time: 0.1\n");
   EXPECT_THAT(e, HasSubstr("scene.yaml:4:17: walls.damping_time: must be >= 10 time steps"));
+  const std::string s = ErrorOf(
+      "loading:\n  stages:\n    - type: compression\n"
+      "    - {type: cyclic, dsigma: 0.1, period: 100, cycles: 3, dt: 0.5}\n");
+  EXPECT_THAT(s, HasSubstr("loading.stages[1].dt: must be below the gear5 stability limit"));
+  EXPECT_THAT(ErrorOf("loading:\n  stages:\n    - {type: compression, dt: -1}\n"),
+              HasSubstr("scene.yaml:3:31: loading.stages[0].dt: must be >= 0, got -1"));
 }
 
 }  // namespace

@@ -148,6 +148,66 @@ TEST(BiaxialTest, SameSceneSameNumbersAndRestoreContinuesBitForBit) {
   EXPECT_NE(other.StateHash(), straight.StateHash());
 }
 
+// A stage with its own dt: the compression is the same run as without it, bit for bit; the
+// cycles take period / dt steps each; Save and Restore in the middle of such a stage continue
+// bit for bit (the world's dt is the stage's at both ends).
+TEST(BiaxialTest, AStageWithItsOwnTimeStepCyclesTheSameCompressedPacking) {
+  const BiaxialDef plain = SmallScene(64, 0.2, 400, 3);
+  BiaxialDef fine = plain;
+  fine.stages[1].dt = 0.02;  // [t_s], against numerics.dt = 0.05
+  fine.output.checkpoint_every_cycles = 1;
+  ASSERT_TRUE(fine.Validate().empty());
+  Recorder a, b;
+  BiaxialTest p(plain), f(fine);
+  ASSERT_TRUE(p.Run(&a));
+  ASSERT_TRUE(f.Run(&b));
+  std::vector<SampleRow> pc, fc;
+  for (const SampleRow& r : a.rows) if (r.stage == 0) pc.push_back(r);
+  for (const SampleRow& r : b.rows) if (r.stage == 0) fc.push_back(r);
+  ASSERT_EQ(pc.size(), fc.size());
+  for (std::size_t k = 0; k < pc.size(); ++k) {
+    EXPECT_EQ(pc[k].t, fc[k].t);
+    EXPECT_EQ(pc[k].eps1, fc[k].eps1);
+    EXPECT_EQ(pc[k].kinetic_energy, fc[k].kinetic_energy);
+  }
+  const double t_compressed = p.stage_ends()[0].t_end;
+  EXPECT_EQ(f.stage_ends()[0].t_end, t_compressed);
+  const std::int64_t compression_steps = std::llround(t_compressed / 0.05);
+  EXPECT_EQ(p.steps_done(), compression_steps + 3 * 400 / 0.05);
+  EXPECT_EQ(f.steps_done(), compression_steps + std::llround(3 * 400 / 0.02));
+  EXPECT_NEAR(f.stage_ends()[1].t_end - f.stage_ends()[1].t_start, 3 * 400.0, 1e-6);
+  EXPECT_EQ(f.stage_ends()[1].t_start, t_compressed);
+  ASSERT_EQ(f.cycles().size(), 3u);
+  EXPECT_DOUBLE_EQ(f.cycles()[0].t_end, 400.0);
+  // The cycles see the same packing at another dt: close results, not the same bits.
+  EXPECT_NE(f.cycles()[2].M_R, p.cycles()[2].M_R);
+  EXPECT_NEAR(f.cycles()[2].M_R, p.cycles()[2].M_R, 0.2 * std::abs(p.cycles()[2].M_R));
+
+  BiaxialTest again(fine);
+  Recorder stop(/*stop_after=*/2);  // compression end and cycle 1: stop inside cycle 2
+  ASSERT_FALSE(again.Run(&stop));
+  std::stringstream blob(std::ios::in | std::ios::out | std::ios::binary);
+  again.Save(blob);
+  BiaxialTest resumed(fine);
+  resumed.Restore(blob);
+  ASSERT_TRUE(resumed.Run(nullptr));
+  EXPECT_EQ(resumed.StateHash(), f.StateHash());
+  EXPECT_EQ(resumed.cycles()[2].M_R, f.cycles()[2].M_R);
+}
+
+TEST(BiaxialTest, AStageTimeStepAboveTheLimitIsRefused) {
+  BiaxialDef d = SmallScene(64, 0.2, 400, 3);
+  d.stages[1].dt = 0.08;  // the Gear-5 limit of the default material is 0.075 t_s
+  std::vector<std::string> p = d.Validate();
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].rfind("loading.stages[1].dt: must be below the gear5 stability limit", 0), 0u)
+      << p[0];
+  d.stages[1].dt = -1;
+  p = d.Validate();
+  ASSERT_FALSE(p.empty());
+  EXPECT_EQ(p[0].rfind("loading.stages[1].dt: must be >= 0", 0), 0u) << p[0];
+}
+
 TEST(BiaxialTest, ExcessiveOverlapStopsTheRunWithADiagnostic) {
   // At P0 = 0.1 k_n the area law needs overlaps near half a radius in the strong force chains:
   // far outside the law's range; the run must stop, naming the contact, the time and the value.
