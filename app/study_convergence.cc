@@ -188,13 +188,29 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
     plan.entries.push_back(e);
   };
 
+  // The dt ladder changes the time step of every stage after the compression (StageDef::dt):
+  // the rungs of one integrator cycle the same compressed packing, the scene's own when the
+  // integrator is the scene's. (A dt that also changed the compression would give every rung
+  // another realisation of the packing, and its differences would be the seed-to-seed spread.)
   for (lab::IntegratorKind in : ladders.integrators) {
     lab::BiaxialDef d = scene;
     d.numerics.integrator = in;
     const double limit = ValidateDtLimit(d);  // [t_s]
+    if (in != scene.numerics.integrator) {
+      // Compress within this integrator's own limit (a Verlet scene's dt may exceed Gear's).
+      d.numerics.dt = std::min(d.numerics.dt, 0.7 * limit);
+      for (lab::StageDef& st : d.stages) {
+        if (st.kind == lab::StageKind::kCompression && st.dt > 0) {
+          st.dt = std::min(st.dt, 0.7 * limit);
+        }
+      }
+    }
     for (double f : ladders.dt_fractions) {
-      d.numerics.dt = f * limit;
-      rung(Knob::kDt, in, f, d.numerics.dt, "dt-" + lab::ToString(in) + "-" + Setting(f), d);
+      const double dt = f * limit;
+      for (lab::StageDef& st : d.stages) {
+        if (st.kind != lab::StageKind::kCompression) st.dt = dt == d.numerics.dt ? 0.0 : dt;
+      }
+      rung(Knob::kDt, in, f, dt, "dt-" + lab::ToString(in) + "-" + Setting(f), d);
     }
   }
   const lab::IntegratorKind in0 = scene.numerics.integrator;
@@ -369,10 +385,11 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
       const bool all = r.status == "done" && n[j] == static_cast<int>(e.cases.size());
       r.value[j] = all ? sum[j] / n[j] : kNaN;
       const double cycle = std::sqrt(se2[j]) / n[j];
-      // The rungs of the t0 ladder share their compressed packing bit for bit (t0 changes only
-      // the cyclic stages), so their differences carry the noise within a run, not the
-      // seed-to-seed spread. A change of dt or N changes the packing: another realisation.
-      const bool shared_packing = e.knob == Knob::kT0;
+      // The rungs of the t0 and dt ladders share their compressed packing bit for bit (they
+      // change only the stages after the compression), so their differences carry the noise
+      // within a run, not the seed-to-seed spread. A change of N changes the sample: another
+      // realisation.
+      const bool shared_packing = e.knob == Knob::kT0 || e.knob == Knob::kDt;
       r.stat_error[j] = std::isfinite(replica_std[j]) && !shared_packing
                             ? replica_std[j] * size / std::sqrt(static_cast<double>(n[j]))
                             : cycle;

@@ -2,7 +2,8 @@
 // error of every result against the run time it took.
 //
 // The scene is run over one-at-a-time ladders around it:
-//   dt   a fraction of the integrator's stability limit (ValidateDtLimit), for each integrator;
+//   dt   a fraction of the integrator's stability limit (ValidateDtLimit), for each integrator,
+//        in every stage after the compression (StageDef::dt; the packing is shared);
 //   t0   a factor on the scene's loading periods (the quasi-static error);
 //   N    a factor on the number of particles;
 //   seed replicas of the scene itself (replica-to-replica statistical error).
@@ -121,9 +122,9 @@ struct EntryResult {
   double cost_s = kNoValue;
   int seeds = 0;                                       // finished runs
   std::array<double, kNumResults> value = NoValues();  // mean over the finished seeds
-  // Statistical error of `value`: the replica spread of one run, scaled by sqrt(N_scene / N)
-  // for the rung's size, over sqrt(seeds) (dt and N rungs: another packing); the cycle-to-cycle
-  // stderr for t0 rungs (they share the compressed packing) or when there is no spread.
+  // Statistical error of `value`: for N rungs (another sample) the replica spread of one run,
+  // scaled by sqrt(N_scene / N), over sqrt(seeds); for dt and t0 rungs (they share the
+  // compressed packing) or without a spread, the cycle-to-cycle stderr.
   std::array<double, kNumResults> stat_error = NoValues();
 };
 

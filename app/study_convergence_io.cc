@@ -59,6 +59,9 @@ std::size_t LastCyclicStage(const lab::BiaxialDef& d) {
   return k;
 }
 
+// The time step of the cycles [t_s]: what the dt ladder varies.
+double CycleDt(const lab::BiaxialDef& d) { return d.StageDt(LastCyclicStage(d)); }
+
 // The case of an entry, and that case's run directory in DIR.
 std::string CaseDir(const std::string& dir, const ConvergenceCase& c) {
   return (fs::path(dir) / "members" / c.id).string();
@@ -162,7 +165,7 @@ std::string ConvergenceCsv(const ConvergencePlan& plan, const ConvergenceAnalysi
                          c.id,
                          std::to_string(e.cases.size()),
                          r.status,
-                         F(c.def.numerics.dt),
+                         F(CycleDt(c.def)),
                          F(LastPeriod(c.def)),
                          std::to_string(c.def.sample.particles),
                          std::to_string(c.def.seed),
@@ -219,7 +222,7 @@ std::string StudyYaml(const ConvergencePlan& plan, double tolerance) {
     e << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "id" << YAML::Value << c.id;
     e << YAML::Key << "integrator" << YAML::Value << lab::ToString(c.def.numerics.integrator);
-    e << YAML::Key << "dt" << YAML::Value << F(c.def.numerics.dt);
+    e << YAML::Key << "dt" << YAML::Value << F(CycleDt(c.def));
     e << YAML::Key << "t0" << YAML::Value << F(LastPeriod(c.def));
     e << YAML::Key << "particles" << YAML::Value << c.def.sample.particles;
     e << YAML::Key << "seed" << YAML::Value << c.def.seed;
@@ -249,7 +252,7 @@ std::string RecommendationYaml(const ConvergencePlan& plan,
       e << YAML::Key << "case" << YAML::Value << c.id;
       e << YAML::Key << "integrator" << YAML::Value << lab::ToString(c.def.numerics.integrator);
       e << YAML::Key << "setting" << YAML::Value << F(en.setting);
-      e << YAML::Key << "dt" << YAML::Value << F(c.def.numerics.dt);
+      e << YAML::Key << "dt" << YAML::Value << F(CycleDt(c.def));
       e << YAML::Key << "t0" << YAML::Value << F(LastPeriod(c.def));
       e << YAML::Key << "particles" << YAML::Value << c.def.sample.particles;
       e << YAML::Key << "error" << YAML::Value << F(p.error);
@@ -297,7 +300,7 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
     const ConvergenceCase& c = plan.cases[en.case_index];
     const EntryResult& res = a.entries[e];
     o << std::left << std::setw(13) << Curve(en) << std::setw(18) << c.id << std::right
-      << std::setw(9) << Short(c.def.numerics.dt) << std::setw(9) << Short(LastPeriod(c.def))
+      << std::setw(9) << Short(CycleDt(c.def)) << std::setw(9) << Short(LastPeriod(c.def))
       << std::setw(7) << c.def.sample.particles << std::setw(10) << Short(res.wall_time_s)
       << std::setw(10) << Short(res.cost_s);
     if (res.status != "done") {
@@ -344,10 +347,10 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
     const LadderEntry& en = plan.entries[p.entry];
     const ConvergenceCase& c = plan.cases[en.case_index];
     o << (p.found ? "" : "NOT WITHIN TOLERANCE; tightest: ") << c.id << " ("
-      << lab::ToString(c.def.numerics.integrator) << ", dt " << Short(c.def.numerics.dt)
-      << " t_s, t0 " << Short(LastPeriod(c.def)) << " t_s, N " << c.def.sample.particles
-      << "): error " << Pct(p.error) << ", bound " << Pct(p.bound) << ", "
-      << Short(a.entries[p.entry].cost_s) << " s a run\n";
+      << lab::ToString(c.def.numerics.integrator) << ", dt " << Short(CycleDt(c.def)) << " t_s, t0 "
+      << Short(LastPeriod(c.def)) << " t_s, N " << c.def.sample.particles << "): error "
+      << Pct(p.error) << ", bound " << Pct(p.bound) << ", " << Short(a.entries[p.entry].cost_s)
+      << " s a run\n";
   };
   line("dt", r.dt);
   line("t0", r.t0);
@@ -407,7 +410,9 @@ ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
   for (const char* key : {"numerics.integrator", "numerics.dt", "sample.particles", "seed"}) {
     sweep.axes.push_back({key, {}, 0});
   }
-  sweep.axes.push_back({"loading.stages[" + std::to_string(last) + "].period", {}, 0});
+  const std::string stage = "loading.stages[" + std::to_string(last) + "]";
+  sweep.axes.push_back({stage + ".period", {}, 0});
+  sweep.axes.push_back({stage + ".dt", {}, 0});
   for (const ConvergenceCase& c : plan.cases) {
     SweepMember m;
     m.id = c.id;
@@ -415,7 +420,8 @@ ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
                 F(c.def.numerics.dt),
                 std::to_string(c.def.sample.particles),
                 std::to_string(c.def.seed),
-                F(c.def.stages[last].period)};
+                F(c.def.stages[last].period),
+                F(c.def.StageDt(last))};
     for (std::size_t k = 0; k < sweep.axes.size(); ++k) sweep.axes[k].values.push_back(m.values[k]);
     m.seed = c.def.seed;
     m.scene_yaml = ResolvedSceneYaml(c.def);
@@ -557,6 +563,7 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
     d.output = like.output;
     for (std::size_t i = 0; i < d.stages.size() && i < like.stages.size(); ++i) {
       d.stages[i].cycles = like.stages[i].cycles;
+      d.stages[i].dt = like.stages[i].dt;
     }
     return ResolvedSceneYaml(d);
   };
@@ -600,19 +607,26 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
   const LadderEntry& dt = study.plan.entries[r.dt.entry];
   const LadderEntry& t0 = study.plan.entries[r.t0.entry];
   lab::BiaxialDef d = scene;
-  d.numerics.integrator = study.plan.cases[dt.case_index].def.numerics.integrator;
-  d.numerics.dt = study.plan.cases[dt.case_index].def.numerics.dt;
+  // The rung's numerics and the time step of every stage, as studied (the stages match: the
+  // scene passed the comparison above).
+  const lab::BiaxialDef& rung = study.plan.cases[dt.case_index].def;
+  d.numerics.integrator = rung.numerics.integrator;
+  d.numerics.dt = rung.numerics.dt;
+  for (std::size_t i = 0; i < d.stages.size() && i < rung.stages.size(); ++i) {
+    d.stages[i].dt = rung.stages[i].dt;
+  }
   for (lab::StageDef& s : d.stages) {
     if (s.kind == lab::StageKind::kCyclic) s.period *= t0.setting;
   }
   if (chosen) {
     std::ostringstream o;
     o << "from " << study_dir << " at tolerance " << Pct(tol) << ": integrator "
-      << lab::ToString(d.numerics.integrator) << ", dt " << Short(d.numerics.dt) << " t_s ("
-      << Short(dt.setting) << " of the limit; error " << Pct(r.dt.error) << ", bound "
-      << Pct(r.dt.bound) << "), t0 " << Short(LastPeriod(d)) << " t_s (x" << Short(t0.setting)
-      << "; error " << Pct(r.t0.error) << ", bound " << Pct(r.t0.bound) << "), estimated error "
-      << Pct(r.dt.error + r.t0.error) << ", bound " << Pct(r.dt.bound + r.t0.bound);
+      << lab::ToString(d.numerics.integrator) << ", dt " << Short(CycleDt(d))
+      << " t_s in the cycles (" << Short(dt.setting) << " of the limit; error " << Pct(r.dt.error)
+      << ", bound " << Pct(r.dt.bound) << "), t0 " << Short(LastPeriod(d)) << " t_s (x"
+      << Short(t0.setting) << "; error " << Pct(r.t0.error) << ", bound " << Pct(r.t0.bound)
+      << "), estimated error " << Pct(r.dt.error + r.t0.error) << ", bound "
+      << Pct(r.dt.bound + r.t0.bound);
     *chosen = o.str();
   }
   return d;

@@ -149,8 +149,11 @@ TEST(ConvergencePlan, LaddersAroundTheSceneShareItsRun) {
         lab::BiaxialDef like = scene;
         like.numerics.integrator = e.integrator;
         EXPECT_EQ(d.numerics.integrator, e.integrator);
-        EXPECT_DOUBLE_EQ(d.numerics.dt, e.setting * ValidateDtLimit(like));
-        EXPECT_DOUBLE_EQ(e.h, d.numerics.dt);
+        // The rung's dt is that of the cyclic stage; the compression keeps the scene's dt
+        // (0.05 t_s, within both integrators' limits), so every rung has the same packing.
+        EXPECT_DOUBLE_EQ(d.StageDt(1), e.setting * ValidateDtLimit(like));
+        EXPECT_DOUBLE_EQ(e.h, d.StageDt(1));
+        EXPECT_EQ(d.StageDt(0), scene.numerics.dt);
         break;
       }
       case Knob::kT0:
@@ -241,8 +244,8 @@ TEST(ConvergenceRecommendation, TakesTheCheapestRungWithinTheTolerance) {
     r.steps = 0;
     r.value.fill(kNaN);
     r.cycle_stderr.fill(0.0);
-    r.wall_time_s = c.def.sample.particles / c.def.numerics.dt * c.def.stages[1].period * 1e-6;
-    r.value[0] = 100.0 * (1.0 + c.def.numerics.dt) * (1.0 + 200.0 / c.def.stages[1].period);
+    r.wall_time_s = c.def.sample.particles / c.def.StageDt(1) * c.def.stages[1].period * 1e-6;
+    r.value[0] = 100.0 * (1.0 + c.def.StageDt(1)) * (1.0 + 200.0 / c.def.stages[1].period);
     a.cases.push_back(r);
   }
   a.max_error.assign(plan.entries.size(), kNaN);
@@ -296,7 +299,7 @@ std::vector<std::string> WriteSummaries(const ConvergencePlan& plan,
   for (const ConvergenceCase& c : plan.cases) {
     const fs::path d = root / c.id;
     fs::create_directories(d);
-    const double steps = c.def.stages[1].period * c.def.stages[1].cycles / c.def.numerics.dt;
+    const double steps = c.def.stages[1].period * c.def.stages[1].cycles / c.def.StageDt(1);
     std::ofstream f(d / "summary.yaml");
     f.precision(17);
     f << "run: {steps: " << steps << ", wall_time_s: " << steps * c.def.sample.particles * 1e-7
@@ -324,8 +327,8 @@ ConvergenceLadders GearOnly() {
 TEST(ConvergenceAnalysis, ExtrapolatesCleanLaddersThroughTheRunSummaries) {
   const ConvergencePlan plan = PlanConvergence(Scene(), GearOnly());
   const auto m_r = [](const lab::BiaxialDef& d) {
-    return 100.0 * (1.0 + 50.0 * d.numerics.dt * d.numerics.dt) *
-           (1.0 + 100.0 / d.stages[1].period) * (1.0 + 1e-4 * (static_cast<double>(d.seed) - 1));
+    return 100.0 * (1.0 + 50.0 * d.StageDt(1) * d.StageDt(1)) * (1.0 + 100.0 / d.stages[1].period) *
+           (1.0 + 1e-4 * (static_cast<double>(d.seed) - 1));
   };
   const std::vector<std::string> dirs = WriteSummaries(plan, "clean", m_r);
   const ConvergenceAnalysis a =
@@ -344,10 +347,11 @@ TEST(ConvergenceAnalysis, ExtrapolatesCleanLaddersThroughTheRunSummaries) {
     if (e.knob == Knob::kDt) {
       EXPECT_NEAR(row.reference.order, 2.0, 1e-6);
       EXPECT_NEAR(row.reference.value, 105.0, 1e-8);  // dt -> 0 at t0 = 2000
-      EXPECT_NEAR(row.rel_error, 50.0 * d.numerics.dt * d.numerics.dt, 1e-9);
-      // The bound adds two statistical errors of the rung and of the extrapolated reference.
+      EXPECT_NEAR(row.rel_error, 50.0 * d.StageDt(1) * d.StageDt(1), 1e-9);
+      // The bound adds two statistical errors of the rung and of the extrapolated reference:
+      // the cycle-to-cycle ones (the dt rungs share the packing).
       const double sigma = a.entries[row.entry].stat_error[0];
-      EXPECT_NEAR(sigma, 1e-4 * a.results[0].base_value, 1e-6);
+      EXPECT_EQ(sigma, 1e-6);
       EXPECT_NEAR(row.rel_error_bound - row.rel_error,
                   2.0 * std::hypot(sigma, row.reference.stat_error) / row.reference.value,
                   1e-12);

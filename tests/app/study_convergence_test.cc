@@ -138,8 +138,8 @@ void WritesTheErrorOfEveryResultBesideItsStatisticalError(const Study& s) {
     EXPECT_GT(fs::file_size(s.dir + "/convergence.png"), 1000u);
     EXPECT_TRUE(fs::exists(s.dir + "/convergence_M_R.png"));
   }
-  // The t0 rungs share the compressed packing bit for bit (so their differences carry only the
-  // noise within a run); a dt rung's compression is another trajectory.
+  // The t0 and dt rungs share the compressed packing bit for bit (so their differences carry
+  // only the noise within a run); an N rung is another sample.
   auto compression = [&](const std::string& id) {
     const rio::CsvTable ts = rio::ReadCsv(s.dir + "/members/" + id + "/timeseries.csv");
     std::vector<std::vector<std::string>> rows;
@@ -151,12 +151,17 @@ void WritesTheErrorOfEveryResultBesideItsStatisticalError(const Study& s) {
   const auto base = compression("base");
   ASSERT_GT(base.size(), 10u);
   EXPECT_EQ(compression("t0-x2"), base);
-  EXPECT_NE(compression("dt-gear5-0.8"), base);
-  // The dt rungs are the fractions of the stability limit.
+  EXPECT_EQ(compression("dt-gear5-0.8"), base);
+  EXPECT_EQ(compression("dt-gear5-0.2"), base);
+  // The dt rungs are the fractions of the stability limit, in the cyclic stage.
   const lab::BiaxialDef scene = ReadScene(s.scene);
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     if (Text(t, r, "knob") == "dt") {
       EXPECT_DOUBLE_EQ(Cell(t, r, "dt"), Cell(t, r, "setting") * ValidateDtLimit(scene));
+      const lab::BiaxialDef ran =
+          ReadScene(s.dir + "/members/" + Text(t, r, "case") + "/scene.resolved.yaml");
+      EXPECT_EQ(ran.StageDt(1), Cell(t, r, "dt"));
+      EXPECT_EQ(ran.StageDt(0), scene.numerics.dt);
     }
   }
 }
