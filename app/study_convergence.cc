@@ -43,14 +43,6 @@ bool HasCyclicStage(const lab::BiaxialDef& d) {
   });
 }
 
-// The loading period that t0 refers to: the last cyclic stage's (the one summary.yaml analyses).
-double LastPeriod(const lab::BiaxialDef& d) {
-  for (auto it = d.stages.rbegin(); it != d.stages.rend(); ++it) {
-    if (it->kind == lab::StageKind::kCyclic) return it->period;
-  }
-  return kNaN;
-}
-
 // summary.yaml figure at `path`: a {value, stderr} map gives both, a number gives its value.
 void Figure(const YAML::Node& root,
             std::initializer_list<const char*> path,
@@ -79,6 +71,18 @@ void Figure(const YAML::Node& root,
 }
 
 }  // namespace
+
+std::size_t LastCyclicStage(const lab::BiaxialDef& d) {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < d.stages.size(); ++i) {
+    if (d.stages[i].kind == lab::StageKind::kCyclic) k = i;
+  }
+  return k;
+}
+
+double CyclePeriod(const lab::BiaxialDef& d) { return d.stages[LastCyclicStage(d)].period; }
+
+double CycleDt(const lab::BiaxialDef& d) { return d.StageDt(LastCyclicStage(d)); }
 
 std::string ToString(Knob k) {
   switch (k) {
@@ -146,7 +150,7 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
   ConvergencePlan plan;
   plan.scene = scene;
   plan.ladders = ladders;
-  const double t0 = LastPeriod(scene);
+  const double t0 = CyclePeriod(scene);
 
   // A case per distinct definition: a rung that equals the scene, or an earlier rung, shares
   // its run (a Verlet scene's dt is on the Verlet dt ladder, say).

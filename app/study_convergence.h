@@ -46,6 +46,12 @@ constexpr std::array<double, kNumResults> NoValues() {
   return {kNoValue, kNoValue, kNoValue, kNoValue, kNoValue, kNoValue};
 }
 
+// The stage the results come from (the last cyclic one; summary.yaml analyses it), its loading
+// period t0 and its time step [t_s]: what the t0 and dt ladders vary.
+std::size_t LastCyclicStage(const lab::BiaxialDef& d);
+double CyclePeriod(const lab::BiaxialDef& d);
+double CycleDt(const lab::BiaxialDef& d);
+
 enum class Knob { kDt, kT0, kN, kReplica };
 std::string ToString(Knob k);
 

@@ -44,24 +44,6 @@ std::string Short(double x) {
   return s.str();
 }
 
-double LastPeriod(const lab::BiaxialDef& d) {
-  for (auto it = d.stages.rbegin(); it != d.stages.rend(); ++it) {
-    if (it->kind == lab::StageKind::kCyclic) return it->period;
-  }
-  return kNaN;
-}
-
-std::size_t LastCyclicStage(const lab::BiaxialDef& d) {
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < d.stages.size(); ++i) {
-    if (d.stages[i].kind == lab::StageKind::kCyclic) k = i;
-  }
-  return k;
-}
-
-// The time step of the cycles [t_s]: what the dt ladder varies.
-double CycleDt(const lab::BiaxialDef& d) { return d.StageDt(LastCyclicStage(d)); }
-
 // The case of an entry, and that case's run directory in DIR.
 std::string CaseDir(const std::string& dir, const ConvergenceCase& c) {
   return (fs::path(dir) / "members" / c.id).string();
@@ -166,7 +148,7 @@ std::string ConvergenceCsv(const ConvergencePlan& plan, const ConvergenceAnalysi
                          std::to_string(e.cases.size()),
                          r.status,
                          F(CycleDt(c.def)),
-                         F(LastPeriod(c.def)),
+                         F(CyclePeriod(c.def)),
                          std::to_string(c.def.sample.particles),
                          std::to_string(c.def.seed),
                          F(r.wall_time_s),
@@ -223,7 +205,7 @@ std::string StudyYaml(const ConvergencePlan& plan, double tolerance) {
     e << YAML::Key << "id" << YAML::Value << c.id;
     e << YAML::Key << "integrator" << YAML::Value << lab::ToString(c.def.numerics.integrator);
     e << YAML::Key << "dt" << YAML::Value << F(CycleDt(c.def));
-    e << YAML::Key << "t0" << YAML::Value << F(LastPeriod(c.def));
+    e << YAML::Key << "t0" << YAML::Value << F(CyclePeriod(c.def));
     e << YAML::Key << "particles" << YAML::Value << c.def.sample.particles;
     e << YAML::Key << "seed" << YAML::Value << c.def.seed;
     e << YAML::EndMap;
@@ -253,7 +235,7 @@ std::string RecommendationYaml(const ConvergencePlan& plan,
       e << YAML::Key << "integrator" << YAML::Value << lab::ToString(c.def.numerics.integrator);
       e << YAML::Key << "setting" << YAML::Value << F(en.setting);
       e << YAML::Key << "dt" << YAML::Value << F(CycleDt(c.def));
-      e << YAML::Key << "t0" << YAML::Value << F(LastPeriod(c.def));
+      e << YAML::Key << "t0" << YAML::Value << F(CyclePeriod(c.def));
       e << YAML::Key << "particles" << YAML::Value << c.def.sample.particles;
       e << YAML::Key << "error" << YAML::Value << F(p.error);
       e << YAML::Key << "error_bound" << YAML::Value << F(p.bound);
@@ -300,7 +282,7 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
     const ConvergenceCase& c = plan.cases[en.case_index];
     const EntryResult& res = a.entries[e];
     o << std::left << std::setw(13) << Curve(en) << std::setw(18) << c.id << std::right
-      << std::setw(9) << Short(CycleDt(c.def)) << std::setw(9) << Short(LastPeriod(c.def))
+      << std::setw(9) << Short(CycleDt(c.def)) << std::setw(9) << Short(CyclePeriod(c.def))
       << std::setw(7) << c.def.sample.particles << std::setw(10) << Short(res.wall_time_s)
       << std::setw(10) << Short(res.cost_s);
     if (res.status != "done") {
@@ -348,7 +330,7 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
     const ConvergenceCase& c = plan.cases[en.case_index];
     o << (p.found ? "" : "NOT WITHIN TOLERANCE; tightest: ") << c.id << " ("
       << lab::ToString(c.def.numerics.integrator) << ", dt " << Short(CycleDt(c.def)) << " t_s, t0 "
-      << Short(LastPeriod(c.def)) << " t_s, N " << c.def.sample.particles << "): error "
+      << Short(CyclePeriod(c.def)) << " t_s, N " << c.def.sample.particles << "): error "
       << Pct(p.error) << ", bound " << Pct(p.bound) << ", " << Short(a.entries[p.entry].cost_s)
       << " s a run\n";
   };
@@ -623,7 +605,7 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
     o << "from " << study_dir << " at tolerance " << Pct(tol) << ": integrator "
       << lab::ToString(d.numerics.integrator) << ", dt " << Short(CycleDt(d))
       << " t_s in the cycles (" << Short(dt.setting) << " of the limit; error " << Pct(r.dt.error)
-      << ", bound " << Pct(r.dt.bound) << "), t0 " << Short(LastPeriod(d)) << " t_s (x"
+      << ", bound " << Pct(r.dt.bound) << "), t0 " << Short(CyclePeriod(d)) << " t_s (x"
       << Short(t0.setting) << "; error " << Pct(r.t0.error) << ", bound " << Pct(r.t0.bound)
       << "), estimated error " << Pct(r.dt.error + r.t0.error) << ", bound "
       << Pct(r.dt.bound + r.t0.bound);
