@@ -6,13 +6,14 @@
 //        in every stage after the compression (StageDef::dt; the packing is shared);
 //   t0   a factor on the scene's loading periods (the quasi-static error);
 //   N    a factor on the number of particles;
-//   seed replicas of the scene itself (replica-to-replica statistical error).
-// The t0 and N ladders and the replicas share the scene itself as a rung ("base"). Every case is a
-// member of a sweep (app/sweep.h) in DIR, so the study runs on threads, resumes and isolates a
-// failing case like any sweep. For every result (M_R, zeta, B_L, B_U, A_H_fit, strain_rate) and
-// every rung it reports the relative error against the ladder's reference (convergence_analysis.h)
-// beside the cycle-to-cycle standard error of the run and the replica-to-replica spread, and it
-// names the cheapest rung of each ladder within a tolerance.
+//   seed replicas of the scene itself (the seed-to-seed spread of one run).
+// A rung equal to the scene (t0 x 1, N x 1, the first replica) shares its run ("base"). Every
+// case is a member of a sweep (app/sweep.h) in DIR, so the study runs on threads, resumes and
+// isolates a failing case like any sweep. For every result (M_R, zeta, B_L, B_U, A_H_fit,
+// strain_rate) and every rung it reports the relative error against the ladder's reference
+// (convergence_analysis.h) with a bound from the statistical errors, beside the cycle-to-cycle
+// standard error of the run and the seed-to-seed spread, and it names the cheapest rung of each
+// ladder whose error bound is within a tolerance.
 //
 // DIR holds, besides the sweep's index.csv, sweep.resolved.yaml and members/<id>/:
 //   study.yaml           the ladders, the results counted and the tolerance (read back by
@@ -21,7 +22,7 @@
 //   convergence.csv      one row per rung and result (kConvergenceColumns)
 //   convergence.png      work-precision: the largest counted error against wall time, one curve
 //                        per knob and integrator (and convergence_<result>.png per result)
-//   recommended.yaml     the cheapest setting within the tolerance
+//   recommended.yaml     the cheapest setting within the tolerance, and the statistical errors
 #pragma once
 
 #include <array>
@@ -65,8 +66,8 @@ struct ConvergenceLadders {
   // spread of n runs is itself uncertain by about 1/sqrt(2 (n - 1)): 8 gives +-27 %.
   int replicas = 8;
   // Seeds run at every rung of the dt, t0 and N ladders (scene seed + 0 .. k-1); a rung's value
-  // is their mean, whose statistical error falls as 1/sqrt(k). More than one resolves a
-  // discretisation error smaller than the seed-to-seed spread of a single run.
+  // is their mean. For the dt and t0 ladders it averages their errors over k packings; for the
+  // N ladder (another sample at every rung) it narrows the seed-to-seed noise by sqrt(k).
   int seeds_per_rung = 1;
   // The results that enter the tolerance (all six are measured and written).
   std::vector<std::string> results{kConvergenceResults.begin(), kConvergenceResults.end()};

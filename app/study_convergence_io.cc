@@ -341,9 +341,9 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
     << (r.within() ? "" : "  (some ladder has no rung within the tolerance)") << "\n";
   if (!r.within() && worst_spread > r.tolerance) {
     o << "  note: one run's seed-to-seed spread (" << Pct(worst_spread) << " for " << worst
-      << ") exceeds the tolerance;\n"
-         "  it hides the dt and N errors smaller than itself. More seeds per rung\n"
-         "  (--seeds-per-rung) resolve them; more particles or replicas reduce the spread.\n";
+      << ") exceeds the tolerance:\n"
+         "  a single run is not that accurate at any dt or t0, and the N ladder cannot resolve\n"
+         "  errors below it (--seeds-per-rung narrows it by sqrt(k); so do larger samples).\n";
   }
   return o.str();
 }
@@ -572,10 +572,8 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
     std::string spread;
     for (const ResultSummary& s : study.analysis.results) {
       if (s.counted && s.rel_replica_error > tol) {
-        spread = "; one run's seed-to-seed spread of " + s.result + " is " +
-                 Pct(s.rel_replica_error) +
-                 ", more than the tolerance (--seeds-per-rung in "
-                 "the study resolves errors below it)";
+        spread = "; and one run's seed-to-seed spread of " + s.result + " is " +
+                 Pct(s.rel_replica_error) + ", more than the tolerance at any dt or t0";
         break;
       }
     }
