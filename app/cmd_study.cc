@@ -77,18 +77,19 @@ void RegisterConvergence(CLI::App* study) {
       ->delimiter(',');
   cmd->add_option("--n-factors", args->n, "N ladder, factors on the scene's particles")
       ->delimiter(',');
-  cmd->add_option(
+  auto* replicas = cmd->add_option(
       "--replicas", args->replicas, "seeds of the seed-to-seed spread (>= 2; default 8)");
-  cmd->add_option("--seeds-per-rung",
-                  args->seeds_per_rung,
-                  "seeds averaged at every rung (default 1): resolves errors below one run's "
-                  "seed-to-seed spread, at that many times the cost");
+  auto* seeds = cmd->add_option("--seeds-per-rung",
+                                args->seeds_per_rung,
+                                "seeds averaged at every rung (default 1), at that many times "
+                                "the cost: averages the dt and t0 errors over packings and "
+                                "narrows the N ladder's noise");
   cmd->add_option("--results",
                   args->results,
                   "results that enter the tolerance (default: M_R,zeta,B_L,B_U,A_H_fit,"
                   "strain_rate)")
       ->delimiter(',');
-  cmd->callback([args]() {
+  cmd->callback([args, replicas, seeds]() {
     const lab::BiaxialDef scene = args->scene == "default"
                                       ? ParseScene(DefaultSceneYaml(), "default scene")
                                       : ReadScene(args->scene);
@@ -103,8 +104,8 @@ void RegisterConvergence(CLI::App* study) {
     if (!args->dt.empty()) l.dt_fractions = args->dt;
     if (!args->t0.empty()) l.t0_factors = args->t0;
     if (!args->n.empty()) l.n_factors = args->n;
-    if (args->replicas != 0) l.replicas = args->replicas;
-    if (args->seeds_per_rung != 0) l.seeds_per_rung = args->seeds_per_rung;
+    if (replicas->count() > 0) l.replicas = args->replicas;  // checked by PlanConvergence
+    if (seeds->count() > 0) l.seeds_per_rung = args->seeds_per_rung;
     if (!args->results.empty()) l.results = args->results;
     RunConvergenceStudy(scene, l, args->opt, &std::cout);
   });

@@ -367,6 +367,11 @@ TEST(StudyConvergence, BadArgumentsAreRefusedBeforeAnyRun) {
                        &err),
             0);
   EXPECT_NE(err.find("'mr'"), std::string::npos) << err;
+  EXPECT_NE(
+      RunRatchet(
+          {"study", "convergence", scene, "--out", dir, "--replicas", "0"}, dir + ".stderr", &err),
+      0);
+  EXPECT_NE(err.find("replicas must be >= 2"), std::string::npos) << err;
   std::string no_cycles = kScene;
   no_cycles.erase(no_cycles.find("    - {type: cyclic"),
                   no_cycles.find("output:") - no_cycles.find("    - {type: cyclic"));
