@@ -393,7 +393,9 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
       // change only the stages after the compression), so their differences carry the noise
       // within a run, not the seed-to-seed spread. A change of N changes the sample: another
       // realisation.
-      const bool shared_packing = e.knob == Knob::kT0 || e.knob == Knob::kDt;
+      // (Without a compression first, the dt ladder changes every stage: another trajectory.)
+      const bool compresses_first = plan.scene.stages.front().kind == lab::StageKind::kCompression;
+      const bool shared_packing = e.knob == Knob::kT0 || (e.knob == Knob::kDt && compresses_first);
       r.stat_error[j] = std::isfinite(replica_std[j]) && !shared_packing
                             ? replica_std[j] * size / std::sqrt(static_cast<double>(n[j]))
                             : cycle;
