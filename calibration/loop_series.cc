@@ -46,7 +46,7 @@ std::vector<Cycle> SplitCycles(const LoopSeries& series) {
     throw std::invalid_argument("loop series: the deviator sigma2 - sigma1 does not vary");
   }
   const double high = dmin + kPeakFraction * range;
-  const double low = dmin + kTroughFraction * range;
+  double low = dmin + kTroughFraction * range;
 
   // Peaks: argmax of each excursion above `high`.
   std::vector<std::size_t> peaks;
@@ -61,6 +61,17 @@ std::vector<Cycle> SplitCycles(const LoopSeries& series) {
     }
     peaks.push_back(best);
   }
+
+  // A trough between two peaks that stays above `low` would drop both cycles. That happens when
+  // one cycle undershoots deeper than the others (a servo lagging more in the first cycles
+  // after compression, at a short t0): raise `low` to admit the shallowest trough between
+  // peaks. When every trough is below it already, `low` is unchanged.
+  for (std::size_t k = 1; k < peaks.size(); ++k) {
+    const double m = *std::min_element(d.begin() + static_cast<std::ptrdiff_t>(peaks[k - 1]),
+                                       d.begin() + static_cast<std::ptrdiff_t>(peaks[k]));
+    low = std::max(low, m + kTroughFraction * range);
+  }
+  low = std::min(low, high);
 
   // The minimum of the last trough run before `peak` (ties: the latest sample, i.e. just before
   // loading starts after an isotropic hold).

@@ -50,7 +50,8 @@ LoopSeries MakeLoops(const LoopSpec& spec) {
     s.eps2.push_back(e2);
     s.cycle.push_back(std::floor(t) + 1.0);
   };
-  for (int i = 0; i < spec.hold_samples; ++i) push(-1.0 + i / double(spec.hold_samples), 0.0, gamma0);
+  for (int i = 0; i < spec.hold_samples; ++i)
+    push(-1.0 + i / double(spec.hold_samples), 0.0, gamma0);
   const int total = spec.cycles * spec.samples_per_cycle + 1 - spec.truncate_last;
   for (int i = 0; i < total; ++i) {
     const int k = i / spec.samples_per_cycle;
@@ -83,6 +84,43 @@ TEST(SplitCycles, FindsCompleteCyclesAfterAHoldAndDropsATruncatedOne) {
     EXPECT_EQ(cycles[k].end, static_cast<std::size_t>(50 + 400 * (k + 1)));
   }
   EXPECT_NEAR(InferDeviatorAmplitude(s, cycles), kDsigma, 1e-15);
+}
+
+// Seen at t0 = 1000 t_s: the servo lags more in the first cycles after the compression, so the
+// deviator undershoots deeper there (-0.026) than later (-0.012), and a trough threshold taken
+// from the global minimum found no trough in the later cycles (no cycle at all).
+TEST(SplitCycles, FindsEveryCycleWhenAnEarlyCycleUndershootsDeeper) {
+  LoopSpec spec;
+  spec.cycles = 6;
+  LoopSeries s = MakeLoops(spec);
+  // Undershoot: sigma1 above sigma2 around each cycle's end, deepest in the first cycle.
+  for (std::size_t i = 0; i < s.sigma2.size(); ++i) {
+    const double phase = s.t[i] - std::floor(s.t[i]);
+    const int k = static_cast<int>(std::floor(s.t[i]));
+    const double dip = (k == 0 ? 0.026 : 0.012) * std::exp(-std::pow((phase - 0.95) / 0.03, 2));
+    s.sigma1[i] += dip;
+  }
+  const std::vector<Cycle> cycles = SplitCycles(s);
+  // Cycles 2 to 6. The first begins at the isotropic state (deviator 0), above the troughs
+  // that follow, and counts as incomplete, as it did before.
+  ASSERT_EQ(cycles.size(), 5u);
+  // The boundaries are the deepest points of the deviator between peaks (near 0.95 of a cycle).
+  auto deepest = [&](std::size_t from, std::size_t to) {
+    std::size_t best = from;
+    for (std::size_t i = from; i < to; ++i) {
+      if (s.sigma2[i] - s.sigma1[i] < s.sigma2[best] - s.sigma1[best]) best = i;
+    }
+    return best;
+  };
+  for (int k = 1; k < 6; ++k) {
+    const Cycle& c = cycles[static_cast<std::size_t>(k - 1)];
+    EXPECT_EQ(c.label, k + 1);
+    EXPECT_EQ(c.peak, static_cast<std::size_t>(400 * k + 200));
+    const std::size_t begin = deepest(400 * (k - 1) + 200, 400 * k + 200);
+    EXPECT_EQ(c.begin, begin);
+    EXPECT_NEAR(static_cast<double>(begin), 400.0 * (k - 1) + 380, 5.0);
+    EXPECT_EQ(c.end, deepest(400 * k + 200, k < 5 ? 400 * (k + 1) + 200 : s.sigma2.size()));
+  }
 }
 
 TEST(SplitCycles, RefusesASeriesWithoutCycles) {
@@ -134,8 +172,8 @@ TEST(FitHysteresis, RecoversTheBranchConstantsExactlyWithoutNoise) {
   EXPECT_EQ(r.first_cycle, 4);
   EXPECT_EQ(r.last_cycle, 6);
   EXPECT_EQ(r.window_cycles, 3);
-  for (const HysteresisVariant* v : {&r.shared, &r.fixed_mr, &r.cycles[0].shared,
-                                     &r.cycles[0].fixed_mr}) {
+  for (const HysteresisVariant* v :
+       {&r.shared, &r.fixed_mr, &r.cycles[0].shared, &r.cycles[0].fixed_mr}) {
     ASSERT_TRUE(v->fit.accepted) << v->fit.refusal;
     EXPECT_NEAR(v->B_L / kBL, 1.0, 1e-8);
     EXPECT_NEAR(v->B_U / kBU, 1.0, 1e-8);
