@@ -319,6 +319,7 @@ void BiaxialTest::EndStage(const std::string& how, BiaxialObserver* obs) {
   ++stage_;
   stage_step_ = 0;
   stage_start_step_ = world_->step_count();
+  if (!done()) UseStageDt();  // before the checkpoint below: it records the next stage's dt
   if (obs) {
     obs->OnStageEnd(*this, e);
     obs->OnCheckpoint(*this);

@@ -183,16 +183,35 @@ TEST(BiaxialTest, AStageWithItsOwnTimeStepCyclesTheSameCompressedPacking) {
   EXPECT_NE(f.cycles()[2].M_R, p.cycles()[2].M_R);
   EXPECT_NEAR(f.cycles()[2].M_R, p.cycles()[2].M_R, 0.2 * std::abs(p.cycles()[2].M_R));
 
-  BiaxialTest again(fine);
-  Recorder stop(/*stop_after=*/2);  // compression end and cycle 1: stop inside cycle 2
-  ASSERT_FALSE(again.Run(&stop));
-  std::stringstream blob(std::ios::in | std::ios::out | std::ios::binary);
-  again.Save(blob);
-  BiaxialTest resumed(fine);
-  resumed.Restore(blob);
-  ASSERT_TRUE(resumed.Run(nullptr));
-  EXPECT_EQ(resumed.StateHash(), f.StateHash());
-  EXPECT_EQ(resumed.cycles()[2].M_R, f.cycles()[2].M_R);
+  // A checkpoint saved where `ratchet simulate` saves it, in OnCheckpoint at the compression's
+  // end (the stage boundary, where the dt changes), then restored: the same run.
+  struct SaveAtFirstCheckpoint : BiaxialObserver {
+    std::stringstream blob{std::ios::in | std::ios::out | std::ios::binary};
+    bool saved = false;
+    void OnCheckpoint(const BiaxialTest& t) override {
+      if (!saved) t.Save(blob);
+      saved = true;
+    }
+  } at_boundary;
+  BiaxialTest boundary(fine);
+  ASSERT_TRUE(boundary.Run(&at_boundary));
+  BiaxialTest from_boundary(fine);
+  from_boundary.Restore(at_boundary.blob);
+  ASSERT_TRUE(from_boundary.Run(nullptr));
+  EXPECT_EQ(from_boundary.StateHash(), f.StateHash());
+  // Stopped and saved inside cycles 1 and 2, then restored: the same run.
+  for (int stop_after : {1, 2}) {
+    BiaxialTest again(fine);
+    Recorder stop(stop_after);
+    ASSERT_FALSE(again.Run(&stop));
+    std::stringstream blob(std::ios::in | std::ios::out | std::ios::binary);
+    again.Save(blob);
+    BiaxialTest resumed(fine);
+    resumed.Restore(blob);
+    ASSERT_TRUE(resumed.Run(nullptr));
+    EXPECT_EQ(resumed.StateHash(), f.StateHash()) << "stopped after checkpoint " << stop_after;
+    EXPECT_EQ(resumed.cycles()[2].M_R, f.cycles()[2].M_R);
+  }
 }
 
 TEST(BiaxialTest, AStageTimeStepAboveTheLimitIsRefused) {
