@@ -11,6 +11,7 @@ namespace {
 // Thresholds as fractions of the deviator range (see the header).
 constexpr double kPeakFraction = 0.75;    // an excursion above this is a peak phase
 constexpr double kTroughFraction = 0.05;  // a sample below this may be a cycle boundary
+constexpr double kRealTroughFraction = 0.5;  // a minimum between two peaks below this is a trough
 
 std::vector<double> Deviator(const LoopSeries& s) {
   std::vector<double> d(s.sigma2.size());
@@ -65,13 +66,15 @@ std::vector<Cycle> SplitCycles(const LoopSeries& series) {
   // A trough between two peaks that stays above `low` would drop both cycles. That happens when
   // one cycle undershoots deeper than the others (a servo lagging more in the first cycles
   // after compression, at a short t0): raise `low` to admit the shallowest trough between
-  // peaks. When every trough is below it already, `low` is unchanged.
+  // peaks. Only real troughs count, below the middle of the range: two peaks of one noisy crest
+  // have a "trough" near `high` between them, and the cycle they split stays incomplete, as
+  // before. When every real trough is below `low` already, `low` is unchanged.
+  const double middle = dmin + kRealTroughFraction * range;
   for (std::size_t k = 1; k < peaks.size(); ++k) {
     const double m = *std::min_element(d.begin() + static_cast<std::ptrdiff_t>(peaks[k - 1]),
                                        d.begin() + static_cast<std::ptrdiff_t>(peaks[k]));
-    low = std::max(low, m + kTroughFraction * range);
+    if (m < middle) low = std::max(low, m + kTroughFraction * range);
   }
-  low = std::min(low, high);
 
   // The minimum of the last trough run before `peak` (ties: the latest sample, i.e. just before
   // loading starts after an isotropic hold).

@@ -123,6 +123,28 @@ TEST(SplitCycles, FindsEveryCycleWhenAnEarlyCycleUndershootsDeeper) {
   }
 }
 
+// Noise on a crest that crosses the peak threshold twice makes two peaks with a "trough" near the
+// top between them: it is not a cycle boundary, and it must not raise the trough threshold (which
+// would split every cycle anywhere).
+TEST(SplitCycles, ACrestWithTwoPeaksDoesNotMoveTheCycleBoundaries) {
+  LoopSpec spec;
+  spec.cycles = 6;
+  const LoopSeries clean = MakeLoops(spec);
+  LoopSeries s = clean;
+  // In cycle 3, pull the crest down below 75 % of the range for a few samples after the peak.
+  for (std::size_t i = 2 * 400 + 205; i < 2 * 400 + 215; ++i) s.sigma2[i] = 1.0 + 0.7 * kDsigma;
+  const std::vector<Cycle> ref = SplitCycles(clean);
+  const std::vector<Cycle> cycles = SplitCycles(s);
+  ASSERT_EQ(ref.size(), 6u);
+  ASSERT_EQ(cycles.size(), 5u);  // cycle 3, split in two, is incomplete; the others are kept
+  for (const Cycle& c : cycles) {
+    const Cycle& r = ref[static_cast<std::size_t>(c.label - 1)];
+    EXPECT_EQ(c.begin, r.begin);
+    EXPECT_EQ(c.end, r.end);
+    EXPECT_EQ(c.peak, r.peak);
+  }
+}
+
 TEST(SplitCycles, RefusesASeriesWithoutCycles) {
   LoopSeries s;
   s.sigma1 = {1, 1, 1, 1};
