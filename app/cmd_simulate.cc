@@ -43,8 +43,8 @@ void RegisterSimulate(CLI::App& cli) {
   cmd->callback([args, tol]() {
     lab::BiaxialDef def = args->scene == "default" ? ParseScene(DefaultSceneYaml(), "default scene")
                                                    : ReadScene(args->scene);
+    std::string study = args->study, chosen;
     if (tol->count() > 0) {
-      std::string study = args->study;
       if (study.empty()) {
         // No study given: run the default one on this scene (resumable) and use it.
         study = (std::filesystem::path(args->out) / "convergence").string();
@@ -58,21 +58,21 @@ void RegisterSimulate(CLI::App& cli) {
         std::cout << "no --study given: running the convergence study first into " << study << "\n";
         RunConvergenceStudy(def, ConvergenceLadders{}, o, args->quiet ? nullptr : &std::cout);
       }
-      std::string chosen;
       def = ApplyTolerance(def, ReadConvergenceStudy(study), study, args->tolerance, &chosen);
       std::cout << "--tolerance: " << chosen << "\n";
-      // The choice beside the run (its scene.resolved.yaml holds the settings themselves).
-      std::filesystem::create_directories(args->out);
-      rio::WriteFileAtomically((std::filesystem::path(args->out) / "tolerance.yaml").string(),
-                               "study: " + rio::DoubleQuoted(study) +
-                                   "\ntolerance: " + rio::FormatDouble(args->tolerance) +
-                                   "\nchosen: " + rio::DoubleQuoted(chosen) + "\n");
     }
     SimulateOptions opt;
     opt.out_dir = args->out;
     opt.resume = args->resume;
     opt.quiet = args->quiet;
     const SimulateOutcome r = Simulate(def, opt);
+    if (!chosen.empty()) {
+      // The choice beside the finished run (its scene.resolved.yaml holds the settings).
+      rio::WriteFileAtomically((std::filesystem::path(args->out) / "tolerance.yaml").string(),
+                               "study: " + rio::DoubleQuoted(study) +
+                                   "\ntolerance: " + rio::FormatDouble(args->tolerance) +
+                                   "\nchosen: " + rio::DoubleQuoted(chosen) + "\n");
+    }
     if (r.already_done) {
       std::cout << args->out << ": the run is complete already (" << r.summary_path << ")\n";
     } else if (!args->quiet) {

@@ -362,6 +362,10 @@ ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
   const std::string study_yaml = StudyYaml(plan, opt.tolerance);
   const std::string scene_yaml = ResolvedSceneYaml(scene);
   const fs::path study_path = dir / "study.yaml", scene_path = dir / "scene.resolved.yaml";
+  if (!fs::exists(study_path) && fs::exists(dir / "index.csv")) {
+    throw CommandError(opt.out_dir + " holds a sweep that is not a convergence study",
+                       "choose another --out directory");
+  }
   if (fs::exists(study_path)) {
     if (!opt.resume) {
       throw CommandError(opt.out_dir + " holds a convergence study already",

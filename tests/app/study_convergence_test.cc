@@ -257,6 +257,7 @@ void SimulateRefusesAToleranceTheStudyCannotMeetOrAnotherScene(const Study& s) {
       0);
   EXPECT_NE(err.find("within the tolerance"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(run + "/summary.yaml"));
+  EXPECT_FALSE(fs::exists(run + "/tolerance.yaml"));
 
   std::string other = kScene;
   other.replace(other.find("sample:"), 7, "material: {friction: 0.3}\nsample:");
@@ -372,6 +373,15 @@ TEST(StudyConvergence, BadArgumentsAreRefusedBeforeAnyRun) {
           {"study", "convergence", scene, "--out", dir, "--replicas", "0"}, dir + ".stderr", &err),
       0);
   EXPECT_NE(err.find("replicas must be >= 2"), std::string::npos) << err;
+  // A directory that holds some other sweep is not taken over.
+  fs::create_directories(dir);
+  rio::WriteFileAtomically(dir + "/index.csv", "id,status\n");
+  EXPECT_NE(
+      RunRatchet({"study", "convergence", scene, "--out", dir, "--resume"}, dir + ".stderr", &err),
+      0);
+  EXPECT_NE(err.find("holds a sweep that is not a convergence study"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir + "/study.yaml"));
+  fs::remove(dir + "/index.csv");
   std::string no_cycles = kScene;
   no_cycles.erase(no_cycles.find("    - {type: cyclic"),
                   no_cycles.find("output:") - no_cycles.find("    - {type: cyclic"));
