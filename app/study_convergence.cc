@@ -199,7 +199,7 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
   for (lab::IntegratorKind in : ladders.integrators) {
     lab::BiaxialDef d = scene;
     d.numerics.integrator = in;
-    const double limit = ValidateDtLimit(d);  // [t_s]
+    const double limit = d.DtLimit();  // [t_s]
     if (in != scene.numerics.integrator) {
       // Compress within this integrator's own limit (a Verlet scene's dt may exceed Gear's).
       d.numerics.dt = std::min(d.numerics.dt, 0.7 * limit);

@@ -2,7 +2,7 @@
 // error of every result against the run time it took.
 //
 // The scene is run over one-at-a-time ladders around it:
-//   dt   a fraction of the integrator's stability limit (ValidateDtLimit), for each integrator,
+//   dt   a fraction of the integrator's stability limit (BiaxialDef::DtLimit), for each integrator,
 //        in every stage after the compression (StageDef::dt; the packing is shared);
 //   t0   a factor on the scene's loading periods (the quasi-static error);
 //   N    a factor on the number of particles;

@@ -63,17 +63,6 @@ std::string ToString(StabilityExpect e) {
   return "pass";
 }
 
-double ValidateDtLimit(const lab::BiaxialDef& d) {
-  // The same bound as BiaxialDef::Validate() (biaxial_def.cc); study_test checks they agree.
-  const double m_min = d.MeanDiskMass() * std::min(d.sample.radius_min * d.sample.radius_min,
-                                                   d.walls.mass);
-  const double k_max = std::max(d.material.kn, 3.0 * d.material.kt_over_kn * d.material.kn);
-  const dem::IntegratorType type = d.numerics.integrator == lab::IntegratorKind::kVerlet
-                                       ? dem::IntegratorType::kVelocityVerlet
-                                       : dem::IntegratorType::kGear5;
-  return dem::StableTimeStepBound(type, k_max, m_min) / d.CharacteristicTime();
-}
-
 StabilityRun RunStabilityDef(const lab::BiaxialDef& def, const StabilityChecks& checks,
                              bool validate) {
   StabilityRun r;
@@ -174,7 +163,7 @@ std::vector<StabilityCase> StabilityCases(bool quick) {
     d.material.kt_over_kn = 1e-3;
     add("kt/kn=1e-3", "soft tangential springs", E::kPass, d);
     d.material.kt_over_kn = 10;  // 3 k_t > k_n: the limit drops; run at 0.7 of it
-    d.numerics.dt = 0.7 * ValidateDtLimit(d);
+    d.numerics.dt = 0.7 * d.DtLimit();
     add("kt/kn=10", "stiff tangential springs, dt = 0.7 x limit", E::kPass, d);
   }
   {
@@ -211,7 +200,7 @@ std::vector<StabilityCase> StabilityCases(bool quick) {
     d.sample.radius_relative_std = 1.0;
     d.sample.radius_min = 0.2;
     d.sample.radius_max = 3.0;
-    d.numerics.dt = 0.7 * ValidateDtLimit(d);  // lighter smallest disk: the limit drops
+    d.numerics.dt = 0.7 * d.DtLimit();  // lighter smallest disk: the limit drops
     add("wide-sizes", "std = 1, radii 0.2 ... 3 mean radii, dt = 0.7 x limit", E::kPass, d);
   }
   {
@@ -251,7 +240,7 @@ std::vector<StabilityCase> StabilityCases(bool quick) {
   }
   {
     lab::BiaxialDef d = base;
-    const double limit = ValidateDtLimit(d);
+    const double limit = d.DtLimit();
     d.numerics.dt = 0.99 * limit;
     add("dt=0.99xlimit", "dt just below Validate's limit " + Num(limit) + " t_s", E::kPass, d);
     d.numerics.dt = 1.01 * limit;

@@ -74,8 +74,6 @@ std::string StabilityTable(const std::vector<StabilityRow>& rows);  // fixed-wid
 std::string StabilityCsv(const std::vector<StabilityRow>& rows);
 bool AnyFailed(const std::vector<StabilityRow>& rows);
 
-// Validate()'s dt limit [t_s] for a definition (the bound it refuses above).
-double ValidateDtLimit(const lab::BiaxialDef& def);
 // Smallest dt [t_s] in [lo, hi] at which `def` (its own stages, Validate() bypassed) is stopped
 // by a guard, by bisection over `iterations` runs; lo must run, hi must blow up (else NaN).
 double MeasureBlowUpDt(lab::BiaxialDef def, double lo, double hi, int iterations);

@@ -79,20 +79,10 @@ std::vector<std::string> BiaxialDef::Validate() const {
   for (const StageDef& st : stages) dt_max = std::max(dt_max, st.dt);
   require(walls.damping_time >= 10.0 * dt_max, "walls.damping_time",
           "must be >= 10 time steps", walls.damping_time);
-  // Time step against the integrator's stability limit (dem/stability.h): the stiffest contact
-  // expected is a disk-wall contact (Eq. 9, linear k_n) or a tangential spring acting on
-  // translation and rotation (about 3 k_t on the translational mass of a disk), on the lightest
-  // disk the radius truncation allows; a mobile wall carries about one linear k_n contact per
-  // mean diameter, so it acts like a body of `walls.mass` mean-disk masses on one k_n.
+  // Time step against the integrator's stability limit (DtLimit).
   if (sample.particle_file.empty() && material.kn > 0 && sample.density > 0 && numerics.dt > 0 &&
       walls.mass > 0) {
-    const double m_min = MeanDiskMass() * std::min(sample.radius_min * sample.radius_min,
-                                                   walls.mass);
-    const double k_max = std::max(material.kn, 3.0 * material.kt_over_kn * material.kn);
-    const dem::IntegratorType type = numerics.integrator == IntegratorKind::kVerlet
-                                         ? dem::IntegratorType::kVelocityVerlet
-                                         : dem::IntegratorType::kGear5;
-    const double limit = dem::StableTimeStepBound(type, k_max, m_min) / CharacteristicTime();
+    const double limit = DtLimit();
     std::ostringstream rule;
     rule << "must be below the " << ToString(numerics.integrator) << " stability limit "
          << limit << " t_s for the stiffest expected contact";
@@ -131,6 +121,19 @@ std::vector<std::string> BiaxialDef::Validate() const {
   require(output.checkpoint_every_cycles >= 0, "output.checkpoint_every_cycles", "must be >= 0",
           output.checkpoint_every_cycles);
   return p;
+}
+
+double BiaxialDef::DtLimit() const {
+  // A mobile wall carries about one linear k_n contact per mean diameter, so it acts like a
+  // body of `walls.mass` mean-disk masses on one k_n; a tangential spring acts on translation
+  // and rotation, about 3 k_t on the translational mass of a disk.
+  const double m_min =
+      MeanDiskMass() * std::min(sample.radius_min * sample.radius_min, walls.mass);
+  const double k_max = std::max(material.kn, 3.0 * material.kt_over_kn * material.kn);
+  const dem::IntegratorType type = numerics.integrator == IntegratorKind::kVerlet
+                                       ? dem::IntegratorType::kVelocityVerlet
+                                       : dem::IntegratorType::kGear5;
+  return dem::StableTimeStepBound(type, k_max, m_min) / CharacteristicTime();
 }
 
 BiaxialDef DefaultBiaxial() {

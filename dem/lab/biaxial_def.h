@@ -124,6 +124,11 @@ struct BiaxialDef {
   double CharacteristicTime() const;  // t_s = sqrt(m_mean / k_n) [s]
   double P0() const { return p0_over_kn * material.kn; }  // [N/m]
   double P0Pascal() const { return P0() / sample.thickness; }  // 3D-equivalent [Pa]
+  // The time-step limit [t_s] that Validate() refuses above: the integrator's stability bound
+  // (dem/stability.h) for the stiffest contact expected (a linear disk-wall contact, Eq. 9, or
+  // a tangential spring on translation and rotation, about 3 k_t) on the lightest disk the
+  // radius truncation allows or a mobile wall (`walls.mass` mean-disk masses on one k_n).
+  double DtLimit() const;
   // The time step of stage k [t_s]: its own dt, or numerics.dt.
   double StageDt(std::size_t k) const { return stages[k].dt > 0 ? stages[k].dt : numerics.dt; }
 

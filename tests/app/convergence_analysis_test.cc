@@ -151,7 +151,7 @@ TEST(ConvergencePlan, LaddersAroundTheSceneShareItsRun) {
         EXPECT_EQ(d.numerics.integrator, e.integrator);
         // The rung's dt is that of the cyclic stage; the compression keeps the scene's dt
         // (0.05 t_s, within both integrators' limits), so every rung has the same packing.
-        EXPECT_DOUBLE_EQ(d.StageDt(1), e.setting * ValidateDtLimit(like));
+        EXPECT_DOUBLE_EQ(d.StageDt(1), e.setting * like.DtLimit());
         EXPECT_DOUBLE_EQ(e.h, d.StageDt(1));
         EXPECT_EQ(d.StageDt(0), scene.numerics.dt);
         break;
@@ -176,7 +176,7 @@ TEST(ConvergencePlan, LaddersAroundTheSceneShareItsRun) {
 TEST(ConvergencePlan, ARungEqualToTheSceneSharesItsRun) {
   lab::BiaxialDef scene = Scene();
   scene.numerics.integrator = lab::IntegratorKind::kVerlet;
-  scene.numerics.dt = 0.1 * ValidateDtLimit(scene);
+  scene.numerics.dt = 0.1 * scene.DtLimit();
   const ConvergencePlan plan = PlanConvergence(scene, ConvergenceLadders{});
   EXPECT_EQ(plan.cases.size(), 21u);
   int shared = 0;

@@ -157,7 +157,7 @@ void WritesTheErrorOfEveryResultBesideItsStatisticalError(const Study& s) {
   const lab::BiaxialDef scene = ReadScene(s.scene);
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     if (Text(t, r, "knob") == "dt") {
-      EXPECT_DOUBLE_EQ(Cell(t, r, "dt"), Cell(t, r, "setting") * ValidateDtLimit(scene));
+      EXPECT_DOUBLE_EQ(Cell(t, r, "dt"), Cell(t, r, "setting") * scene.DtLimit());
       const lab::BiaxialDef ran =
           ReadScene(s.dir + "/members/" + Text(t, r, "case") + "/scene.resolved.yaml");
       EXPECT_EQ(ran.StageDt(1), Cell(t, r, "dt"));

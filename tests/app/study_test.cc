@@ -47,10 +47,14 @@ lab::BiaxialDef FixedCompression(int n, double time_ts) {
 }
 
 TEST(StudyStability, ValidateRefusesJustAboveTheLimitAndAcceptsJustBelow) {
+  // Closed form for the default material: k_max = k_n (3 k_t < k_n), m_min = m_mean / 4 (the
+  // smallest disk, radius_min = 0.5; walls.mass = 0.5 is heavier), Gear-5 omega dt = 0.30:
+  // dt = 0.30 / sqrt(4 k_n / (m_mean / 4)) = 0.30 / 4 t_s.
+  EXPECT_NEAR(Small(64).DtLimit(), 0.075, 1e-12);
   for (double kt : {0.33, 10.0}) {
     lab::BiaxialDef d = Small(64);
     d.material.kt_over_kn = kt;
-    const double limit = ValidateDtLimit(d);
+    const double limit = d.DtLimit();
     d.numerics.dt = 0.99 * limit;
     EXPECT_TRUE(d.Validate().empty()) << kt;
     d.numerics.dt = 1.01 * limit;
@@ -73,7 +77,7 @@ TEST(StudyStability, KineticGrowthGuardFiresAboveTheLimitAtLowPressure) {
   // packing still runs: its contacts are soft, see docs/numerics.md).
   lab::BiaxialDef d = Small(64);
   d.p0_over_kn = 1e-6;
-  d.numerics.dt = 30.0 * ValidateDtLimit(d);
+  d.numerics.dt = 30.0 * d.DtLimit();
   const std::string e = RunErrorOf(d);
   EXPECT_NE(e.find("kinetic energy grew without a load increase"), std::string::npos) << e;
   EXPECT_NE(e.find("t_s"), std::string::npos) << e;
@@ -108,7 +112,7 @@ TEST(StudyStability, DtLimitIsConservativeWithinAFactorOf20OnTwoDisksAndAPacking
   for (int n : {2, 64}) {
     lab::BiaxialDef d = FixedCompression(n, 2000);
     if (n == 2) d.sample.initial_solid_fraction = 0.3;
-    const double limit = ValidateDtLimit(d);
+    const double limit = d.DtLimit();
     const double blow = MeasureBlowUpDt(d, 0.5 * limit, 30 * limit, 8);
     ASSERT_TRUE(std::isfinite(blow)) << n;
     std::printf("N = %d: limit %.4g t_s, blow-up %.4g t_s (%.3g x the limit)\n", n, limit, blow,
