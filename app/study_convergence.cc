@@ -182,13 +182,12 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
                   double h,
                   const std::string& id,
                   const lab::BiaxialDef& def) {
-    LadderEntry e{knob, in, setting, h, 0, {}};
+    LadderEntry e{knob, in, setting, h, {}};
     for (int k = 0; k < ladders.seeds_per_rung; ++k) {
       lab::BiaxialDef d = def;
       d.seed = def.seed + static_cast<std::uint64_t>(k);
       e.cases.push_back(add_case(k == 0 ? id : id + "-seed" + std::to_string(d.seed), d));
     }
-    e.case_index = e.cases.front();
     plan.entries.push_back(e);
   };
 
@@ -233,7 +232,7 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
   for (int k = 0; k < ladders.replicas; ++k) {
     const std::size_t c = scene_seeds[static_cast<std::size_t>(k)];
     plan.entries.push_back(
-        {Knob::kReplica, in0, static_cast<double>(plan.cases[c].def.seed), 0.0, c, {c}});
+        {Knob::kReplica, in0, static_cast<double>(plan.cases[c].def.seed), 0.0, {c}});
   }
   return plan;
 }
@@ -315,7 +314,7 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
     s.base_value = base.value[j];
     std::vector<double> reps;
     for (const LadderEntry& e : plan.entries) {
-      if (e.knob == Knob::kReplica) reps.push_back(a.cases[e.case_index].value[j]);
+      if (e.knob == Knob::kReplica) reps.push_back(a.cases[e.case_index()].value[j]);
     }
     const Spread sp = SampleSpread(reps);
     replica_std[j] = sp.std_dev;
@@ -378,11 +377,11 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
     }
     r.wall_time_s = r.seeds ? r.wall_time_s / r.seeds : kNaN;
     r.steps = r.seeds ? r.steps / r.seeds : kNaN;
-    const lab::BiaxialDef& d0 = plan.cases[e.case_index].def;
+    const lab::BiaxialDef& d0 = plan.cases[e.case_index()].def;
     const auto it = rate.find(d0.numerics.integrator);
     r.cost_s = it == rate.end() ? kNaN : r.steps * d0.sample.particles * it->second;
     const double size = std::sqrt(static_cast<double>(plan.scene.sample.particles) /
-                                  plan.cases[e.case_index].def.sample.particles);
+                                  plan.cases[e.case_index()].def.sample.particles);
     for (std::size_t j = 0; j < kNumResults; ++j) {
       // A result missing at one seed of a rung makes the rung's value NaN: a mean over fewer
       // seeds than the other rungs' would not compare like with like.
@@ -433,7 +432,7 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
       row.entry = e;
       row.result = j;
       row.value = c.value[j];
-      row.cycle_stderr = a.cases[entry.case_index].cycle_stderr[j];
+      row.cycle_stderr = a.cases[entry.case_index()].cycle_stderr[j];
       row.rel_error_bound = kNaN;
       if (entry.knob == Knob::kReplica) {
         std::vector<double> reps;

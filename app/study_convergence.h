@@ -91,8 +91,9 @@ struct LadderEntry {
   lab::IntegratorKind integrator = lab::IntegratorKind::kGear5;
   double setting = 0.0;            // dt fraction, t0 factor, N factor, or the seed
   double h = 0.0;                  // dt [t_s], 1/t0 [1/t_s], 1/N; 0 for replicas
-  std::size_t case_index = 0;      // the run at the first seed (whose settings are shown)
   std::vector<std::size_t> cases;  // every seed's run (seeds_per_rung; one for replicas)
+  // The run at the first seed (whose settings are shown).
+  std::size_t case_index() const { return cases.front(); }
 };
 
 struct ConvergencePlan {

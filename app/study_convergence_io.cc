@@ -128,7 +128,7 @@ std::string ConvergenceCsv(const ConvergencePlan& plan, const ConvergenceAnalysi
   out += "\n";
   for (const ConvergenceRow& row : a.rows) {
     const LadderEntry& e = plan.entries[row.entry];
-    const ConvergenceCase& c = plan.cases[e.case_index];
+    const ConvergenceCase& c = plan.cases[e.case_index()];
     const EntryResult& r = a.entries[row.entry];
     const ResultSummary& s = a.results[row.result];
     const double ref = std::abs(row.reference.value);
@@ -230,7 +230,7 @@ std::string RecommendationYaml(const ConvergencePlan& plan,
     e << YAML::Key << "found" << YAML::Value << p.found;
     if (p.any) {
       const LadderEntry& en = plan.entries[p.entry];
-      const ConvergenceCase& c = plan.cases[en.case_index];
+      const ConvergenceCase& c = plan.cases[en.case_index()];
       e << YAML::Key << "case" << YAML::Value << c.id;
       e << YAML::Key << "integrator" << YAML::Value << lab::ToString(c.def.numerics.integrator);
       e << YAML::Key << "setting" << YAML::Value << F(en.setting);
@@ -279,7 +279,7 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
   for (std::size_t e = 0; e < plan.entries.size(); ++e) {
     const LadderEntry& en = plan.entries[e];
     if (en.knob == Knob::kReplica) continue;
-    const ConvergenceCase& c = plan.cases[en.case_index];
+    const ConvergenceCase& c = plan.cases[en.case_index()];
     const EntryResult& res = a.entries[e];
     o << std::left << std::setw(13) << Curve(en) << std::setw(18) << c.id << std::right
       << std::setw(9) << Short(CycleDt(c.def)) << std::setw(9) << Short(CyclePeriod(c.def))
@@ -327,7 +327,7 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
       return;
     }
     const LadderEntry& en = plan.entries[p.entry];
-    const ConvergenceCase& c = plan.cases[en.case_index];
+    const ConvergenceCase& c = plan.cases[en.case_index()];
     o << (p.found ? "" : "NOT WITHIN TOLERANCE; tightest: ") << c.id << " ("
       << lab::ToString(c.def.numerics.integrator) << ", dt " << Short(CycleDt(c.def)) << " t_s, t0 "
       << Short(CyclePeriod(c.def)) << " t_s, N " << c.def.sample.particles << "): error "
@@ -570,7 +570,7 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
   auto refuse = [&](const char* knob, const KnobPick& p) {
     std::string best = "no rung finished";
     if (p.any) {
-      best = "the tightest rung, " + study.plan.cases[study.plan.entries[p.entry].case_index].id +
+      best = "the tightest rung, " + study.plan.cases[study.plan.entries[p.entry].case_index()].id +
              ", has an error of " + Pct(p.error) + " and a bound of " + Pct(p.bound);
     }
     std::string spread;
@@ -593,7 +593,7 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
   lab::BiaxialDef d = scene;
   // The rung's numerics and the time step of every stage, as studied (the stages match: the
   // scene passed the comparison above).
-  const lab::BiaxialDef& rung = study.plan.cases[dt.case_index].def;
+  const lab::BiaxialDef& rung = study.plan.cases[dt.case_index()].def;
   d.numerics.integrator = rung.numerics.integrator;
   d.numerics.dt = rung.numerics.dt;
   for (std::size_t i = 0; i < d.stages.size() && i < rung.stages.size(); ++i) {

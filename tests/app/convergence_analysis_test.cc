@@ -142,8 +142,8 @@ TEST(ConvergencePlan, LaddersAroundTheSceneShareItsRun) {
   }
   int base_uses = 0;
   for (const LadderEntry& e : plan.entries) {
-    const lab::BiaxialDef& d = plan.cases[e.case_index].def;
-    if (e.case_index == 0) ++base_uses;
+    const lab::BiaxialDef& d = plan.cases[e.case_index()].def;
+    if (e.case_index() == 0) ++base_uses;
     switch (e.knob) {
       case Knob::kDt: {
         lab::BiaxialDef like = scene;
@@ -182,7 +182,7 @@ TEST(ConvergencePlan, ARungEqualToTheSceneSharesItsRun) {
   int shared = 0;
   for (const LadderEntry& e : plan.entries) {
     if (e.knob == Knob::kDt && e.integrator == lab::IntegratorKind::kVerlet && e.setting == 0.1) {
-      EXPECT_EQ(e.case_index, 0u);
+      EXPECT_EQ(e.case_index(), 0u);
       ++shared;
     }
   }
@@ -207,7 +207,7 @@ TEST(ConvergencePlan, SeedsPerRungRunEveryRungAtEverySeed) {
     EXPECT_EQ(a.numerics.dt, b.numerics.dt);
     EXPECT_EQ(a.stages[1].period, b.stages[1].period);
     EXPECT_EQ(a.sample.particles, b.sample.particles);
-    if (e.case_index == 0) {
+    if (e.case_index() == 0) {
       EXPECT_EQ(plan.cases[e.cases[1]].id, "seed-2");  // shared with the replicas
     }
   }
@@ -253,9 +253,9 @@ TEST(ConvergenceRecommendation, TakesTheCheapestRungWithinTheTolerance) {
     const LadderEntry& en = plan.entries[e];
     EntryResult er;
     er.status = "done";
-    er.wall_time_s = er.cost_s = a.cases[en.case_index].wall_time_s;
+    er.wall_time_s = er.cost_s = a.cases[en.case_index()].wall_time_s;
     a.entries.push_back(er);
-    const double v = a.cases[en.case_index].value[0];
+    const double v = a.cases[en.case_index()].value[0];
     if (en.knob == Knob::kDt) {
       const double ref = 100.0 * (1.0 + 200.0 / 2000.0);  // dt -> 0
       a.max_error[e] = RelativeError(v, ref);
@@ -272,7 +272,7 @@ TEST(ConvergenceRecommendation, TakesTheCheapestRungWithinTheTolerance) {
   // 0.05, 0.025).
   Recommendation r = Recommend(plan, a, 0.035);
   ASSERT_TRUE(r.dt.found);
-  EXPECT_EQ(plan.cases[plan.entries[r.dt.entry].case_index].id, "dt-gear5-0.4");
+  EXPECT_EQ(plan.cases[plan.entries[r.dt.entry].case_index()].id, "dt-gear5-0.4");
   ASSERT_TRUE(r.t0.found);
   EXPECT_EQ(plan.entries[r.t0.entry].setting, 4.0);  // 200/8000 = 2.5 % is the only one
   ASSERT_TRUE(r.n.found);
@@ -283,7 +283,7 @@ TEST(ConvergenceRecommendation, TakesTheCheapestRungWithinTheTolerance) {
   r = Recommend(plan, a, 0.001);
   EXPECT_FALSE(r.dt.found);
   ASSERT_TRUE(r.dt.any);
-  EXPECT_EQ(plan.cases[plan.entries[r.dt.entry].case_index].id, "dt-gear5-0.1");  // most accurate
+  EXPECT_EQ(plan.cases[plan.entries[r.dt.entry].case_index()].id, "dt-gear5-0.1");  // most accurate
   EXPECT_FALSE(r.within());
 }
 
@@ -343,7 +343,7 @@ TEST(ConvergenceAnalysis, ExtrapolatesCleanLaddersThroughTheRunSummaries) {
     const LadderEntry& e = plan.entries[row.entry];
     if (row.result != 0 || e.knob == Knob::kReplica || e.knob == Knob::kN) continue;
     ASSERT_EQ(row.reference.kind, ReferenceKind::kRichardson) << row.reference.why;
-    const lab::BiaxialDef& d = plan.cases[e.case_index].def;
+    const lab::BiaxialDef& d = plan.cases[e.case_index()].def;
     if (e.knob == Knob::kDt) {
       EXPECT_NEAR(row.reference.order, 2.0, 1e-6);
       EXPECT_NEAR(row.reference.value, 105.0, 1e-8);  // dt -> 0 at t0 = 2000

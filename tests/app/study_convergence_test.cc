@@ -219,7 +219,7 @@ void SimulateWithAToleranceTakesTheStudysSetting(const Study& s) {
   std::string chosen;
   const lab::BiaxialDef d = ApplyTolerance(scene, study, s.dir, tol, &chosen);
   EXPECT_EQ(d.numerics.dt,
-            study.plan.cases[study.plan.entries[rec.dt.entry].case_index].def.numerics.dt);
+            study.plan.cases[study.plan.entries[rec.dt.entry].case_index()].def.numerics.dt);
   EXPECT_EQ(d.stages[1].period, scene.stages[1].period * study.plan.entries[rec.t0.entry].setting);
   EXPECT_NE(chosen.find("tolerance"), std::string::npos);
 
@@ -343,7 +343,7 @@ output: {samples_per_cycle: 40, plots: false}
   EXPECT_EQ(fs::last_write_time(run + "/convergence/members/base/summary.yaml"), base_time);
   const lab::BiaxialDef ran = ReadScene(run + "/scene.resolved.yaml");
   EXPECT_EQ(ran.numerics.dt,
-            study.plan.cases[study.plan.entries[any.dt.entry].case_index].def.numerics.dt);
+            study.plan.cases[study.plan.entries[any.dt.entry].case_index()].def.numerics.dt);
   EXPECT_EQ(ran.stages[1].period, 300.0 * study.plan.entries[any.t0.entry].setting);
   EXPECT_NE(rio::ReadWholeFile(run + "/tolerance.yaml").find("chosen: "), std::string::npos);
   EXPECT_TRUE(fs::exists(run + "/summary.yaml"));
