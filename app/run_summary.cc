@@ -22,6 +22,16 @@ lab::SteadyState AnalyseLastCyclicStage(const lab::BiaxialDef& def,
   return lab::AnalyseSteadyState(*stage_cycles, def.analysis);
 }
 
+YAML::Node SummaryNode(const YAML::Node& root, std::initializer_list<const char*> path) {
+  YAML::Node n = root;  // (reset, not assignment: assigning a YAML::Node writes through)
+  for (const char* key : path) {
+    if (!n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    n.reset(n[key]);
+    if (!n.IsDefined()) return n;
+  }
+  return n;
+}
+
 namespace {
 
 void Estimate(YAML::Emitter& e, const char* key, const lab::Estimate& v) {

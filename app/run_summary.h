@@ -1,6 +1,9 @@
 // summary.yaml of a run directory (DESIGN §8): every result with its error.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,10 @@ struct RunFacts {
 lab::SteadyState AnalyseLastCyclicStage(const lab::BiaxialDef& def,
                                         const std::vector<lab::CycleRecord>& cycles,
                                         std::vector<lab::CycleRecord>* stage_cycles);
+
+// The node of a parsed summary.yaml at a key path ({"resilient", "M_R"}), or an undefined node
+// when a key on the way is absent or a step is not a map. A {value, stderr} map is returned whole.
+YAML::Node SummaryNode(const YAML::Node& root, std::initializer_list<const char*> path);
 
 // The YAML text of summary.yaml. The `hysteresis` block is left empty ({}) for `ratchet fit`.
 std::string SummaryYaml(const lab::BiaxialDef& def,

@@ -14,6 +14,7 @@
 #include "app/commands.h"
 #include "app/io/csv.h"
 #include "app/io/diagnostics.h"
+#include "app/run_summary.h"
 #include "app/scene_yaml.h"
 #include "app/study_stability.h"
 #include "dem/lab/cycle_analysis.h"
@@ -48,12 +49,8 @@ void Figure(const YAML::Node& root,
             std::initializer_list<const char*> path,
             double* value,
             double* stderr_) {
-  YAML::Node n = root;
-  for (const char* key : path) {
-    if (!n.IsMap()) return;
-    n.reset(n[key]);
-    if (!n.IsDefined()) return;
-  }
+  const YAML::Node n = SummaryNode(root, path);
+  if (!n.IsDefined()) return;
   auto num = [](const YAML::Node& x) {
     if (!x.IsDefined() || !x.IsScalar()) return kNaN;
     try {

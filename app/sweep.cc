@@ -16,6 +16,7 @@
 #include "app/io/atomic_file.h"
 #include "app/io/csv.h"
 #include "app/io/diagnostics.h"
+#include "app/run_summary.h"
 #include "app/simulate.h"
 #include "app/sweep_cluster.h"
 #include "dem/lab/biaxial_def.h"
@@ -38,12 +39,8 @@ std::string OneLine(std::string s) {
 
 // The scalar at `path` in a summary, "" when absent. A {value, stderr} map gives its value.
 std::string Figure(const YAML::Node& root, std::initializer_list<const char*> path) {
-  YAML::Node n = root;
-  for (const char* key : path) {
-    if (!n.IsMap()) return "";
-    n.reset(n[key]);
-    if (!n.IsDefined()) return "";
-  }
+  YAML::Node n = SummaryNode(root, path);
+  if (!n.IsDefined()) return "";
   if (n.IsMap() && n["value"].IsDefined()) n.reset(n["value"]);
   return n.IsScalar() ? n.Scalar() : "";
 }
