@@ -10,7 +10,6 @@
 
 #include "dem/input_error.h"
 #include "dem/lab/biaxial_test.h"
-#include "dem/stability.h"
 
 namespace app {
 
