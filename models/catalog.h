@@ -134,9 +134,9 @@ inline const std::vector<FormInfo>& ModelCatalog() {
 // clang-format on
 
 // `run-law` forms, "<result>-vs-<factor>": result = C factor^exponent over virtual-lab runs
-// (app/run_laws.h; the paper's Figs. 7-15). Appended to the catalogue by AllForms().
+// (app/calibrate/run_laws.h; the paper's Figs. 7-15). Appended to the catalogue by AllForms().
 inline const std::vector<FormInfo>& RunLawForms() {
-  // The names of app/run_laws.h (tests/app/run_laws_test.cc checks that they agree).
+  // The names of app/calibrate/run_laws.h (tests/app/calibrate/run_laws_test.cc checks that they agree).
   static const std::vector<std::string> kResults = {"strain_rate", "M_R", "M_R_kPa", "zeta",
                                                     "A_H",         "B_L", "B_U"};
   static const std::vector<std::string> kFactors = {"dsigma", "P0_over_kn",     "mu", "kt_over_kn",

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Lab files as machines and databases write them, derived from the synthetic examples of this
-directory (make_examples.py), for the reader tests of issue 13 (tests/models/lab_test.cc).
+directory (make_examples.py), for the reader tests of issue 13 (tests/app/records/records_test.cc).
 Deterministic: run `python3 make_variants.py` here to regenerate variants/. Public domain."""
 import csv
 import os

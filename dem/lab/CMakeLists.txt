@@ -1,5 +1,5 @@
 # dem_lab: the virtual biaxial laboratory on top of the engine (paper Secs. II-IV). No YAML, no
-# Ceres: scenes arrive as BiaxialDef structs (app/scene_yaml.cc reads them from files).
+# Ceres: scenes arrive as BiaxialDef structs (app/formats/scene_file.cc reads them from files).
 add_library(dem_lab
   biaxial_def.cc
   sample.cc

@@ -1,6 +1,6 @@
 // The virtual biaxial test as plain data (Box2D-style Def structs): what the sample is, how the
 // grains interact, how the walls and the loading protocol are set up, and what is measured.
-// Paper Secs. II-IV; DESIGN §§1-3. Nothing here parses files: app/scene_yaml.cc fills these
+// Paper Secs. II-IV; DESIGN §§1-3. Nothing here parses files: app/formats/scene_file.cc fills these
 // from a scene YAML, and tests or sweeps build them directly. Validate() is the physics check.
 //
 // Units. Lengths [m], masses [kg], times [s] unless a field says "[t_s]". Disks are cylinders of

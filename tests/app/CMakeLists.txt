@@ -1,27 +1,47 @@
-# Tests of the file formats and the command-line program.
-ratchet_add_test(NAME io_test SOURCES io_test.cc LIBS ratchet_io LABELS unit)
-ratchet_add_test(NAME scene_yaml_test SOURCES scene_yaml_test.cc LIBS ratchet_app LABELS unit)
-ratchet_add_test(NAME simulate_test SOURCES simulate_test.cc LIBS ratchet_app LABELS verification)
-add_dependencies(simulate_test ratchet)
-ratchet_add_test(NAME sweep_test SOURCES sweep_test.cc LIBS ratchet_app LABELS verification)
-add_dependencies(sweep_test ratchet)
-ratchet_add_test(NAME demo_test SOURCES demo_test.cc LIBS ratchet_io LABELS verification)
-add_dependencies(demo_test ratchet)
-ratchet_add_test(NAME study_test SOURCES study_test.cc LIBS ratchet_app LABELS verification)
-add_dependencies(study_test ratchet)
-ratchet_add_test(NAME convergence_analysis_test SOURCES convergence_analysis_test.cc LIBS ratchet_app LABELS unit)
-ratchet_add_test(NAME study_convergence_test SOURCES study_convergence_test.cc LIBS ratchet_app LABELS verification)
-add_dependencies(study_convergence_test ratchet)
-ratchet_add_test(NAME run_laws_test SOURCES run_laws_test.cc LIBS ratchet_app LABELS unit)
-ratchet_add_test(NAME vtk_series_test SOURCES vtk_series_test.cc LIBS ratchet_app LABELS unit)
-ratchet_add_test(NAME study_paper_test SOURCES study_paper_test.cc LIBS ratchet_io LABELS slow)
-add_dependencies(study_paper_test ratchet)
-ratchet_add_test(NAME reliability_test SOURCES reliability_test.cc LIBS ratchet_app LABELS verification)
-add_dependencies(reliability_test ratchet)
-# The fuzz test (issue 12): a quick subset in the default run (label fuzz), the whole corpus
-# (FuzzFull.*) with `slow`.
-ratchet_add_test(NAME fuzz_test SOURCES fuzz_test.cc LIBS ratchet_io LABELS fuzz)
-add_dependencies(fuzz_test ratchet)
-ratchet_add_test(NAME fuzz_full_test SOURCES fuzz_test.cc LIBS ratchet_io LABELS slow)
+# Tests of the command-line program and the layers behind it, one folder per app/ folder (see
+# tests/CMakeLists.txt for ratchet_add_test). Tests that run the program depend on it.
+function(ratchet_add_program_test)
+  ratchet_add_test(${ARGN})
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_dependencies(${T_NAME} ratchet)
+endfunction()
+
+# app/io
+ratchet_add_test(NAME io_test SOURCES io/io_test.cc LIBS ratchet_io LABELS unit)
+# app/formats
+ratchet_add_test(NAME scene_file_test SOURCES formats/scene_file_test.cc LIBS ratchet_formats LABELS unit)
+ratchet_add_test(NAME material_file_test SOURCES formats/material_file_test.cc
+                 LIBS ratchet_formats LABELS unit)
+ratchet_add_test(NAME export_test SOURCES formats/export_test.cc LIBS ratchet_formats LABELS unit)
+# app/run
+ratchet_add_program_test(NAME simulate_test SOURCES run/simulate_test.cc LIBS ratchet_app
+                         LABELS verification)
+ratchet_add_test(NAME vtk_series_test SOURCES run/vtk_series_test.cc LIBS ratchet_run LABELS unit)
+# app/records
+ratchet_add_program_test(NAME records_test SOURCES records/records_test.cc LIBS ratchet_records
+                         LABELS unit)
+# app/calibrate
+ratchet_add_test(NAME run_laws_test SOURCES calibrate/run_laws_test.cc LIBS ratchet_calibrate
+                 LABELS unit)
+# app/sweep
+ratchet_add_program_test(NAME sweep_test SOURCES sweep/sweep_test.cc LIBS ratchet_app
+                         LABELS verification)
+# app/study
+ratchet_add_program_test(NAME stability_test SOURCES study/stability_test.cc LIBS ratchet_app
+                         LABELS verification)
+ratchet_add_test(NAME convergence_analysis_test SOURCES study/convergence_analysis_test.cc
+                 LIBS ratchet_app LABELS unit)
+ratchet_add_program_test(NAME convergence_test SOURCES study/convergence_test.cc LIBS ratchet_app
+                         LABELS verification)
+ratchet_add_program_test(NAME paper_test SOURCES study/paper_test.cc LIBS ratchet_io LABELS slow)
+# app/cli: the program as a user calls it
+ratchet_add_program_test(NAME demo_test SOURCES cli/demo_test.cc LIBS ratchet_io LABELS verification)
+ratchet_add_program_test(NAME calibration_commands_test SOURCES cli/calibration_commands_test.cc
+                         LIBS ratchet_formats ratchet_io yaml-cpp LABELS unit)
+# Across the program: the reliability cases of issue 12, and the fuzz test: a quick subset in
+# the default run (label fuzz), the whole corpus (FuzzFull.*) with `slow`.
+ratchet_add_program_test(NAME reliability_test SOURCES reliability_test.cc LIBS ratchet_app
+                         LABELS verification)
+ratchet_add_program_test(NAME fuzz_test SOURCES fuzz_test.cc LIBS ratchet_io LABELS fuzz)
+ratchet_add_program_test(NAME fuzz_full_test SOURCES fuzz_test.cc LIBS ratchet_io LABELS slow)
 target_compile_definitions(fuzz_full_test PRIVATE RATCHET_FUZZ_FULL=1)
-add_dependencies(fuzz_full_test ratchet)

@@ -10,11 +10,11 @@
 #include <filesystem>
 #include <regex>
 
-#include "app/commands.h"
+#include "app/io/command_error.h"
 #include "app/io/atomic_file.h"
-#include "app/run_lock.h"
-#include "app/scene_yaml.h"
-#include "app/simulate.h"
+#include "app/run/run_lock.h"
+#include "app/formats/scene_file.h"
+#include "app/run/simulate.h"
 #include "tests/app/process_util.h"
 #include "tests/app/run_compare.h"
 

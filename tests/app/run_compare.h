@@ -13,8 +13,8 @@
 #include <string>
 
 #include "app/io/atomic_file.h"
-#include "app/scene_yaml.h"
-#include "app/simulate.h"
+#include "app/formats/scene_file.h"
+#include "app/run/simulate.h"
 
 namespace testutil {
 

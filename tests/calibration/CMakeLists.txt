@@ -6,7 +6,3 @@ ratchet_add_test(NAME curve_fit_test SOURCES curve_fit_test.cc LIBS calibration 
 ratchet_add_test(NAME resilient_fit_test SOURCES resilient_fit_test.cc LIBS calibration LABELS unit)
 ratchet_add_test(NAME polynomial_fit_test SOURCES polynomial_fit_test.cc LIBS calibration Eigen3::Eigen LABELS unit)
 ratchet_add_test(NAME power_law_test SOURCES power_law_test.cc LIBS calibration LABELS unit)
-# Runs the built `ratchet` binary on files written in a temporary directory.
-ratchet_add_test(NAME calibration_commands_test SOURCES commands_test.cc
-                 LIBS ratchet_material ratchet_io yaml-cpp LABELS unit)
-add_dependencies(calibration_commands_test ratchet)

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "app/lab/protocol.h"
+#include "app/formats/protocol.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 # The laws of García-Rojo, Alonso-Marroquín & Herrmann, Phys. Rev. E 72, 041302 (2005) that
 # `ratchet study paper` reproduces, each fitted with the product's own code (`ratchet calibrate
-# --model run-law`: result = C factor^exponent in log space, app/run_laws.h) over the runs of
+# --model run-law`: result = C factor^exponent in log space, app/calibrate/run_laws.h) over the runs of
 # one sweep of this folder. `paper` is the paper's value, `band` the half-width of the goal
 # (issue 15: "within the paper's bands"); `figure` names the PNG. A law's verdict is `within`
 # when |value - paper| <= band and the standard error is at most `max_stderr`, `outside` when

@@ -1,0 +1,183 @@
+#include "app/calibrate/run_laws.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "app/io/diagnostics.h"
+#include "app/run/summary.h"
+
+namespace app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Entry {
+  const char* name;
+  const char* section;
+  const char* key;
+};
+
+// In enum order.
+constexpr Entry kResults[] = {{"strain_rate", "permanent", "strain_rate"},
+                              {"M_R", "resilient", "M_R"},
+                              {"M_R_kPa", "resilient", "M_R_kPa"},
+                              {"zeta", "resilient", "zeta"},
+                              {"A_H", "energy", "A_H_loop"},
+                              {"B_L", "hysteresis", "B_L"},
+                              {"B_U", "hysteresis", "B_U"}};
+constexpr Entry kFactors[] = {{"dsigma", "loading", "dsigma"},
+                              {"P0_over_kn", "loading", "P0_over_kn"},
+                              {"mu", "loading", "mu"},
+                              {"kt_over_kn", "loading", "kt_over_kn"},
+                              {"kn", "loading", "kn"},
+                              {"solid_fraction", "loading", "solid_fraction_start"},
+                              {"t0", "loading", "period_ts"}};
+
+template <std::size_t N>
+std::vector<std::string> Names(const Entry (&table)[N]) {
+  std::vector<std::string> v;
+  for (const Entry& e : table) v.emplace_back(e.name);
+  return v;
+}
+
+// A number at section.key of a summary: a scalar, or the value of a {value, stderr} map.
+std::optional<double> Number(const YAML::Node& root, const Entry& e, double* stderr_) {
+  YAML::Node n = SummaryNode(root, {e.section, e.key});
+  if (!n.IsDefined() || n.IsNull()) return std::nullopt;
+  if (n.IsMap()) {
+    if (stderr_ && n["stderr"].IsDefined() && n["stderr"].IsScalar()) {
+      try {
+        *stderr_ = n["stderr"].as<double>();
+      } catch (const YAML::Exception&) {
+        *stderr_ = 0.0;
+      }
+    }
+    n.reset(n["value"]);
+    if (!n.IsDefined()) return std::nullopt;
+  }
+  if (!n.IsScalar()) return std::nullopt;
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    return std::nullopt;
+  }
+}
+
+std::string Num(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
+}
+
+}  // namespace
+
+const std::vector<std::string>& RunResultNames() {
+  static const std::vector<std::string> v = Names(kResults);
+  return v;
+}
+const std::vector<std::string>& RunFactorNames() {
+  static const std::vector<std::string> v = Names(kFactors);
+  return v;
+}
+std::optional<RunResult> RunResultFromString(const std::string& s) {
+  for (std::size_t i = 0; i < std::size(kResults); ++i) {
+    if (s == kResults[i].name) return static_cast<RunResult>(i);
+  }
+  return std::nullopt;
+}
+std::optional<RunFactor> RunFactorFromString(const std::string& s) {
+  for (std::size_t i = 0; i < std::size(kFactors); ++i) {
+    if (s == kFactors[i].name) return static_cast<RunFactor>(i);
+  }
+  return std::nullopt;
+}
+std::string ToString(RunResult r) { return kResults[static_cast<std::size_t>(r)].name; }
+std::string ToString(RunFactor f) { return kFactors[static_cast<std::size_t>(f)].name; }
+std::string ResultKey(RunResult r) {
+  const Entry& e = kResults[static_cast<std::size_t>(r)];
+  return std::string(e.section) + "." + e.key;
+}
+std::string FactorKey(RunFactor f) {
+  const Entry& e = kFactors[static_cast<std::size_t>(f)];
+  return std::string(e.section) + "." + e.key;
+}
+
+const std::set<std::string>& DefaultRateRegimes() {
+  static const std::set<std::string> r = {"ratcheting"};
+  return r;
+}
+
+RunLawFit FitRunLaw(const std::vector<std::string>& run_dirs,
+                    RunResult result,
+                    RunFactor factor,
+                    const RunLawOptions& options) {
+  RunLawFit out;
+  out.result = result;
+  out.factor = factor;
+  const Entry& re = kResults[static_cast<std::size_t>(result)];
+  const Entry& fe = kFactors[static_cast<std::size_t>(factor)];
+  for (const std::string& dir : run_dirs) {
+    const std::string path = (fs::path(dir) / "summary.yaml").string();
+    if (!fs::exists(path)) throw rio::InputError(dir, "not a run directory: summary.yaml is missing");
+    YAML::Node root;
+    try {
+      root = YAML::LoadFile(path);
+    } catch (const YAML::Exception& e) {
+      throw rio::InputError(path, "not readable as YAML: " + std::string(e.what()));
+    }
+    RunLawPoint p;
+    p.dir = dir;
+    const YAML::Node regime = SummaryNode(root, {"permanent", "regime"});
+    p.regime = regime.IsScalar() ? regime.Scalar() : "";
+    const std::optional<double> x = Number(root, fe, nullptr);
+    const std::optional<double> y = Number(root, re, &p.stderr_);
+    auto leave = [&](const std::string& why) { out.left_out.push_back(dir + ": " + why); };
+    if (result == RunResult::kStrainRate && !options.regimes.count(p.regime)) {
+      leave("regime " + (p.regime.empty() ? std::string("(none)") : p.regime) +
+            " (only a steady rate counts; --include-regimes adds others)");
+      continue;
+    }
+    if (!x || !std::isfinite(*x) || !(*x > 0)) {
+      leave(FactorKey(factor) + " is " + (x ? Num(*x) : std::string("absent")) +
+            " (a power law needs a factor > 0)");
+      continue;
+    }
+    if (*x < options.factor_min || *x > options.factor_max) {
+      leave(ToString(factor) + " = " + Num(*x) + " is outside the law's range [" +
+            Num(options.factor_min) + ", " + Num(options.factor_max) + "]");
+      continue;
+    }
+    if (!y || !std::isfinite(*y) || !(*y > 0)) {
+      leave(ResultKey(result) + " is " + (y ? Num(*y) : std::string("absent")) +
+            " (a power law needs a result > 0)");
+      continue;
+    }
+    p.factor = *x;
+    p.value = *y;
+    out.used.push_back(p);
+  }
+  if (out.used.size() < 3) {
+    out.refusal = std::to_string(out.used.size()) + " run" + (out.used.size() == 1 ? "" : "s") +
+                  " count, 3 are needed for an exponent with an error";
+    return out;
+  }
+  calib::PowerLawPredictor pred{ToString(factor), {}, ToString(factor)};
+  std::vector<double> y;
+  for (const RunLawPoint& p : out.used) {
+    pred.values.push_back(p.factor);
+    y.push_back(p.value);
+  }
+  calib::CurveFitResult fit = calib::FitPowerLaw({pred}, y, options.fit);
+  if (!fit.accepted) {
+    out.refusal = fit.refusal;
+    return out;
+  }
+  out.fit = fit;
+  return out;
+}
+
+}  // namespace app

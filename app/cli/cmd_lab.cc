@@ -1,0 +1,96 @@
+// ratchet lab RECORDS.csv [--units kPa|MPa|psi] --out DIR   (DESIGN §9; docs/models.md)
+#include <iostream>
+#include <memory>
+
+#include "app/cli/commands.h"
+#include "app/records/lab_run.h"
+#include "calibration/resilient_fit.h"
+
+namespace app {
+
+void RegisterLab(CLI::App& cli) {
+  auto* cmd = cli.add_subcommand(
+      "lab", "Reduce laboratory (or DEM) repeated-load records: M_R per sequence (AASHTO T 307), "
+             "fits, shakedown range, plots");
+  struct Args {
+    std::string records, out, units, protocol = "auto", name, models, delimiter, decimal;
+    bool force = false, skip_bad_rows = false, no_plots = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("records", a->records,
+                  "CSV: per-cycle (sequence, cycle, sigma3, sigma_d, eps_r[, eps_p]), a raw time "
+                  "series (time, confining_pressure, axial_stress or load+area, axial_strain or "
+                  "deformation+length), or a DEM cycles.csv (cycle, gamma_p)")
+      ->required();
+  cmd->add_option("--out", a->out, "output directory")->required();
+  cmd->add_option("--units", a->units,
+                  "stress unit of stress columns without a unit in their header (sigma3 [kPa]): "
+                  "kPa, MPa or psi; no default: unlabelled columns without it are refused");
+  cmd->add_option("--protocol", a->protocol,
+                  "auto (default: the T 307 table the records match best), t307-base, "
+                  "t307-subgrade, or a protocol YAML file (data/protocols)");
+  cmd->add_option("--name", a->name, "material name (default: the records file name)");
+  auto* models_opt = cmd->add_option(
+      "--models", a->models, "comma-separated resilient models to fit (default k-theta,uzan,mepdg)");
+  cmd->add_option("--delimiter", a->delimiter, "column separator: ',' (default), ';' or tab");
+  cmd->add_option("--decimal", a->decimal, "decimal mark: '.' (default) or ','");
+  cmd->add_flag("--force", a->force,
+                "keep fits the identifiability guard refuses, with the reason in warnings");
+  cmd->add_flag("--skip-bad-rows", a->skip_bad_rows,
+                "exclude rows with bad cells (listed in lab_summary.yaml) instead of failing");
+  cmd->add_flag("--no-plots", a->no_plots, "do not write PNG plots");
+  cmd->callback([a, models_opt]() {
+    labrec::LabOptions o;
+    try {
+      o.records.format = labrec::ParseTableFormat(a->delimiter, a->decimal);
+    } catch (const std::invalid_argument& e) {
+      throw CommandError(e.what());
+    }
+    if (!a->units.empty()) {
+      o.records.units = models::ParseStressUnit(a->units);
+      if (!o.records.units) {
+        throw CommandError("--units: '" + a->units + "' is not one of: " + models::StressUnitChoices());
+      }
+    }
+    o.records.skip_bad_rows = a->skip_bad_rows;
+    o.protocol = a->protocol;
+    o.out_dir = a->out;
+    o.material_name = a->name;
+    if (models_opt->count() > 0) {
+      o.models.clear();
+      std::string item;
+      for (char c : a->models + ",") {
+        if (c == ',') {
+          if (!item.empty()) o.models.push_back(item);
+          item.clear();
+        } else if (c != ' ') {
+          item += c;
+        }
+      }
+    }
+    if (o.models.empty()) {
+      throw CommandError("--models: the list is empty; name at least one of: k-theta, uzan, "
+                         "uzan-equal, mepdg, nchrp-1-28a, witczak-uzan");
+    }
+    for (const std::string& m : o.models) {
+      if (!calib::ResilientModelFromString(m)) {
+        throw CommandError("--models: '" + m + "' is not a resilient model (k-theta, uzan, "
+                           "uzan-equal, mepdg, nchrp-1-28a, witczak-uzan)");
+      }
+    }
+    o.force = a->force;
+    o.plots = !a->no_plots;
+    o.program_version = Version();
+    o.command_line = "ratchet lab " + a->records + " --out " + a->out;
+    const labrec::LabOutcome r = labrec::RunLab(a->records, o);
+    for (const auto& line : r.report) std::cout << line << '\n';
+    std::cout << "wrote " << a->out << " (" << r.written.size() << " files)\n";
+    if (r.attempted_fits > 0 && r.accepted_fits == 0) {
+      throw CommandError("every fit was refused (reasons above and in " + a->out +
+                             "/lab_summary.yaml): no material.yaml was written",
+                         "--force keeps fits the identifiability guard refuses, with a warning");
+    }
+  });
+}
+
+}  // namespace app

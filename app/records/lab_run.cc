@@ -1,0 +1,522 @@
+#include "app/records/lab_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "app/io/atomic_file.h"
+#include "app/io/csv.h"
+#include "app/io/plot.h"
+#include "app/formats/material_file.h"
+#include "calibration/resilient_fit.h"
+#include "models/catalog.h"
+#include "models/coefficients.h"
+#include "models/fit_statistics.h"
+
+namespace labrec {
+
+namespace {
+
+using rio::FormatDouble;
+
+std::string Join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string s;
+  for (const std::string& x : v) {
+    if (!s.empty()) s += sep;
+    s += x;
+  }
+  return s;
+}
+
+std::string Quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c == '\n' ? ' ' : c;
+  }
+  return out + "\"";
+}
+
+std::string Short(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
+}
+
+int DeviationCount(const Reduction& r) {
+  int n = 0;
+  for (const auto& s : r.sequences) {
+    for (const auto& f : s.flags) n += f.rfind("deviates", 0) == 0;
+  }
+  return n;
+}
+
+std::string NowUtc() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+material::Interval Span(const std::vector<double>& v) {
+  return {*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
+}
+
+struct FitOutcome {
+  std::string model;
+  bool accepted = false;
+  std::string refusal;
+  std::optional<material::ModelEntry> entry;
+};
+
+FitOutcome Fit(const std::string& name,
+               const std::vector<const SequenceResult*>& seqs,
+               models::StressUnit unit,
+               bool force) {
+  FitOutcome out;
+  out.model = name;
+  const auto model = calib::ResilientModelFromString(name);
+  if (!model) {
+    out.refusal = "unknown model";
+    return out;
+  }
+  std::vector<calib::ResilientPoint> pts;
+  std::vector<double> s3, sd, th, tau;
+  for (const SequenceResult* s : seqs) {
+    pts.push_back(calib::TriaxialPoint(s->sigma3, s->sigma_d, s->M_R));
+    s3.push_back(s->sigma3);
+    sd.push_back(s->sigma_d);
+    th.push_back(s->theta);
+    tau.push_back(s->tau_oct);
+  }
+  if (pts.empty()) {
+    out.refusal = "no usable sequences";
+    return out;
+  }
+  const double pa = models::AtmosphericPressure(unit);
+  calib::ResilientFitOptions opt;
+  opt.fit.force = force;
+  const calib::ResilientFitResult r = calib::FitResilientModel(*model, pts, pa, opt);
+  out.accepted = r.fit.accepted;
+  out.refusal = r.fit.refusal;
+  if (!r.fit.accepted) return out;
+  material::ModelEntry e;
+  const auto [catalog_model, catalog_form] = models::CatalogFormOf(name);
+  e.model = std::string(catalog_model);
+  e.form = std::string(catalog_form);
+  for (std::size_t i = 0; i < r.fit.parameters.size(); ++i) {
+    e.coefficients.emplace_back(r.fit.parameter_names[i],
+                                material::Estimate{r.fit.parameters[i], r.fit.standard_errors[i]});
+  }
+  e.units = material::Units::Of(unit);
+  e.constants[calib::NormalisingStressName(*model)] = r.normalising_stress;
+  e.residual_space = calib::ToString(r.fit.residual_space);
+  e.r2 = r.fit.r2;
+  {
+    std::vector<double> measured, predicted;
+    for (const calib::ResilientPoint& q : pts) {
+      measured.push_back(q.M_R);
+      predicted.push_back(calib::PredictResilientModulus(*model, r.fit.parameters, q, pa));
+    }
+    if (const auto a = models::ArithmeticFitStatistics(measured, predicted, r.fit.parameters.size())) {
+      e.r2_arithmetic = a->r2;
+      e.se_over_sy = a->se_over_sy;
+    }
+  }
+  e.n_points = r.fit.num_residuals;
+  e.warnings = r.fit.warnings;
+  e.stress_range.sigma3 = Span(s3);
+  e.stress_range.sigma_d = Span(sd);
+  e.stress_range.theta = Span(th);
+  e.stress_range.tau_oct = Span(tau);
+  const std::size_t p = r.fit.parameters.size();
+  if (r.fit.covariance_available && r.fit.covariance.size() == p * p) {
+    bool finite = true;
+    for (double c : r.fit.covariance) finite = finite && std::isfinite(c);
+    if (finite) {
+      for (std::size_t i = 0; i < p; ++i) {
+        e.covariance.emplace_back(r.fit.covariance.begin() + static_cast<long>(i * p),
+                                  r.fit.covariance.begin() + static_cast<long>((i + 1) * p));
+      }
+    }
+  }
+  for (auto& [n, est] : e.coefficients) {
+    if (!std::isfinite(est.std_error)) est.std_error = std::numeric_limits<double>::quiet_NaN();
+  }
+  out.entry = e;
+  return out;
+}
+
+struct StressUnitShown {
+  models::StressUnit unit;
+  double factor;  // value in `unit` = value in the records' unit * factor
+};
+
+StressUnitShown Shown(models::StressUnit records) {
+  const models::StressUnit u = records == models::StressUnit::kKPa ? models::StressUnit::kMPa : records;
+  return {u, models::StressFactor(records, u)};
+}
+
+// The accepted fit with the lowest AICc (material::RelativeAicc; the same data for every fit),
+// or nullptr.
+const FitOutcome* BestFit(const std::vector<FitOutcome>& fits) {
+  const FitOutcome* best = nullptr;
+  for (const FitOutcome& f : fits) {
+    if (!f.entry || !material::RelativeAicc(*f.entry)) continue;
+    if (!best || *material::RelativeAicc(*f.entry) < *material::RelativeAicc(*best->entry)) best = &f;
+  }
+  return best;
+}
+
+double ModelAt(const material::ModelEntry& e, double sigma3, double sigma_d) {
+  models::ModelCoefficients c;
+  c.model = e.model;
+  c.form = e.form;
+  c.values = e.Values();
+  c.unit = e.units ? std::optional<models::StressUnit>(e.units->unit) : std::nullopt;
+  for (const auto& [k, v] : e.constants) c.reference = v;
+  return models::ResilientModulusAt(c, sigma3, sigma_d);
+}
+
+void WritePlots(const LabRecords& rec,
+                const Reduction& red,
+                const std::vector<FitOutcome>& fits,
+                const std::string& dir,
+                LabOutcome* out,
+                std::vector<std::string>* notes) {
+  if (!rio::GnuplotAvailable()) {
+    notes->push_back("plots skipped: gnuplot not found on PATH");
+    return;
+  }
+  // Axes in MPa for kPa records (moduli of 1e5 kPa read badly), else in the records' unit.
+  const StressUnitShown shown = Shown(rec.unit);
+  const std::string unit(models::ToString(shown.unit));
+  const FitOutcome* best = BestFit(fits);
+  if (!red.sequences.empty()) {
+    rio::PlotSpec spec;
+    spec.title = "Resilient modulus (AASHTO T 307, mean of the last 5 cycles)" +
+                 (best ? "; lines: " + best->model + " at each sequence (lowest AICc)" : std::string());
+    spec.x_label = "bulk stress theta = sigma_d + 3 sigma_3 [" + unit + "]";
+    spec.y_label = "M_R [" + unit + "]";
+    spec.log_x = spec.log_y = true;
+    // One series per confining stress (sigma3 rounded to 2 % of its value), and the model drawn
+    // at the same states: every model the lab fits depends on sigma_d too, so it is drawn
+    // through its values at the measured (sigma3, sigma_d), not as one curve in theta.
+    std::map<long, std::vector<const SequenceResult*>> by_s3;
+    for (const SequenceResult& s : red.sequences) {
+      if (s.usable) by_s3[std::lround(std::log(std::max(s.sigma3, 1e-12)) * 50.0)].push_back(&s);
+    }
+    for (auto& [k, seqs] : by_s3) {
+      std::sort(seqs.begin(), seqs.end(),
+                [](const SequenceResult* x, const SequenceResult* y) { return x->theta < y->theta; });
+      rio::PlotSeries data{"sigma_3 = " + Short(seqs.front()->sigma3 * shown.factor) + " " + unit, {}, {},
+                           "points", false};
+      rio::PlotSeries law{"", {}, {}, "lines", false};
+      law.title = best ? best->model + ", sigma_3 = " + Short(seqs.front()->sigma3 * shown.factor) : "";
+      for (const SequenceResult* q : seqs) {
+        data.x.push_back(q->theta * shown.factor);
+        data.y.push_back(q->M_R * shown.factor);
+        if (best) {
+          law.x.push_back(q->theta * shown.factor);
+          law.y.push_back(ModelAt(*best->entry, q->sigma3, q->sigma_d) * shown.factor);
+        }
+      }
+      spec.series.push_back(data);
+      if (best) spec.series.push_back(law);
+    }
+    if (!spec.series.empty()) {
+      const std::string png = dir + "/mr_theta.png";
+      rio::WritePlot(spec, png);
+      out->written.push_back(png);
+    }
+    // Predicted against measured, every accepted model, with the line of equality.
+    rio::PlotSpec pm;
+    pm.title = "Predicted against measured M_R (usable sequences)";
+    pm.x_label = "measured M_R [" + unit + "]";
+    pm.y_label = "predicted M_R [" + unit + "]";
+    double lo = 1e300, hi = 0.0;
+    for (const FitOutcome& f : fits) {
+      if (!f.entry) continue;
+      rio::PlotSeries series{f.model + (f.entry->r2_arithmetic ? " (R2 = " + Short(*f.entry->r2_arithmetic) + ")" : ""),
+                             {}, {}, "points", false};
+      for (const SequenceResult& q : red.sequences) {
+        if (!q.usable) continue;
+        series.x.push_back(q.M_R * shown.factor);
+        series.y.push_back(ModelAt(*f.entry, q.sigma3, q.sigma_d) * shown.factor);
+        lo = std::min({lo, series.x.back(), series.y.back()});
+        hi = std::max({hi, series.x.back(), series.y.back()});
+      }
+      pm.series.push_back(series);
+    }
+    if (!pm.series.empty() && hi > lo) {
+      pm.series.push_back({"predicted = measured", {lo, hi}, {lo, hi}, "lines", false});
+      const std::string png = dir + "/predicted_measured.png";
+      rio::WritePlot(pm, png);
+      out->written.push_back(png);
+    }
+  }
+  if (rec.has_eps_p) {
+    rio::PlotSpec spec;
+    spec.title = rec.kind == RecordKind::kDemCycles ? "Permanent deviatoric strain (DEM)"
+                                                    : "Permanent axial strain";
+    spec.x_label = "load cycles N (cumulative)";
+    spec.y_label = rec.kind == RecordKind::kDemCycles ? "gamma_p" : "eps_p";
+    rio::PlotSeries s;
+    s.title = spec.y_label;
+    s.style = "lines";
+    double n = 0.0;
+    for (const CycleRecord& c : rec.cycles) {
+      n = rec.kind == RecordKind::kDemCycles ? static_cast<double>(c.cycle) : n + 1.0;
+      s.x.push_back(n);
+      s.y.push_back(c.eps_p);
+    }
+    spec.series.push_back(s);
+    const std::string png = dir + "/eps_p.png";
+    rio::WritePlot(spec, png);
+    out->written.push_back(png);
+  }
+}
+
+}  // namespace
+
+Protocol BestMatchingProtocol(LabRecords* records) {
+  Protocol best;
+  LabRecords best_records;
+  int best_dev = -1;
+  for (const std::string& name : BuiltInProtocolNames()) {
+    Protocol p = BuiltInProtocol(name);
+    LabRecords r = *records;
+    AlignSequences(&r, p);
+    const int dev = DeviationCount(Reduce(r, p));
+    if (best_dev < 0 || dev < best_dev) {
+      best = p;
+      best_dev = dev;
+      best_records = std::move(r);
+    }
+  }
+  *records = std::move(best_records);
+  return best;
+}
+
+LabOutcome RunLab(const std::string& records_path, const LabOptions& o) {
+  LabOutcome out;
+  LabRecords rec = ReadRecords(records_path, o.records);
+  Protocol protocol;
+  if (o.protocol == "auto") {
+    protocol = BestMatchingProtocol(&rec);
+  } else {
+    protocol = LoadProtocol(o.protocol);
+    AlignSequences(&rec, protocol);
+  }
+  Reduction red = Reduce(rec, protocol);
+  red.flags.insert(red.flags.begin(), rec.flags.begin(), rec.flags.end());
+  std::filesystem::create_directories(o.out_dir);
+  const std::string unit(models::ToString(rec.unit));
+  std::vector<std::string> notes = rec.notes;
+
+  // Reduction table (also a `ratchet calibrate` table).
+  std::vector<const SequenceResult*> usable;
+  if (rec.kind != RecordKind::kDemCycles) {
+    std::ostringstream t;
+    t << "# ratchet lab " << o.program_version << ": " << records_path << ", protocol "
+      << protocol.name << ", stresses and M_R in " << unit << "; M_R = mean of sigma_d/eps_r over "
+      << "the last " << protocol.last_cycles_averaged << " cycles\n";
+    t << rio::CsvLine({"sequence", "sigma3", "sigma_d", "theta", "tau_oct", "M_R", "M_R_sd",
+                       "cycles", "cycles_used", "usable", "protocol_sigma3", "protocol_sigma_d",
+                       "flags"})
+      << '\n';
+    for (const SequenceResult& s : red.sequences) {
+      t << rio::CsvLine({std::to_string(s.sequence), FormatDouble(s.sigma3), FormatDouble(s.sigma_d),
+                         FormatDouble(s.theta), FormatDouble(s.tau_oct), FormatDouble(s.M_R),
+                         FormatDouble(s.M_R_sd), std::to_string(s.cycles),
+                         std::to_string(s.cycles_used), s.usable ? "1" : "0",
+                         s.protocol ? FormatDouble(s.protocol->sigma3) : "",
+                         s.protocol ? FormatDouble(s.protocol->sigma_cyclic) : "",
+                         Join(s.flags, "; ")})
+        << '\n';
+      if (s.usable) usable.push_back(&s);
+      if (!s.flags.empty()) ++out.flagged_sequences;
+    }
+    rio::WriteFileAtomically(o.out_dir + "/reduction.csv", t.str());
+    out.written.push_back(o.out_dir + "/reduction.csv");
+    // The usable sequences only: the table `ratchet calibrate` takes.
+    std::ostringstream m;
+    m << "# ratchet lab " << o.program_version << ": usable sequences of " << records_path
+      << " (reduction.csv has all, with flags); stresses and M_R in " << unit << "\n";
+    m << rio::CsvLine({"sequence", "sigma3", "sigma_d", "theta", "tau_oct", "M_R"}) << '\n';
+    for (const SequenceResult* s : usable) {
+      m << rio::CsvLine({std::to_string(s->sequence), FormatDouble(s->sigma3), FormatDouble(s->sigma_d),
+                         FormatDouble(s->theta), FormatDouble(s->tau_oct), FormatDouble(s->M_R)})
+        << '\n';
+    }
+    rio::WriteFileAtomically(o.out_dir + "/mr_table.csv", m.str());
+    out.written.push_back(o.out_dir + "/mr_table.csv");
+  }
+  {
+    std::ostringstream c;
+    c << rio::CsvLine({"sequence", "cycle", "sigma3", "sigma_d", "eps_r", "eps_p", "M_R", "line"}) << '\n';
+    for (const CycleRecord& r : rec.cycles) {
+      c << rio::CsvLine({std::to_string(r.sequence), std::to_string(r.cycle), FormatDouble(r.sigma3),
+                         FormatDouble(r.sigma_d), FormatDouble(r.eps_r), FormatDouble(r.eps_p),
+                         FormatDouble(r.sigma_d / r.eps_r), std::to_string(r.line)})
+        << '\n';
+    }
+    rio::WriteFileAtomically(o.out_dir + "/cycles.csv", c.str());
+    out.written.push_back(o.out_dir + "/cycles.csv");
+  }
+
+  // Fits.
+  std::vector<FitOutcome> fits;
+  if (rec.kind != RecordKind::kDemCycles) {
+    for (const std::string& m : o.models) fits.push_back(Fit(m, usable, rec.unit, o.force));
+    out.attempted_fits = static_cast<int>(fits.size());
+  }
+  // Magnitude checks of the reduction (unit-like factors against the protocol, sigma_max given
+  // as sigma_d) travel with every fitted model as a warning, so that an export stops on them.
+  {
+    std::vector<std::string> magnitude;
+    for (const SequenceResult& s : red.sequences) {
+      for (const auto& f : s.flags) {
+        if (f.find("mixed up?") != std::string::npos || f.find("given as the cyclic") != std::string::npos) {
+          magnitude.push_back("sequence " + std::to_string(s.sequence) + ": " + f);
+        }
+      }
+    }
+    if (!magnitude.empty()) {
+      const std::string w =
+          "magnitude check: " + std::to_string(magnitude.size()) +
+          " protocol deviation(s) by a unit-like factor or sigma_max given as sigma_d (first: " +
+          magnitude.front() + "); the stresses may be in the wrong unit or column: check the "
+          "header units / --units and the deviator column (all in lab_summary.yaml)";
+      for (FitOutcome& f : fits) {
+        if (f.entry) f.entry->warnings.push_back(w);
+      }
+      notes.push_back(w);
+    }
+  }
+
+  // Material file.
+  material::MaterialFile mf;
+  mf.name = o.material_name.empty() ? std::filesystem::path(records_path).stem().string() : o.material_name;
+  mf.source = records_path;
+  mf.provenance = material::Provenance{"ratchet", o.program_version, o.command_line, {records_path}, NowUtc()};
+  for (const FitOutcome& f : fits) {
+    if (f.entry) mf.models.push_back(*f.entry);
+  }
+  if (!red.shakedown.empty()) {
+    const ShakedownResult& s = red.shakedown.front();
+    mf.shakedown = material::Shakedown{std::string(models::ToString(s.range)), s.eps_p_first,
+                                       s.eps_p_last, s.criterion};
+  }
+  if (!mf.models.empty()) {
+    material::WriteMaterialFile(o.out_dir + "/material.yaml", mf);
+    out.written.push_back(o.out_dir + "/material.yaml");
+  } else if (rec.kind != RecordKind::kDemCycles) {
+    notes.push_back("no material.yaml: no fit was accepted");
+  }
+
+  if (o.plots) WritePlots(rec, red, fits, o.out_dir, &out, &notes);
+
+  // Summary.
+  std::ostringstream y;
+  y << "# ratchet lab summary (app/records/lab_run.h)\n";
+  y << "records:\n  file: " << Quote(records_path);
+  y << "\n  metadata:";
+  if (rec.metadata.empty()) y << " []";
+  for (const auto& l : rec.metadata) y << "\n    - " << Quote(l);
+  y << "\n  kind: "
+    << (rec.kind == RecordKind::kPerCycle      ? "per-cycle"
+        : rec.kind == RecordKind::kTimeSeries  ? "time-series"
+        : rec.kind == RecordKind::kPerSequence ? "per-sequence"
+                                               : "dem-cycles")
+    << "\n  units: " << unit << "\n  cycles: " << rec.cycles.size()
+    << "\n  sequences: " << red.sequences.size() << "\n";
+  y << "protocol:\n  name: " << Quote(protocol.name) << "\n  standard: " << Quote(protocol.standard)
+    << "\n  chosen: " << (o.protocol == "auto" ? "auto (fewest deviations)" : Quote(o.protocol))
+    << "\n  note: \"tables from secondary sources: check against the standard's text\"\n";
+  y << "notes:\n";
+  for (const auto& n : notes) y << "  - " << Quote(n) << "\n";
+  y << "skipped:\n";
+  for (const auto& s : rec.skipped) y << "  - " << Quote(s) << "\n";
+  y << "flags:\n";
+  for (const auto& f : red.flags) y << "  - " << Quote(f) << "\n";
+  for (const SequenceResult& s : red.sequences) {
+    for (const auto& f : s.flags) y << "  - " << Quote("sequence " + std::to_string(s.sequence) + ": " + f) << "\n";
+  }
+  y << "fits:\n";
+  for (const FitOutcome& f : fits) {
+    y << "  " << f.model << ":\n    accepted: " << (f.accepted ? "true" : "false") << "\n";
+    if (!f.accepted) y << "    refusal: " << Quote(f.refusal) << "\n";
+    if (f.entry) {
+      y << "    r2: " << FormatDouble(*f.entry->r2) << "\n    n_points: " << *f.entry->n_points << "\n";
+      if (f.entry->r2_arithmetic) y << "    r2_arithmetic: " << FormatDouble(*f.entry->r2_arithmetic) << "\n";
+      if (f.entry->se_over_sy) y << "    se_over_sy: " << FormatDouble(*f.entry->se_over_sy) << "\n";
+      if (const auto aicc = material::RelativeAicc(*f.entry)) y << "    aicc: " << FormatDouble(*aicc) << "\n";
+      for (std::size_t i = 0; i < f.entry->coefficients.size(); ++i) {
+        const auto& [n, e] = f.entry->coefficients[i];
+        y << "    " << n << ": {value: " << FormatDouble(e.value) << ", stderr: " << FormatDouble(e.std_error);
+        if (const auto ci = f.entry->Confidence95(i)) {
+          y << ", ci95: [" << FormatDouble(ci->min) << ", " << FormatDouble(ci->max) << "]";
+        }
+        y << "}\n";
+      }
+    }
+  }
+  y << "shakedown:\n";
+  if (red.shakedown.empty()) {
+    y << "  range: null\n  note: " << Quote(red.shakedown_note) << "\n";
+  } else {
+    const ShakedownResult& s = red.shakedown.front();
+    y << "  range: " << models::ToString(s.range) << "\n  sequence: " << s.sequence
+      << "\n  eps_p_3000: " << FormatDouble(s.eps_p_first) << "\n  eps_p_5000: " << FormatDouble(s.eps_p_last)
+      << "\n  criterion: " << Quote(s.criterion) << "\n";
+  }
+  y << "outputs:\n";
+  for (const auto& w : out.written) y << "  - " << Quote(w) << "\n";
+  rio::WriteFileAtomically(o.out_dir + "/lab_summary.yaml", y.str());
+  out.written.push_back(o.out_dir + "/lab_summary.yaml");
+
+  // Report.
+  out.report.push_back(records_path + ": " + std::to_string(rec.cycles.size()) + " cycles, " +
+                       std::to_string(red.sequences.size()) + " sequences (" + unit + "), protocol " +
+                       protocol.name);
+  for (const auto& n : notes) out.report.push_back("  " + n);
+  if (!rec.skipped.empty()) out.report.push_back("  skipped " + std::to_string(rec.skipped.size()) + " row(s)/cycle(s): see lab_summary.yaml");
+  if (rec.kind != RecordKind::kDemCycles) {
+    out.report.push_back("  " + std::to_string(usable.size()) + " sequences used for fits, " +
+                         std::to_string(out.flagged_sequences) + " flagged (see reduction.csv)");
+  }
+  for (const auto& f : red.flags) out.report.push_back("  flag: " + f);
+  for (const FitOutcome& f : fits) {
+    if (f.entry) {
+      std::string c;
+      for (std::size_t i = 0; i < f.entry->coefficients.size(); ++i) {
+        const auto& [n, e] = f.entry->coefficients[i];
+        c += " " + n + " = " + Short(e.value) + " +- " + Short(e.std_error);
+        if (const auto ci = f.entry->Confidence95(i)) c += " [95 % CI " + Short(ci->min) + ", " + Short(ci->max) + "]";
+      }
+      std::string stats = ", R2 = " + Short(*f.entry->r2) + " (" + f.entry->residual_space + ")";
+      if (f.entry->r2_arithmetic) stats += ", arithmetic R2 = " + Short(*f.entry->r2_arithmetic);
+      if (f.entry->se_over_sy) stats += ", Se/Sy = " + Short(*f.entry->se_over_sy);
+      if (const auto aicc = material::RelativeAicc(*f.entry)) stats += ", AICc = " + Short(*aicc);
+      out.report.push_back("  fit " + f.model + ":" + c + stats);
+      ++out.accepted_fits;
+    } else {
+      out.report.push_back("  fit " + f.model + ": refused: " + f.refusal);
+    }
+  }
+  if (red.shakedown.empty()) {
+    out.report.push_back("  shakedown range: not available: " + red.shakedown_note);
+  } else {
+    const auto& s = red.shakedown.front();
+    out.report.push_back("  shakedown range " + std::string(models::ToString(s.range)) + " (" +
+                         std::string(models::Describe(s.range)) + "): eps_p(5000) - eps_p(3000) = " +
+                         Short(s.eps_p_last - s.eps_p_first) + "; thresholds to be checked against EN 13286-7");
+  }
+  return out;
+}
+
+}  // namespace labrec

@@ -1,0 +1,827 @@
+#include "app/records/records.h"
+#include "app/formats/lab_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "app/io/csv.h"
+#include "app/io/diagnostics.h"
+#include "models/resilient.h"
+
+namespace labrec {
+
+namespace {
+
+using models::StressUnit;
+
+std::string Num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
+}
+
+// The table with canonical column names and the units by column name (app/formats/lab_table.h).
+using Columns = LabTable;
+
+double StrainFactor(const Columns& c, const std::string& col, rio::DiagnosticList* d) {
+  auto it = c.unit.find(col);
+  if (it == c.unit.end()) return 1.0;
+  const std::string& u = it->second;
+  if (u.empty() || u == "1" || u == "-" || u == "mm/mm" || u == "in/in" || u == "m/m") return 1.0;
+  if (u == "%") return 0.01;
+  if (u == "microstrain" || u == "ue" || u == "µe" || u == "µε") return 1e-6;
+  d->Add(c.table.file, c.table.header_line, 0, "column '" + col + "'",
+         "unit '" + u + "' is not a strain unit (1, -, mm/mm, in/in, %, microstrain, ue)");
+  return 1.0;
+}
+
+// The stress unit of the file: the labels of the stress columns (which must agree with each other
+// and with --units) or --units; neither is an error saying how to give it (no unit is assumed).
+StressUnit ResolveStressUnit(const Columns& c,
+                             const std::vector<std::string>& stress_columns,
+                             const RecordOptions& o,
+                             rio::DiagnosticList* d) {
+  const auto u = labrec::ResolveStressUnit(c, stress_columns, o.units, d);
+  return u.value_or(StressUnit::kKPa);  // only read when d is empty, i.e. u is set
+}
+
+// Cell parser that records "file:LINE: column 'X': problem" and lets rows be skipped.
+class RowReader {
+ public:
+  RowReader(const rio::CsvTable& t, bool skip) : t_(t), skip_(skip) {}
+
+  // The number in row r of column `name`; NaN and a diagnostic when it is not a finite number or
+  // violates `range`.
+  double Get(std::size_t r, const std::string& name, rio::Range range = rio::Range::Any()) {
+    const int c = t_.ColumnIndex(name);
+    const std::string& s = t_.rows[r][static_cast<std::size_t>(c)];
+    char* end = nullptr;
+    const double x = std::strtod(s.c_str(), &end);
+    std::string problem;
+    if (s.empty()) {
+      problem = "empty cell";
+    } else if (end != s.c_str() + s.size()) {
+      problem = "not a number, got '" + s + "'";
+    } else if (!std::isfinite(x)) {
+      problem = "not a finite number, got '" + s + "'";
+    } else if (!range.Contains(x)) {
+      problem = range.Describe() + ", got " + s;
+    }
+    if (problem.empty()) return x;
+    row_bad_ = true;
+    problems_.push_back({t_.file, t_.lines[r], 0, "column '" + name + "'", problem});
+    return kNaN;
+  }
+  // Call after reading a row: true when the row is good.
+  bool EndRow(std::vector<std::string>* skipped) {
+    const bool ok = !row_bad_;
+    row_bad_ = false;
+    if (!ok && skip_) {
+      for (std::size_t i = reported_; i < problems_.size(); ++i) {
+        skipped->push_back(problems_[i].ToString() + " (row excluded)");
+      }
+      reported_ = problems_.size();
+    }
+    return ok;
+  }
+  void ThrowIfErrors() const {
+    if (!skip_ && !problems_.empty()) throw rio::InputError(problems_);
+  }
+
+ private:
+  const rio::CsvTable& t_;
+  bool skip_;
+  bool row_bad_ = false;
+  std::vector<rio::Diagnostic> problems_;
+  std::size_t reported_ = 0;
+};
+
+const rio::Range kWhole = rio::Range::Between(0.0, 1e9);  // sequence numbers (cast to int)
+
+LabRecords PerCycle(const Columns& c, const RecordOptions& o) {
+  const rio::CsvTable& t = c.table;
+  LabRecords rec;
+  rec.file = t.file;
+  rec.kind = RecordKind::kPerCycle;
+  rio::DiagnosticList d;
+  // Two LVDTs (eps_r_1, eps_r_2) in place of eps_r: averaged, flagged when > 10 % apart.
+  const bool two_lvdt = !t.HasColumn("eps_r") && t.HasColumn("eps_r_1") && t.HasColumn("eps_r_2");
+  rio::RequireColumns(t, {"sequence", "cycle", "sigma3", "sigma_d", two_lvdt ? "eps_r_1" : "eps_r"}, &d);
+  d.ThrowIfAny();
+  rec.unit = ResolveStressUnit(c, {"sigma3", "sigma_d"}, o, &d);
+  const double fr = StrainFactor(c, two_lvdt ? "eps_r_1" : "eps_r", &d);
+  const double fr2 = two_lvdt ? StrainFactor(c, "eps_r_2", &d) : 1.0;
+  int disagree = 0, first_disagree = 0;
+  rec.has_eps_p = t.HasColumn("eps_p");
+  const double fp = rec.has_eps_p ? StrainFactor(c, "eps_p", &d) : 1.0;
+  d.ThrowIfAny();
+  RowReader rr(t, o.skip_bad_rows);
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    CycleRecord cy;
+    const double seq = rr.Get(r, "sequence", kWhole);
+    const double cyc = rr.Get(r, "cycle", rio::Range::Between(1.0, 1e12));
+    cy.sigma3 = rr.Get(r, "sigma3", rio::Range::AtLeast(0.0));
+    cy.sigma_d = rr.Get(r, "sigma_d", rio::Range::Positive());
+    if (two_lvdt) {
+      const double e1 = fr * rr.Get(r, "eps_r_1", rio::Range::Positive());
+      const double e2 = fr2 * rr.Get(r, "eps_r_2", rio::Range::Positive());
+      cy.eps_r = 0.5 * (e1 + e2);
+      if (std::fabs(e1 - e2) > 0.1 * cy.eps_r && disagree++ == 0) first_disagree = t.lines[r];
+    } else {
+      cy.eps_r = fr * rr.Get(r, "eps_r", rio::Range::Positive());
+    }
+    if (rec.has_eps_p) cy.eps_p = fp * rr.Get(r, "eps_p");
+    cy.line = t.lines[r];
+    if (!rr.EndRow(&rec.skipped)) continue;
+    cy.sequence = static_cast<int>(seq);  // finite and in range once the row is good
+    cy.cycle = static_cast<long>(cyc);
+    if (seq != std::floor(seq) || cyc != std::floor(cyc)) {
+      d.Add(t.file, cy.line, 0, "column 'sequence'/'cycle'", "must be whole numbers");
+      continue;
+    }
+    rec.cycles.push_back(cy);
+  }
+  rr.ThrowIfErrors();
+  d.ThrowIfAny();
+  if (rec.cycles.empty()) throw rio::InputError(t.file, "no cycle records");
+  if (two_lvdt) {
+    rec.notes.push_back("two LVDTs (eps_r_1, eps_r_2) averaged");
+    if (disagree > 0) {
+      rec.flags.push_back("LVDTs disagree: eps_r_1 and eps_r_2 differ by more than 10 % of their "
+                          "mean in " + std::to_string(disagree) + " cycle(s), first at line " +
+                          std::to_string(first_disagree) + " (a tilted specimen or a slipping clamp?)");
+    }
+  }
+  return rec;
+}
+
+LabRecords DemCycles(const Columns& c, const RecordOptions& o) {
+  const rio::CsvTable& t = c.table;
+  LabRecords rec;
+  rec.file = t.file;
+  rec.kind = RecordKind::kDemCycles;
+  rec.has_eps_p = true;
+  RowReader rr(t, o.skip_bad_rows);
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    CycleRecord cy;
+    const double cyc = rr.Get(r, "cycle", rio::Range::Between(0.0, 1e12));
+    cy.eps_p = rr.Get(r, "gamma_p");
+    cy.sigma3 = cy.sigma_d = cy.eps_r = kNaN;
+    cy.line = t.lines[r];
+    if (!rr.EndRow(&rec.skipped)) continue;
+    cy.cycle = static_cast<long>(cyc);
+    rec.cycles.push_back(cy);
+  }
+  rr.ThrowIfErrors();
+  rec.notes.push_back("DEM cycles table: gamma_p (permanent deviatoric strain of the 2D biaxial "
+                      "test) used as the permanent strain for the shakedown range");
+  return rec;
+}
+
+double LoadToNewton(const std::string& u, bool* ok) {
+  *ok = true;
+  if (u == "N") return 1.0;
+  if (u == "kN") return 1000.0;
+  if (u == "lbf") return 4.4482216152605;
+  *ok = false;
+  return 1.0;
+}
+
+double AreaToSquareMetre(const std::string& u, bool* ok) {
+  *ok = true;
+  if (u == "m2" || u == "m^2") return 1.0;
+  if (u == "mm2" || u == "mm^2") return 1e-6;
+  if (u == "in2" || u == "in^2") return 0.00064516;
+  *ok = false;
+  return 1.0;
+}
+
+LabRecords TimeSeries(const Columns& c, const RecordOptions& o) {
+  const rio::CsvTable& t = c.table;
+  LabRecords rec;
+  rec.file = t.file;
+  rec.kind = RecordKind::kTimeSeries;
+  rec.has_eps_p = true;
+  rio::DiagnosticList d;
+  const bool by_load = !t.HasColumn("axial_stress");
+  const bool by_deformation = !t.HasColumn("axial_strain");
+  // Two LVDTs (deformation_1, deformation_2) are averaged; their resilient deformations are
+  // compared per cycle (flag above 10 % apart, docs/models.md).
+  const bool two_lvdt = by_deformation && !t.HasColumn("deformation") &&
+                        t.HasColumn("deformation_1") && t.HasColumn("deformation_2");
+  std::vector<std::string> need = {"time", "confining_pressure"};
+  if (by_load) need.insert(need.end(), {"load", "area"});
+  if (by_deformation) {
+    if (two_lvdt) {
+      need.insert(need.end(), {"deformation_1", "deformation_2", "length"});
+    } else {
+      need.insert(need.end(), {"deformation", "length"});
+    }
+  }
+  rio::RequireColumns(t, need, &d);
+  d.ThrowIfAny();
+  std::vector<std::string> stress_cols = {"confining_pressure"};
+  if (!by_load) stress_cols.push_back("axial_stress");
+  rec.unit = ResolveStressUnit(c, stress_cols, o, &d);
+  double load_to_unit = 1.0;  // load / area * this = stress in rec.unit
+  if (by_load) {
+    bool ok1 = false, ok2 = false;
+    const double fl = LoadToNewton(c.unit.at("load"), &ok1);
+    const double fa = AreaToSquareMetre(c.unit.at("area"), &ok2);
+    if (!ok1) {
+      d.Add(t.file, t.header_line, 0, "column 'load'",
+            "needs its unit in the header: load [N], load [kN] or load [lbf]");
+    }
+    if (!ok2) {
+      d.Add(t.file, t.header_line, 0, "column 'area'",
+            "needs its unit in the header: area [mm2], area [m2] or area [in2]");
+    }
+    load_to_unit = fl / fa / 1000.0 / models::KPaPer(rec.unit);  // N/m^2 -> kPa -> unit
+  }
+  double strain_factor = 1.0;
+  if (by_deformation) {
+    for (const char* col : {"deformation", "deformation_1", "deformation_2"}) {
+      if (!t.HasColumn(col)) continue;
+      if (c.unit.at(col) != c.unit.at("length")) {
+        d.Add(t.file, t.header_line, 0, std::string("column '") + col + "'",
+              std::string(col) + " and length must be in the same unit, got '" + c.unit.at(col) +
+                  "' and '" + c.unit.at("length") + "'");
+      }
+    }
+  } else {
+    strain_factor = StrainFactor(c, "axial_strain", &d);
+  }
+  d.ThrowIfAny();
+  const bool has_seq = t.HasColumn("sequence");
+
+  std::vector<double> time, q, eps, s3, eps1, eps2;
+  std::vector<int> seq, line;
+  RowReader rr(t, o.skip_bad_rows);
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const double ti = rr.Get(r, "time");
+    const double conf = rr.Get(r, "confining_pressure", rio::Range::AtLeast(0.0));
+    const double qi = by_load ? rr.Get(r, "load") * load_to_unit / rr.Get(r, "area", rio::Range::Positive())
+                              : rr.Get(r, "axial_stress");
+    double e1 = 0.0, e2 = 0.0;
+    if (two_lvdt) {
+      const double len = rr.Get(r, "length", rio::Range::Positive());
+      e1 = rr.Get(r, "deformation_1") / len;
+      e2 = rr.Get(r, "deformation_2") / len;
+    }
+    const double ei = two_lvdt ? 0.5 * (e1 + e2)
+                      : by_deformation
+                          ? rr.Get(r, "deformation") / rr.Get(r, "length", rio::Range::Positive())
+                          : strain_factor * rr.Get(r, "axial_strain");
+    const double si = has_seq ? rr.Get(r, "sequence", kWhole) : 0.0;
+    if (!rr.EndRow(&rec.skipped)) continue;
+    if (!time.empty() && ti <= time.back()) {
+      d.Add(t.file, t.lines[r], 0, "column 'time'",
+            "must increase, got " + Num(ti) + " after " + Num(time.back()));
+      continue;
+    }
+    time.push_back(ti);
+    q.push_back(qi);
+    eps.push_back(ei);
+    eps1.push_back(e1);
+    eps2.push_back(e2);
+    s3.push_back(conf);
+    seq.push_back(static_cast<int>(si));
+    line.push_back(t.lines[r]);
+  }
+  rr.ThrowIfErrors();
+  d.ThrowIfAny();
+  const std::size_t n = time.size();
+  if (n < 10) throw rio::InputError(t.file, "too few samples to detect load cycles");
+
+  // Pulses: samples above rest + threshold (peak - rest) over a moving window. A first pass with
+  // window_s finds the cycle period P; the second uses a window of 1.1 P, which holds one rest
+  // and one peak but never the neighbouring pulse, so that a step in amplitude between sequences
+  // cannot hide the last pulse of the smaller one.
+  // Noise floor: pulses smaller than 20 x the median sample-to-sample change (the rest noise,
+  // as pulses cover a small part of each cycle) or 0.1 % of the largest stress are noise.
+  double qmax = 0.0;
+  for (double x : q) qmax = std::max(qmax, std::fabs(x));
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < n; ++i) steps.push_back(std::fabs(q[i] - q[i - 1]));
+  std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
+  const double floor_q = std::max(1e-3 * qmax, 20.0 * steps[steps.size() / 2]);
+  const auto detect = [&](double window) {
+    std::vector<char> high(n, 0);
+    std::size_t lo = 0, hi = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      while (time[lo] < time[i] - 0.5 * window) ++lo;
+      while (hi + 1 < n && time[hi + 1] <= time[i] + 0.5 * window) ++hi;
+      double mn = q[lo], mx = q[lo];
+      for (std::size_t j = lo; j <= hi; ++j) {
+        mn = std::min(mn, q[j]);
+        mx = std::max(mx, q[j]);
+      }
+      high[i] = (mx - mn) > floor_q && q[i] > mn + o.pulse_threshold * (mx - mn);
+    }
+    std::vector<std::size_t> st;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (high[i] && (i == 0 || !high[i - 1])) st.push_back(i);
+    }
+    return st;
+  };
+  const auto median_period = [&](const std::vector<std::size_t>& st) {
+    std::vector<double> periods;
+    for (std::size_t k = 0; k + 1 < st.size(); ++k) periods.push_back(time[st[k + 1]] - time[st[k]]);
+    std::nth_element(periods.begin(), periods.begin() + static_cast<long>(periods.size() / 2), periods.end());
+    return periods[periods.size() / 2];
+  };
+  std::vector<std::size_t> starts = detect(o.window_s);
+  if (starts.size() >= 2) starts = detect(1.1 * median_period(starts));
+  if (starts.size() < 2) {
+    throw rio::InputError(t.file, "found " + std::to_string(starts.size()) +
+                                      " load pulse(s) in the time series: cannot detect cycles");
+  }
+  const double median = median_period(starts);
+  // A cycle runs from the onset of its pulse (walking back from the first sample above the
+  // threshold while the stress falls, i.e. to the rest level) to the sample before the next onset.
+  std::vector<std::size_t> onset(starts.size());
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    std::size_t j = starts[k];
+    const std::size_t limit = k > 0 ? starts[k - 1] + 1 : 0;
+    while (j > limit && q[j - 1] < q[j]) --j;
+    onset[k] = j;
+  }
+  const double eps0 = eps[0];
+  int lvdt_disagree = 0, lvdt_first = -1;
+  int current_seq = -1;
+  double sum3 = 0.0, sumd = 0.0;
+  int in_seq = 0;
+  long cycle_no = 0;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const std::size_t a = onset[k];
+    const std::size_t b = k + 1 < starts.size() ? onset[k + 1] - 1 : n - 1;  // inclusive
+    if (k + 1 == starts.size() && time[b] - time[a] < 0.8 * median) {
+      rec.skipped.push_back(t.file + ":" + std::to_string(line[a]) +
+                            ": last load cycle incomplete (" + Num(time[b] - time[a]) + " s of " +
+                            Num(median) + " s recorded) (cycle excluded)");
+      break;
+    }
+    std::size_t peak = a;
+    for (std::size_t j = a; j <= b; ++j) {
+      if (q[j] > q[peak]) peak = j;
+    }
+    // Rest after unloading: the last 10 % of the cycle. Its mean stress is the contact stress
+    // (sigma_d = peak - contact, the cyclic stress of T 307) and its mean strain the strain after
+    // recovery (eps_r = peak strain - that, eps_p = that - the first sample's strain).
+    const std::size_t tail = std::max<std::size_t>(1, (b - a + 1) / 10);
+    double eps_end = 0.0, q_rest = 0.0, conf = 0.0;
+    for (std::size_t j = b + 1 - tail; j <= b; ++j) {
+      eps_end += eps[j];
+      q_rest += q[j];
+    }
+    eps_end /= static_cast<double>(tail);
+    q_rest /= static_cast<double>(tail);
+    for (std::size_t j = a; j <= b; ++j) conf += s3[j];
+    conf /= static_cast<double>(b - a + 1);
+    CycleRecord cy;
+    cy.sigma3 = conf;
+    cy.sigma_d = q[peak] - q_rest;
+    cy.eps_r = eps[peak] - eps_end;
+    cy.eps_p = eps_end - eps0;
+    cy.line = line[a];
+    if (two_lvdt) {
+      double end1 = 0.0, end2 = 0.0;
+      for (std::size_t j = b + 1 - tail; j <= b; ++j) {
+        end1 += eps1[j];
+        end2 += eps2[j];
+      }
+      const double r1 = eps1[peak] - end1 / static_cast<double>(tail);
+      const double r2 = eps2[peak] - end2 / static_cast<double>(tail);
+      const double mean = 0.5 * (r1 + r2);
+      if (mean > 0.0 && std::fabs(r1 - r2) > 0.1 * mean) ++lvdt_disagree;
+      if (mean > 0.0 && std::fabs(r1 - r2) > 0.1 * mean && lvdt_first < 0) lvdt_first = line[a];
+    }
+    int s = seq[peak];
+    if (!has_seq) {
+      const bool change = in_seq > 0 &&
+                          (std::fabs(cy.sigma3 - sum3 / in_seq) > o.sequence_change * std::max(sum3 / in_seq, 1e-12) ||
+                           std::fabs(cy.sigma_d - sumd / in_seq) > o.sequence_change * (sumd / in_seq));
+      s = current_seq < 0 ? 0 : (change ? current_seq + 1 : current_seq);
+    }
+    if (s != current_seq) {
+      current_seq = s;
+      sum3 = sumd = 0.0;
+      in_seq = 0;
+      cycle_no = 0;
+    }
+    sum3 += cy.sigma3;
+    sumd += cy.sigma_d;
+    ++in_seq;
+    cy.sequence = s;
+    cy.cycle = ++cycle_no;
+    if (!(cy.eps_r > 0.0)) {
+      rec.skipped.push_back(t.file + ":" + std::to_string(cy.line) + ": detected cycle with resilient strain " +
+                            Num(cy.eps_r) + " <= 0 (cycle excluded)");
+      continue;
+    }
+    rec.cycles.push_back(cy);
+  }
+  if (two_lvdt) {
+    rec.notes.push_back("two LVDTs (deformation_1, deformation_2) averaged");
+    if (lvdt_disagree > 0) {
+      rec.flags.push_back("LVDTs disagree: the resilient deformations of deformation_1 and "
+                          "deformation_2 differ by more than 10 % of their mean in " +
+                          std::to_string(lvdt_disagree) + " cycle(s), first at line " +
+                          std::to_string(lvdt_first) + " (a tilted specimen or a slipping clamp?)");
+    }
+  }
+  rec.sequences_detected = !has_seq;
+  std::set<int> seqs;
+  for (const auto& cy : rec.cycles) seqs.insert(cy.sequence);
+  rec.notes.push_back("time series: detected " + std::to_string(rec.cycles.size()) + " load cycles in " +
+                      std::to_string(seqs.size()) + " sequences (" +
+                      (has_seq ? "from the sequence column" : "numbered from 0 in order of appearance") +
+                      "); cycle period " + Num(median) + " s");
+  return rec;
+}
+
+// sequence, sigma3, sigma_d, M_R [, M_R_sd, cycles]: one row per sequence.
+LabRecords PerSequence(const Columns& c, const RecordOptions& o) {
+  const rio::CsvTable& t = c.table;
+  LabRecords rec;
+  rec.file = t.file;
+  rec.kind = RecordKind::kPerSequence;
+  rio::DiagnosticList d;
+  rio::RequireColumns(t, {"sequence", "sigma3", "sigma_d", "M_R"}, &d);
+  d.ThrowIfAny();
+  std::vector<std::string> stress = {"sigma3", "sigma_d", "M_R"};
+  if (t.HasColumn("M_R_sd")) stress.push_back("M_R_sd");
+  rec.unit = ResolveStressUnit(c, stress, o, &d);
+  d.ThrowIfAny();
+  RowReader rr(t, o.skip_bad_rows);
+  std::set<int> seen;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    SequenceSummary q;
+    q.sequence = static_cast<int>(rr.Get(r, "sequence", kWhole));
+    q.sigma3 = rr.Get(r, "sigma3", rio::Range::AtLeast(0.0));
+    q.sigma_d = rr.Get(r, "sigma_d", rio::Range::Positive());
+    q.M_R = rr.Get(r, "M_R", rio::Range::Positive());
+    if (t.HasColumn("M_R_sd")) q.M_R_sd = rr.Get(r, "M_R_sd", rio::Range::AtLeast(0.0));
+    if (t.HasColumn("cycles")) q.cycles = static_cast<long>(rr.Get(r, "cycles", kWhole));
+    q.line = t.lines[r];
+    if (!rr.EndRow(&rec.skipped)) continue;
+    if (!seen.insert(q.sequence).second) {
+      d.Add(t.file, q.line, 0, "column 'sequence'",
+            "sequence " + std::to_string(q.sequence) + " appears twice in a per-sequence summary");
+      continue;
+    }
+    rec.summaries.push_back(q);
+  }
+  rr.ThrowIfErrors();
+  d.ThrowIfAny();
+  rec.notes.push_back("per-sequence summary: " + std::to_string(rec.summaries.size()) +
+                      " sequences, M_R as given (the mean of each sequence's last cycles)");
+  return rec;
+}
+
+LabRecords FromKind(const Columns& c, const RecordOptions& o) {
+  const rio::CsvTable& t = c.table;
+  if (t.HasColumn("time")) return TimeSeries(c, o);
+  if (t.HasColumn("M_R") && !t.HasColumn("cycle") && !t.HasColumn("eps_r")) return PerSequence(c, o);
+  if (t.HasColumn("gamma_p") && !t.HasColumn("sigma_d")) return DemCycles(c, o);
+  return PerCycle(c, o);  // reports its missing columns
+}
+
+LabRecords FromTable(const Columns& c, const RecordOptions& o) {
+  LabRecords rec = FromKind(c, o);
+  rec.notes.insert(rec.notes.begin(), c.notes.begin(), c.notes.end());
+  rec.metadata = c.metadata;
+  return rec;
+}
+
+}  // namespace
+
+LabRecords ReadRecords(const std::string& path, const RecordOptions& options) {
+  return FromTable(ReadLabTable(path, options.format), options);
+}
+
+LabRecords ParseRecords(const std::string& text, const std::string& name, const RecordOptions& options) {
+  return FromTable(ParseLabTable(text, name, options.format), options);
+}
+
+int AlignSequences(LabRecords* records, const Protocol& protocol) {
+  if (!records->sequences_detected || records->cycles.empty() || protocol.sequences.empty()) return -1;
+  // Mean stresses of each detected block (blocks are numbered 0, 1, ... contiguously).
+  std::vector<double> s3, sd;
+  std::vector<int> count;
+  for (const CycleRecord& c : records->cycles) {
+    const std::size_t b = static_cast<std::size_t>(c.sequence);
+    if (b >= s3.size()) {
+      s3.resize(b + 1, 0.0);
+      sd.resize(b + 1, 0.0);
+      count.resize(b + 1, 0);
+    }
+    s3[b] += c.sigma3;
+    sd[b] += c.sigma_d;
+    ++count[b];
+  }
+  const double f = models::StressFactor(protocol.unit, records->unit);
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_start = 0;
+  for (std::size_t start = 0; start < protocol.sequences.size(); ++start) {
+    double cost = 0.0;
+    for (std::size_t b = 0; b < s3.size(); ++b) {
+      if (count[b] == 0) continue;
+      if (start + b >= protocol.sequences.size()) {
+        cost += 100.0;  // a block beyond the protocol's last row
+        continue;
+      }
+      const ProtocolSequence& p = protocol.sequences[start + b];
+      cost += std::fabs(std::log(std::max(s3[b] / count[b], 1e-12) / std::max(f * p.sigma3, 1e-12))) +
+              std::fabs(std::log(sd[b] / count[b] / (f * p.sigma_cyclic)));
+    }
+    if (cost < best) {
+      best = cost;
+      best_start = start;
+    }
+  }
+  for (CycleRecord& c : records->cycles) {
+    const std::size_t row = best_start + static_cast<std::size_t>(c.sequence);
+    c.sequence = row < protocol.sequences.size()
+                     ? protocol.sequences[row].sequence
+                     : protocol.sequences.back().sequence + static_cast<int>(row - protocol.sequences.size()) + 1;
+  }
+  const int s0 = protocol.sequences[best_start].sequence;
+  records->notes.push_back("detected sequences aligned with " + protocol.name + ": the first is sequence " +
+                           std::to_string(s0));
+  records->sequences_detected = false;
+  return s0;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+std::string DescribeCriteria(const models::ShakedownCriteria& c) {
+  return "Werkmeister et al. 2001 / EN 13286-7 (thresholds from secondary sources, to be checked "
+         "against the standard): eps_p(" + Num(c.last_cycle) + ") - eps_p(" + Num(c.first_cycle) +
+         ") < " + Num(c.a_b_limit) + " range A, <= " + Num(c.b_c_limit) + " range B, above range C";
+}
+
+namespace {
+
+double Interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  auto it = std::lower_bound(x.begin(), x.end(), at);
+  const std::size_t i = static_cast<std::size_t>(it - x.begin());
+  if (x[i] == at || i == 0) return y[i];
+  const double w = (at - x[i - 1]) / (x[i] - x[i - 1]);
+  return y[i - 1] + w * (y[i] - y[i - 1]);
+}
+
+}  // namespace
+
+std::optional<ShakedownResult> ShakedownFromSeries(const std::vector<double>& cycles,
+                                                   const std::vector<double>& eps_p,
+                                                   const models::ShakedownCriteria& criteria,
+                                                   std::string* why) {
+  if (cycles.empty() || cycles.back() < criteria.last_cycle) {
+    if (why) {
+      *why = "the permanent strain is recorded up to cycle " +
+             (cycles.empty() ? std::string("0") : Num(cycles.back())) + "; the shakedown range needs cycle " +
+             Num(criteria.last_cycle) + " (a single-stage test of at least " + Num(criteria.last_cycle) +
+             " cycles)";
+    }
+    return std::nullopt;
+  }
+  if (cycles.front() > criteria.first_cycle) {
+    if (why) *why = "the permanent strain is not recorded at cycle " + Num(criteria.first_cycle);
+    return std::nullopt;
+  }
+  for (std::size_t i = 1; i < cycles.size(); ++i) {
+    if (!(cycles[i] > cycles[i - 1])) {
+      if (why) *why = "cycle numbers do not increase";
+      return std::nullopt;
+    }
+  }
+  ShakedownResult r;
+  r.eps_p_first = Interpolate(cycles, eps_p, criteria.first_cycle);
+  r.eps_p_last = Interpolate(cycles, eps_p, criteria.last_cycle);
+  r.range = models::ClassifyShakedown(r.eps_p_first, r.eps_p_last, criteria);
+  r.criterion = DescribeCriteria(criteria);
+  return r;
+}
+
+namespace {
+
+// "off by" text with the psi/kPa and MPa/kPa factors recognised.
+std::string Deviation(const std::string& what, double got, double want, const std::string& unit) {
+  std::string s = what + " " + Num(got) + " " + unit + " vs protocol " + Num(want) + " " + unit +
+                  " (" + (got >= want ? "+" : "") + Num(100.0 * (got / want - 1.0)) + " %)";
+  const double ratio = got / want;
+  for (double f : {models::kKPaPerPsi, 1000.0}) {
+    if (std::fabs(ratio / f - 1.0) < 0.05 || std::fabs(ratio * f - 1.0) < 0.05) {
+      s += ": a factor of " + Num(f) + " - " + (f == 1000.0 ? "MPa and kPa" : "psi and kPa") +
+           " mixed up?";
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+namespace {
+
+// Flags of a reduced sequence against its protocol row (stresses of the row times `f`, in the
+// records' `unit`): conditioning, truncated, longer, off the row (with the unit-factor and
+// sigma_max hints of Deviation), or not in the protocol.
+void CompareWithProtocol(SequenceResult* r, const Protocol& protocol, double f, const std::string& unit) {
+  if (const ProtocolSequence* p = protocol.Find(r->sequence)) {
+    ProtocolSequence pu = *p;
+    pu.sigma3 *= f;
+    pu.sigma_max *= f;
+    pu.sigma_cyclic *= f;
+    pu.sigma_contact *= f;
+    r->protocol = pu;
+    r->conditioning = p->conditioning();
+    if (r->conditioning) {
+      r->usable = false;
+      if (r->cycles < p->cycles) {
+        r->flags.push_back("conditioning: " + std::to_string(r->cycles) + " cycles, the protocol asks for " +
+                          std::to_string(p->cycles));
+      }
+    } else if (r->cycles < p->cycles) {
+      r->usable = false;
+      r->flags.push_back("truncated: " + std::to_string(r->cycles) + " of " + std::to_string(p->cycles) +
+                        " cycles (excluded from fits)");
+    } else if (r->cycles > p->cycles) {
+      r->flags.push_back(std::to_string(r->cycles) + " cycles, more than the protocol's " +
+                        std::to_string(p->cycles));
+    }
+    const auto tol = [&](double want) {
+      return std::max(protocol.relative_tolerance * want, protocol.absolute_tolerance * f);
+    };
+    if (std::fabs(r->sigma3 - pu.sigma3) > tol(pu.sigma3)) {
+      r->flags.push_back("deviates from protocol: " + Deviation("sigma3", r->sigma3, pu.sigma3, unit));
+    }
+    if (std::fabs(r->sigma_d - pu.sigma_cyclic) > tol(pu.sigma_cyclic)) {
+      std::string dev = Deviation("sigma_d", r->sigma_d, pu.sigma_cyclic, unit);
+      // T 307: sigma_cyclic = 0.9 sigma_max (contact stress 0.1 sigma_max). A deviator at the
+      // protocol's sigma_max is the maximum axial stress given in place of the cyclic one.
+      if (pu.sigma_max > 0.0 && std::fabs(r->sigma_d - pu.sigma_max) <= tol(pu.sigma_max)) {
+        dev += ": sigma_d equals the protocol's sigma_max = " + Num(pu.sigma_max) + " " + unit +
+               " - the maximum axial stress given as the cyclic deviator? (sigma_cyclic = 0.9 "
+               "sigma_max)";
+      }
+      r->flags.push_back("deviates from protocol: " + dev);
+    }
+  } else {
+    r->flags.push_back("sequence " + std::to_string(r->sequence) + " is not in protocol " + protocol.name);
+  }
+}
+
+}  // namespace
+
+Reduction Reduce(const LabRecords& records, const Protocol& protocol) {
+  Reduction red;
+  const models::ShakedownCriteria criteria;
+  // Group rows by sequence, in order of first appearance; note separated blocks.
+  std::vector<int> order;
+  std::map<int, std::vector<const CycleRecord*>> by_seq;
+  int previous = -1;
+  std::set<int> closed;
+  for (const CycleRecord& c : records.cycles) {
+    if (c.sequence != previous) {
+      if (closed.count(c.sequence)) {
+        red.flags.push_back("sequence " + std::to_string(c.sequence) + " appears again at line " +
+                            std::to_string(c.line) + " after other sequences");
+      }
+      if (previous >= 0) closed.insert(previous);
+      previous = c.sequence;
+    }
+    if (!by_seq.count(c.sequence)) order.push_back(c.sequence);
+    by_seq[c.sequence].push_back(&c);
+  }
+
+  if (records.kind == RecordKind::kDemCycles) {
+    std::vector<double> n, e;
+    for (const auto& c : records.cycles) {
+      n.push_back(static_cast<double>(c.cycle));
+      e.push_back(c.eps_p);
+    }
+    std::string why;
+    if (auto s = ShakedownFromSeries(n, e, criteria, &why)) {
+      red.shakedown.push_back(*s);
+    } else {
+      red.shakedown_note = why;
+    }
+    return red;
+  }
+
+  const double f = models::StressFactor(protocol.unit, records.unit);
+  const std::string unit(models::ToString(records.unit));
+  const int last_n = protocol.last_cycles_averaged;
+  if (records.kind == RecordKind::kPerSequence) {
+    // The rows are the reduction: M_R as given, standing for the protocol's last cycles.
+    for (const SequenceSummary& q : records.summaries) {
+      SequenceResult r;
+      r.sequence = q.sequence;
+      const ProtocolSequence* p = protocol.Find(q.sequence);
+      r.cycles = q.cycles > 0 ? q.cycles : (p ? p->cycles : 0);
+      r.cycles_used = last_n;
+      r.sigma3 = q.sigma3;
+      r.sigma_d = q.sigma_d;
+      r.theta = models::BulkStressTriaxial(r.sigma3, r.sigma_d);
+      r.tau_oct = models::OctahedralShearTriaxial(r.sigma_d);
+      r.M_R = q.M_R;
+      r.M_R_sd = std::isnan(q.M_R_sd) ? 0.0 : q.M_R_sd;
+      CompareWithProtocol(&r, protocol, f, unit);
+      red.sequences.push_back(std::move(r));
+    }
+    std::string missing;
+    for (const ProtocolSequence& p : protocol.sequences) {
+      bool have = false;
+      for (const auto& q : records.summaries) have = have || q.sequence == p.sequence;
+      if (!have && !p.conditioning()) missing += (missing.empty() ? "" : ", ") + std::to_string(p.sequence);
+    }
+    if (!missing.empty()) red.flags.push_back("protocol sequences missing from the records: " + missing);
+    red.shakedown_note = "a per-sequence summary has no permanent strain per cycle";
+    return red;
+  }
+  long longest = 0;
+  for (int s : order) {
+    const auto& rows = by_seq[s];
+    SequenceResult r;
+    r.sequence = s;
+    r.cycles = static_cast<long>(rows.size());
+    longest = std::max(longest, r.cycles);
+    // Cycle numbering: duplicates and gaps.
+    std::set<long> seen;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (!seen.insert(rows[i]->cycle).second) {
+        r.flags.push_back("duplicate cycle " + std::to_string(rows[i]->cycle) + " (line " +
+                          std::to_string(rows[i]->line) + ")");
+      } else if (i > 0 && rows[i]->cycle != rows[i - 1]->cycle + 1) {
+        r.flags.push_back("cycle " + std::to_string(rows[i]->cycle) + " follows cycle " +
+                          std::to_string(rows[i - 1]->cycle) + " (line " +
+                          std::to_string(rows[i]->line) + ")");
+      }
+    }
+    r.cycles_used = static_cast<int>(std::min<long>(last_n, r.cycles));
+    std::vector<double> mr;
+    double s3 = 0.0, sd = 0.0;
+    for (std::size_t i = rows.size() - static_cast<std::size_t>(r.cycles_used); i < rows.size(); ++i) {
+      mr.push_back(rows[i]->sigma_d / rows[i]->eps_r);
+      s3 += rows[i]->sigma3;
+      sd += rows[i]->sigma_d;
+    }
+    const double k = static_cast<double>(r.cycles_used);
+    r.sigma3 = s3 / k;
+    r.sigma_d = sd / k;
+    r.theta = models::BulkStressTriaxial(r.sigma3, r.sigma_d);
+    r.tau_oct = models::OctahedralShearTriaxial(r.sigma_d);
+    r.M_R = std::accumulate(mr.begin(), mr.end(), 0.0) / k;
+    double ss = 0.0;
+    for (double x : mr) ss += (x - r.M_R) * (x - r.M_R);
+    r.M_R_sd = mr.size() > 1 ? std::sqrt(ss / (k - 1.0)) : 0.0;
+    r.eps_p_end = rows.back()->eps_p;
+    if (r.cycles_used < last_n) {
+      r.usable = false;
+      r.flags.push_back("only " + std::to_string(r.cycles) + " cycle(s): M_R needs the last " +
+                        std::to_string(last_n) + " (excluded from fits)");
+    }
+    CompareWithProtocol(&r, protocol, f, unit);
+    red.sequences.push_back(std::move(r));
+  }
+  // Protocol sequences absent from the records.
+  std::string missing;
+  for (const ProtocolSequence& p : protocol.sequences) {
+    if (by_seq.count(p.sequence)) continue;
+    if (!missing.empty()) missing += ", ";
+    missing += std::to_string(p.sequence);
+  }
+  if (!missing.empty()) {
+    red.flags.push_back("protocol sequences missing from the records: " + missing);
+  }
+  // Shakedown: sequences long enough.
+  if (records.has_eps_p) {
+    std::string why;
+    for (int s : order) {
+      std::vector<double> n, e;
+      for (const CycleRecord* c : by_seq[s]) {
+        n.push_back(static_cast<double>(c->cycle));
+        e.push_back(c->eps_p);
+      }
+      if (auto sh = ShakedownFromSeries(n, e, criteria, &why)) {
+        sh->sequence = s;
+        red.shakedown.push_back(*sh);
+      }
+    }
+    if (red.shakedown.empty()) {
+      red.shakedown_note = "no sequence reaches cycle " + Num(criteria.last_cycle) + " (longest: " +
+                           std::to_string(longest) + " cycles); the shakedown range needs a "
+                           "single-stage test of at least " + Num(criteria.last_cycle) + " cycles";
+    }
+  } else {
+    red.shakedown_note = "no permanent strain (eps_p) in the records";
+  }
+  return red;
+}
+
+}  // namespace labrec

@@ -1,0 +1,404 @@
+#include "app/run/simulate.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "app/run/checkpoint_file.h"
+#include "app/io/command_error.h"
+#include "app/run/field_outputs.h"
+#include "app/run/vtk_series.h"
+#include "app/run/fit_loops.h"
+#include "app/io/atomic_file.h"
+#include "app/io/csv.h"
+#include "app/io/plot.h"
+#include "app/run/run_dir.h"
+#include "app/run/run_lock.h"
+#include "app/run/plots.h"
+#include "app/run/summary.h"
+#include "app/formats/scene_file.h"
+#include "app/run/stop_signals.h"
+#include "dem/lab/biaxial_test.h"
+
+namespace app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::uint64_t Fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+class RunWriter : public lab::BiaxialObserver {
+ public:
+  RunWriter(const lab::BiaxialDef& def, const SimulateOptions& opt, std::uint64_t scene_hash,
+            double wall_time_before, std::uint64_t keep_bytes)
+      : def_(def),
+        opt_(opt),
+        dir_(opt.out_dir),
+        scene_hash_(scene_hash),
+        wall_before_(wall_time_before),
+        start_(std::chrono::steady_clock::now()),
+        timeseries_((fs::path(dir_) / "timeseries.csv").string(), opt.resume && keep_bytes > 0,
+                    keep_bytes),
+        progress_(!opt.quiet && ::isatty(STDERR_FILENO)) {}
+
+  double WallTime() const {
+    return wall_before_ +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  int checkpoints() const { return checkpoints_; }
+  bool stopped() const { return stop_; }
+  int signal() const { return signal_; }
+
+  void OnSample(const lab::SampleRow& row) override {
+    timeseries_.Append(row);
+    last_row_ = row;
+  }
+
+  void OnCycle(const lab::BiaxialTest& test, const lab::CycleRecord& c) override {
+    rio::WriteFileAtomically(Path("cycles.csv"), CyclesCsv(test.cycles()));
+    const lab::OutputDef& o = def_.output;
+    const auto& stage = def_.stages[static_cast<std::size_t>(c.stage)];
+    const bool last = c.cycle == stage.cycles;
+    if (o.vtk_every_cycles > 0 && c.cycle % o.vtk_every_cycles == 0) {
+      fs::create_directories(Path("vtk"));
+      char name[64];
+      std::snprintf(name, sizeof(name), "vtk/cycle_%06d.vtk", c.cycle);
+      rio::WriteFileAtomically(Path(name), VtkSnapshot(test));
+      WriteVtkSeriesSnapshot(test, c.cycle, Path("vtk"));  // .vtp + series.pvd (app/run/vtk_series.h)
+    }
+    if (last && snapshot_.valid) {
+      if (o.particle_displacements) {
+        rio::WriteFileAtomically(Path("particle_displacements.csv"),
+                                 ParticleDisplacementsCsv(test, snapshot_));
+      }
+      if (o.contact_displacements) {
+        rio::WriteFileAtomically(Path("contact_displacements.csv"),
+                                 ContactDisplacementsCsv(test, snapshot_));
+      }
+    }
+    if (o.mobilised_angle_histogram && last) {
+      rio::WriteFileAtomically(Path("mobilised_angle.csv"), MobilisedAngleCsv(test, 20));
+    }
+    if (o.particle_displacements || o.contact_displacements) snapshot_ = TakeSnapshot(test);
+    Progress(test);
+  }
+
+  void OnStageEnd(const lab::BiaxialTest& test, const lab::StageEnd&) override {
+    rio::WriteFileAtomically(Path("stages.csv"), StagesCsv(Events(test)));
+    const lab::StageEnd& e = test.stage_ends().back();
+    const auto& s = def_.stages[static_cast<std::size_t>(e.stage)];
+    if (progress_) std::fputs("\r\033[K", stderr);
+    if (!opt_.quiet && progress_) {
+      std::fprintf(stderr, "stage %d (%s) ended at t = %.6g t_s: %s\n", e.stage + 1,
+                   s.name.c_str(), e.t_end, e.ended.c_str());
+    }
+    // The next cyclic stage measures displacements from its own start.
+    if (def_.output.particle_displacements || def_.output.contact_displacements) {
+      snapshot_ = TakeSnapshot(test);
+    }
+  }
+
+  void OnCheckpoint(const lab::BiaxialTest& test) override {
+    std::ostringstream body(std::ios::binary);
+    test.Save(body);
+    rio::WriteFileAtomically(
+        Path("checkpoint.bin"),
+        EncodeRunCheckpoint({scene_hash_, timeseries_.Bytes(), WallTime(), body.str()}));
+    ++checkpoints_;
+    if (opt_.stop_after_checkpoints > 0 && checkpoints_ >= opt_.stop_after_checkpoints) {
+      stop_ = true;
+    }
+  }
+
+  bool KeepGoing() override {
+    // SIGINT/SIGTERM: a checkpoint here, at this step boundary (Save is valid after every
+    // sample), then stop; the command exits 128 + signal with how to resume.
+    if (opt_.handle_signals && StopRequested() != 0 && test_ != nullptr) {
+      // Inside a prepared compression no checkpoint is valid: the stage restarts on resume.
+      if (test_->CheckpointAllowed()) OnCheckpoint(*test_);
+      signal_ = StopRequested();
+      stop_ = true;
+      return false;
+    }
+    if (progress_) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_progress_ > std::chrono::milliseconds(500)) {
+        last_progress_ = now;
+        if (test_) Progress(*test_);
+      }
+    }
+    return !stop_;
+  }
+
+  void Attach(const lab::BiaxialTest* test) {
+    test_ = test;
+    steps_at_start_ = test->steps_done();
+    if (def_.output.particle_displacements || def_.output.contact_displacements) {
+      snapshot_ = TakeSnapshot(*test);
+    }
+  }
+
+  std::vector<StageEvent> Events(const lab::BiaxialTest& test) const {
+    std::vector<StageEvent> ev;
+    for (const lab::StageEnd& e : test.stage_ends()) {
+      const auto& s = def_.stages[static_cast<std::size_t>(e.stage)];
+      ev.push_back({e.stage, s.name, lab::ToString(s.kind), e.t_start, e.t_end, e.ended});
+    }
+    return ev;
+  }
+
+ private:
+  std::string Path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
+
+  void Progress(const lab::BiaxialTest& test) {
+    if (!progress_) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double rate = elapsed > 0 ? (test.steps_done() - steps_at_start_) / elapsed : 0;
+    const int stage = test.current_stage();
+    std::string what = "done";
+    if (stage < static_cast<int>(def_.stages.size())) {
+      const auto& s = def_.stages[static_cast<std::size_t>(stage)];
+      what = s.name;
+      if (s.kind == lab::StageKind::kCyclic) {
+        what += " cycle " + std::to_string(last_row_.cycle) + "/" + std::to_string(s.cycles);
+      }
+    }
+    const double eta = rate > 0 ? test.steps_remaining() / rate : 0;
+    std::fprintf(stderr, "\r\033[Kstage %d/%zu %s  t = %.4g t_s  %.3g steps/s  ETA %.0f s",
+                 stage + 1, def_.stages.size(), what.c_str(), test.time(), rate, eta);
+    std::fflush(stderr);
+  }
+
+  const lab::BiaxialDef& def_;
+  const SimulateOptions& opt_;
+  std::string dir_;
+  std::uint64_t scene_hash_;
+  double wall_before_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_progress_{};
+  TimeseriesWriter timeseries_;
+  bool progress_;
+  int checkpoints_ = 0;
+  bool stop_ = false;
+  int signal_ = 0;
+  lab::SampleRow last_row_;
+  const lab::BiaxialTest* test_ = nullptr;
+  std::int64_t steps_at_start_ = 0;
+  CycleSnapshot snapshot_;
+};
+
+// Reads DIR/checkpoint.bin when there is one; a damaged, foreign or other-scene checkpoint is
+// refused naming the file.
+bool ReadCheckpoint(const std::string& path, std::uint64_t scene_hash, RunCheckpoint* c) {
+  if (!fs::exists(path)) return false;
+  std::string data;
+  try {
+    data = rio::ReadWholeFile(path, std::uint64_t{16} << 30);
+  } catch (const rio::InputError& e) {
+    throw CommandError(path + ": cannot read the checkpoint: " + e.what());
+  }
+  *c = DecodeRunCheckpoint(data, path);
+  if (c->scene_hash != scene_hash) {
+    throw CommandError(path + ": a checkpoint of another scene; it is not resumed",
+                       "the scene differs from the one of the interrupted run: compare it with " +
+                           (fs::path(path).parent_path() / "scene.resolved.yaml").string());
+  }
+  return true;
+}
+
+// The entries of `dir` (names), to remove what a refused run created and nothing else.
+std::set<std::string> Entries(const fs::path& dir) {
+  std::set<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) names.insert(e.path().filename().string());
+  return names;
+}
+
+// A run refused before its first checkpoint leaves the directory as it found it: what it
+// created is removed (the directory too, if it created it). Disarmed once a checkpoint exists,
+// from which the run can be resumed.
+class CleanupOnFailure {
+ public:
+  CleanupOnFailure(fs::path dir, bool created, std::set<std::string> before)
+      : dir_(std::move(dir)), created_(created), before_(std::move(before)) {}
+  ~CleanupOnFailure() {
+    if (!armed_) return;
+    std::error_code ec;
+    if (created_) {
+      fs::remove_all(dir_, ec);
+      return;
+    }
+    for (const std::string& name : Entries(dir_)) {
+      if (!before_.count(name) && name != kLockFileName) fs::remove_all(dir_ / name, ec);
+    }
+  }
+  void Disarm() { armed_ = false; }
+
+ private:
+  fs::path dir_;
+  bool created_;
+  std::set<std::string> before_;
+  bool armed_ = true;
+};
+
+}  // namespace
+
+SimulateOutcome Simulate(const lab::BiaxialDef& def, const SimulateOptions& opt) {
+  SimulateOutcome outcome;
+  const fs::path dir(opt.out_dir);
+  const bool created = !fs::exists(dir);
+  if (!created && !fs::is_directory(dir)) {
+    throw CommandError(opt.out_dir + ": exists and is not a directory",
+                       "choose another --out directory");
+  }
+  fs::create_directories(dir);
+  std::optional<CleanupOnFailure> cleanup;
+  if (created) cleanup.emplace(dir, true, std::set<std::string>{});
+  const DirLock lock(opt.out_dir);
+  // With the lock held, a temporary file of an atomic write (NAME.tmp.PID) can only be left by
+  // a process that was killed in the middle of that write: remove it.
+  for (const std::string& name : Entries(dir)) {
+    const std::size_t at = name.rfind(".tmp.");
+    if (at == std::string::npos || at + 5 == name.size()) continue;
+    if (name.find_first_not_of("0123456789", at + 5) != std::string::npos) continue;
+    std::error_code ec;
+    if (fs::is_regular_file(dir / name, ec)) fs::remove(dir / name, ec);
+  }
+  const std::string resolved = ResolvedSceneYaml(def);
+  const std::uint64_t scene_hash = Fnv1a(resolved);
+  const std::string ckpt_path = (dir / "checkpoint.bin").string();
+  outcome.summary_path = (dir / "summary.yaml").string();
+
+  RunCheckpoint checkpoint;
+  bool have_checkpoint = false;
+  if (opt.resume) {
+    have_checkpoint = ReadCheckpoint(ckpt_path, scene_hash, &checkpoint);
+    if (!have_checkpoint && fs::exists(outcome.summary_path)) {
+      if (cleanup) cleanup->Disarm();
+      outcome.already_done = true;
+      outcome.completed = true;
+      return outcome;
+    }
+  } else if (fs::exists(ckpt_path) || fs::exists(outcome.summary_path)) {
+    if (cleanup) cleanup->Disarm();
+    throw CommandError(opt.out_dir + " holds a run already",
+                       "use --resume to continue it, or choose another --out directory");
+  }
+  // A fresh run (or a --resume with nothing to resume) that is refused removes what it wrote.
+  if (!have_checkpoint && !cleanup) cleanup.emplace(dir, false, Entries(dir));
+  if (have_checkpoint && cleanup) cleanup->Disarm();
+
+  // The sample is built (and refused: particle file, placement) before anything is written.
+  lab::BiaxialTest test(def);
+  if (have_checkpoint) {
+    std::istringstream in(checkpoint.body, std::ios::binary);
+    try {
+      test.Restore(in);
+    } catch (const std::exception& e) {
+      throw CommandError(ckpt_path + ": damaged checkpoint (" + e.what() + "); it is not resumed");
+    }
+  } else {
+    rio::WriteFileAtomically((dir / "scene.resolved.yaml").string(), resolved);
+  }
+  SimulateOptions o = opt;
+  o.resume = have_checkpoint;
+  std::optional<StopSignals> signals;
+  if (opt.handle_signals && !StopSignalsInstalled()) signals.emplace();  // (a sweep has them)
+  RunWriter writer(def, o, scene_hash, have_checkpoint ? checkpoint.wall_time_s : 0.0,
+                   have_checkpoint ? checkpoint.timeseries_bytes : 0);
+  writer.Attach(&test);
+  if (have_checkpoint) {
+    // Tables are rewritten from the restored records so they match the checkpoint exactly.
+    rio::WriteFileAtomically((dir / "cycles.csv").string(), CyclesCsv(test.cycles()));
+    rio::WriteFileAtomically((dir / "stages.csv").string(), StagesCsv(writer.Events(test)));
+  }
+  bool finished = false;
+  try {
+    finished = test.Run(&writer);
+  } catch (...) {
+    // A run refused before its first checkpoint leaves nothing; after one, it is kept.
+    if (cleanup && writer.checkpoints() > 0) cleanup->Disarm();
+    throw;
+  }
+  if (cleanup && (writer.checkpoints() > 0 || finished)) cleanup->Disarm();
+  if (::isatty(STDERR_FILENO) && !opt.quiet) std::fputs("\r\033[K", stderr);
+  if (!finished) {
+    outcome.completed = false;
+    outcome.signal = writer.signal();
+    return outcome;
+  }
+
+  RunFacts facts;
+  facts.steps = test.steps_done();
+  facts.wall_time_s = writer.WallTime();
+  facts.particles = static_cast<int>(test.world().num_particles());
+  facts.solid_fraction_start = test.CyclingStartSolidFraction();
+  const auto& ends = test.stage_ends();
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    const lab::StageEnd& e = ends[i];
+    if (e.preparation_friction > 0) {
+      facts.preparation_friction = e.preparation_friction;
+      facts.preparation_trials = e.preparation_trials;
+    }
+    const auto& s = def.stages[static_cast<std::size_t>(e.stage)];
+    facts.stage_lines.push_back(s.name + ": " + e.ended);
+    if (e.ended.find("warning") != std::string::npos) {
+      facts.warnings.push_back("stage " + s.name + ": " + e.ended);
+    }
+    // A compression that ran out of max_time left the sample loose or unbalanced: every result
+    // measured after it is unreliable, and the summary and the terminal say so.
+    if (s.kind == lab::StageKind::kCompression && e.ended.rfind("max_time reached", 0) == 0 &&
+        i + 1 < ends.size()) {
+      const std::string w = "results after stage " + s.name +
+                            " are unreliable: it ended on max_time without equilibrium "
+                            "(raise its until.max_time or relax its criteria)";
+      facts.warnings.push_back(w);
+      std::cerr << "ratchet: warning: " << opt.out_dir << ": " << w << '\n';
+    }
+  }
+  rio::WriteFileAtomically((dir / "cycles.csv").string(), CyclesCsv(test.cycles()));
+  rio::WriteFileAtomically(outcome.summary_path,
+                           SummaryYaml(def, test.cycles(), facts, &outcome.unmeasured));
+  if (def.output.plots) WriteRunPlots(opt.out_dir);
+  // The hysteresis block of summary.yaml: `ratchet fit DIR`, with its defaults (steady window of
+  // the summary, loading.dsigma). A run too short or too noisy for the fit gets
+  // {fitted: false, reason} and a warning.
+  if (!test.cycles().empty()) {
+    try {
+      FitArgs fit;
+      fit.input = opt.out_dir;
+      fit.quiet = true;
+      RunFit(fit);
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      const std::string why = what.substr(0, what.find('\n'));
+      std::cerr << "ratchet: warning: " << opt.out_dir << ": hysteresis not fitted: " << why
+                << '\n';
+      RecordHysteresisFailure(outcome.summary_path, why);
+    }
+  }
+  fs::remove(ckpt_path);
+  outcome.completed = true;
+  return outcome;
+}
+
+}  // namespace app

@@ -1,0 +1,504 @@
+// The plan, the analysis and the recommendation of `ratchet study convergence`
+// (study_convergence.h); the files and the runs are in study_convergence_io.cc.
+#include "app/study/convergence.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "app/io/command_error.h"
+#include "app/io/csv.h"
+#include "app/io/diagnostics.h"
+#include "app/run/summary.h"
+#include "app/formats/scene_file.h"
+#include "app/study/stability.h"
+#include "dem/lab/cycle_analysis.h"
+
+namespace app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string Setting(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+bool HasRepeats(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return std::adjacent_find(v.begin(), v.end()) != v.end();
+}
+
+bool HasCyclicStage(const lab::BiaxialDef& d) {
+  return std::any_of(d.stages.begin(), d.stages.end(), [](const lab::StageDef& s) {
+    return s.kind == lab::StageKind::kCyclic;
+  });
+}
+
+// summary.yaml figure at `path`: a {value, stderr} map gives both, a number gives its value.
+void Figure(const YAML::Node& root,
+            std::initializer_list<const char*> path,
+            double* value,
+            double* stderr_) {
+  const YAML::Node n = SummaryNode(root, path);
+  if (!n.IsDefined()) return;
+  auto num = [](const YAML::Node& x) {
+    if (!x.IsDefined() || !x.IsScalar()) return kNaN;
+    try {
+      return x.as<double>();
+    } catch (const YAML::Exception&) {
+      return kNaN;  // "nan" as summary.yaml writes it
+    }
+  };
+  if (n.IsMap()) {
+    *value = num(n["value"]);
+    if (stderr_) *stderr_ = num(n["stderr"]);
+  } else {
+    *value = num(n);
+  }
+}
+
+}  // namespace
+
+std::size_t LastCyclicStage(const lab::BiaxialDef& d) {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < d.stages.size(); ++i) {
+    if (d.stages[i].kind == lab::StageKind::kCyclic) k = i;
+  }
+  return k;
+}
+
+double CyclePeriod(const lab::BiaxialDef& d) { return d.stages[LastCyclicStage(d)].period; }
+
+double CycleDt(const lab::BiaxialDef& d) { return d.StageDt(LastCyclicStage(d)); }
+
+std::string ToString(Knob k) {
+  switch (k) {
+    case Knob::kDt:
+      return "dt";
+    case Knob::kT0:
+      return "t0";
+    case Knob::kN:
+      return "N";
+    case Knob::kReplica:
+      return "replica";
+  }
+  return "dt";
+}
+
+ConvergenceLadders ConvergenceLadders::Quick() {
+  ConvergenceLadders l;
+  l.dt_fractions = {0.8, 0.4, 0.2};
+  l.t0_factors = {0.5, 1.0, 2.0};
+  l.n_factors = {0.5, 1.0, 2.0};
+  l.replicas = 4;
+  return l;
+}
+
+std::vector<std::string> LadderProblems(const ConvergenceLadders& l) {
+  std::vector<std::string> p;
+  if (l.integrators.empty()) p.push_back("no integrator to study");
+  if (l.dt_fractions.empty()) p.push_back("the dt ladder is empty");
+  for (double f : l.dt_fractions) {
+    if (!(f > 0.0 && f <= 1.0)) {
+      p.push_back("dt fraction " + Setting(f) + " is not in (0, 1] (of the stability limit)");
+    }
+  }
+  for (double f : l.t0_factors) {
+    if (!(f > 0.0 && std::isfinite(f))) p.push_back("t0 factor " + Setting(f) + " is not > 0");
+  }
+  for (double f : l.n_factors) {
+    if (!(f > 0.0 && std::isfinite(f))) p.push_back("N factor " + Setting(f) + " is not > 0");
+  }
+  if (HasRepeats(l.dt_fractions)) p.push_back("the dt ladder repeats a value");
+  if (HasRepeats(l.t0_factors)) p.push_back("the t0 ladder repeats a value");
+  if (HasRepeats(l.n_factors)) p.push_back("the N ladder repeats a value");
+  if (l.replicas < 2) p.push_back("replicas must be >= 2 (for a replica-to-replica spread)");
+  if (l.seeds_per_rung < 1) p.push_back("seeds per rung must be >= 1");
+  if (l.results.empty()) p.push_back("no result to measure");
+  for (const std::string& r : l.results) {
+    if (std::find(kConvergenceResults.begin(), kConvergenceResults.end(), r) ==
+        kConvergenceResults.end()) {
+      p.push_back("unknown result '" + r + "' (one of M_R, zeta, B_L, B_U, A_H_fit, strain_rate)");
+    }
+  }
+  return p;
+}
+
+ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceLadders& ladders) {
+  if (!HasCyclicStage(scene)) {
+    throw CommandError("study convergence: scene '" + scene.name + "' has no cyclic stage",
+                       "the results (M_R, zeta, B_L, B_U, A_H, strain rate) come from cycles");
+  }
+  if (const auto p = LadderProblems(ladders); !p.empty()) {
+    std::string details;
+    for (const std::string& s : p) details += (details.empty() ? "" : "; ") + s;
+    throw CommandError("study convergence: bad ladders", details);
+  }
+  ConvergencePlan plan;
+  plan.scene = scene;
+  plan.ladders = ladders;
+  const double t0 = CyclePeriod(scene);
+
+  // A case per distinct definition: a rung that equals the scene, or an earlier rung, shares
+  // its run (a Verlet scene's dt is on the Verlet dt ladder, say).
+  auto add_case = [&](const std::string& id, lab::BiaxialDef def) {
+    for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+      lab::BiaxialDef same = def;
+      same.name = plan.cases[i].def.name;
+      if (ResolvedSceneYaml(same) == ResolvedSceneYaml(plan.cases[i].def)) return i;
+    }
+    if (id != "base") def.name = scene.name + "/" + id;
+    ConvergenceCase c{id, def, ""};
+    const std::vector<std::string> problems = def.Validate();
+    for (const std::string& s : problems) c.refused += (c.refused.empty() ? "" : "; ") + s;
+    plan.cases.push_back(std::move(c));
+    return plan.cases.size() - 1;
+  };
+  // The scene and its other seeds first, so that the rungs that equal them share their ids.
+  const int k_seeds = std::max(ladders.replicas, ladders.seeds_per_rung);
+  std::vector<std::size_t> scene_seeds;
+  for (int k = 0; k < k_seeds; ++k) {
+    lab::BiaxialDef d = scene;
+    d.seed = scene.seed + static_cast<std::uint64_t>(k);
+    scene_seeds.push_back(add_case(k == 0 ? "base" : "seed-" + std::to_string(d.seed), d));
+  }
+  // A rung: the definition at seeds_per_rung seeds.
+  auto rung = [&](Knob knob,
+                  lab::IntegratorKind in,
+                  double setting,
+                  double h,
+                  const std::string& id,
+                  const lab::BiaxialDef& def) {
+    LadderEntry e{knob, in, setting, h, {}};
+    for (int k = 0; k < ladders.seeds_per_rung; ++k) {
+      lab::BiaxialDef d = def;
+      d.seed = def.seed + static_cast<std::uint64_t>(k);
+      e.cases.push_back(add_case(k == 0 ? id : id + "-seed" + std::to_string(d.seed), d));
+    }
+    plan.entries.push_back(e);
+  };
+
+  // The dt ladder changes the time step of every stage after the compression (StageDef::dt):
+  // the rungs of one integrator cycle the same compressed packing, the scene's own when the
+  // integrator is the scene's. (A dt that also changed the compression would give every rung
+  // another realisation of the packing, and its differences would be the seed-to-seed spread.)
+  for (lab::IntegratorKind in : ladders.integrators) {
+    lab::BiaxialDef d = scene;
+    d.numerics.integrator = in;
+    const double limit = d.DtLimit();  // [t_s]
+    if (in != scene.numerics.integrator) {
+      // Compress within this integrator's own limit (a Verlet scene's dt may exceed Gear's).
+      d.numerics.dt = std::min(d.numerics.dt, 0.7 * limit);
+      for (lab::StageDef& st : d.stages) {
+        if (st.kind == lab::StageKind::kCompression && st.dt > 0) {
+          st.dt = std::min(st.dt, 0.7 * limit);
+        }
+      }
+    }
+    for (double f : ladders.dt_fractions) {
+      const double dt = f * limit;
+      for (lab::StageDef& st : d.stages) {
+        if (st.kind != lab::StageKind::kCompression) st.dt = dt == d.numerics.dt ? 0.0 : dt;
+      }
+      rung(Knob::kDt, in, f, dt, "dt-" + lab::ToString(in) + "-" + Setting(f), d);
+    }
+  }
+  const lab::IntegratorKind in0 = scene.numerics.integrator;
+  for (double f : ladders.t0_factors) {
+    lab::BiaxialDef d = scene;
+    for (lab::StageDef& s : d.stages) {
+      if (s.kind == lab::StageKind::kCyclic) s.period *= f;
+    }
+    rung(Knob::kT0, in0, f, 1.0 / (f * t0), "t0-x" + Setting(f), d);
+  }
+  for (double f : ladders.n_factors) {
+    lab::BiaxialDef d = scene;
+    d.sample.particles = std::max(2, static_cast<int>(std::lround(f * scene.sample.particles)));
+    rung(Knob::kN, in0, f, 1.0 / d.sample.particles, "N-x" + Setting(f), d);
+  }
+  for (int k = 0; k < ladders.replicas; ++k) {
+    const std::size_t c = scene_seeds[static_cast<std::size_t>(k)];
+    plan.entries.push_back(
+        {Knob::kReplica, in0, static_cast<double>(plan.cases[c].def.seed), 0.0, {c}});
+  }
+  return plan;
+}
+
+CaseResult ReadCaseResult(const std::string& run_dir) {
+  CaseResult r;
+  r.status = "done";
+  r.wall_time_s = r.steps = kNaN;
+  r.value.fill(kNaN);
+  r.cycle_stderr.fill(kNaN);
+  const std::string path = (fs::path(run_dir) / "summary.yaml").string();
+  YAML::Node s;
+  try {
+    s = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw rio::InputError(path, std::string("cannot read the run summary: ") + e.what());
+  }
+  Figure(s, {"run", "wall_time_s"}, &r.wall_time_s, nullptr);
+  Figure(s, {"run", "steps"}, &r.steps, nullptr);
+  if (s["permanent"].IsMap() && s["permanent"]["regime"].IsScalar()) {
+    r.regime = s["permanent"]["regime"].Scalar();
+  }
+  Figure(s, {"resilient", "M_R"}, &r.value[0], &r.cycle_stderr[0]);
+  Figure(s, {"resilient", "zeta"}, &r.value[1], &r.cycle_stderr[1]);
+  Figure(s, {"hysteresis", "B_L"}, &r.value[2], nullptr);
+  Figure(s, {"hysteresis", "B_U"}, &r.value[3], nullptr);
+  Figure(s, {"hysteresis", "A_H_fit"}, &r.value[4], nullptr);
+  Figure(s, {"permanent", "strain_rate"}, &r.value[5], &r.cycle_stderr[5]);
+
+  // B_L, B_U, A_H_fit cycle to cycle: the standard error of the mean of the accepted cycles of
+  // the steady window (the pooled fit's own stderr treats every sample as independent).
+  const fs::path cycles = fs::path(run_dir) / "hysteresis_cycles.csv";
+  if (std::isfinite(r.value[2]) && fs::exists(cycles)) {
+    const rio::CsvTable t = rio::ReadCsv(cycles.string());
+    const int in = t.ColumnIndex("in_window"), ok = t.ColumnIndex("accepted");
+    const int cols[3] = {t.ColumnIndex("B_L"), t.ColumnIndex("B_U"), t.ColumnIndex("A_H_fit")};
+    if (in >= 0 && ok >= 0 && cols[0] >= 0 && cols[1] >= 0 && cols[2] >= 0) {
+      for (int k = 0; k < 3; ++k) {
+        std::vector<double> v;
+        for (const auto& row : t.rows) {
+          if (row[in] != "1" || row[ok] != "1") continue;
+          const double x = std::strtod(row[cols[k]].c_str(), nullptr);
+          if (std::isfinite(x)) v.push_back(x);
+        }
+        r.cycle_stderr[2 + k] = lab::MeanWithError(v).stderr_;
+      }
+    }
+  }
+  return r;
+}
+
+ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
+                                       const std::vector<std::string>& case_dirs,
+                                       const std::vector<std::string>& status) {
+  ConvergenceAnalysis a;
+  for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+    CaseResult r;
+    if (status[i] == "done") {
+      r = ReadCaseResult(case_dirs[i]);
+    } else {
+      r.status = status[i];
+      r.wall_time_s = r.steps = kNaN;
+      r.value.fill(kNaN);
+      r.cycle_stderr.fill(kNaN);
+    }
+    a.cases.push_back(r);
+  }
+  auto asked = [&](std::size_t j) {
+    const auto& r = plan.ladders.results;
+    return std::find(r.begin(), r.end(), kConvergenceResults[j]) != r.end();
+  };
+
+  // Statistical errors and which results enter the tolerance.
+  const CaseResult& base = a.cases[0];
+  std::array<double, kNumResults> replica_std;
+  for (std::size_t j = 0; j < kNumResults; ++j) {
+    ResultSummary s;
+    s.result = kConvergenceResults[j];
+    s.base_value = base.value[j];
+    std::vector<double> reps;
+    for (const LadderEntry& e : plan.entries) {
+      if (e.knob == Knob::kReplica) reps.push_back(a.cases[e.case_index()].value[j]);
+    }
+    const Spread sp = SampleSpread(reps);
+    replica_std[j] = sp.std_dev;
+    s.rel_cycle_error = std::abs(base.cycle_stderr[j] / base.value[j]);
+    s.rel_replica_error = std::abs(sp.std_dev / sp.mean);
+    if (!asked(j)) {
+      s.note = "not among the results asked for (--results)";
+    } else if (!std::isfinite(base.value[j])) {
+      s.note = "not measured on the scene itself";
+    } else if (std::isfinite(base.cycle_stderr[j]) &&
+               std::abs(base.value[j]) <= kNoiseSigmas * base.cycle_stderr[j]) {
+      s.note = "not significantly different from 0 (|value| <= 2 cycle-to-cycle stderr)";
+    } else if (s.result == "strain_rate" && base.regime == "shakedown") {
+      s.note = "shakedown: the rate is 0 by classification";
+    } else {
+      s.counted = true;
+    }
+    a.results.push_back(s);
+  }
+
+  // Wall time per particle-step of each integrator: the median over the finished runs.
+  std::map<lab::IntegratorKind, double> rate;
+  for (lab::IntegratorKind in : {lab::IntegratorKind::kGear5, lab::IntegratorKind::kVerlet}) {
+    std::vector<double> v;
+    for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+      const CaseResult& c = a.cases[i];
+      const lab::BiaxialDef& d = plan.cases[i].def;
+      if (d.numerics.integrator == in && c.status == "done" && c.wall_time_s > 0 && c.steps > 0) {
+        v.push_back(c.wall_time_s / (c.steps * d.sample.particles));
+      }
+    }
+    if (v.empty()) continue;
+    std::sort(v.begin(), v.end());
+    rate[in] = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  }
+
+  // Every rung: the mean over its seeds, with its statistical error.
+  for (const LadderEntry& e : plan.entries) {
+    EntryResult r;
+    r.status = "done";
+    r.wall_time_s = r.steps = 0.0;
+    r.cost_s = kNaN;
+    std::array<double, kNumResults> sum{}, se2{};
+    std::array<int, kNumResults> n{};
+    for (std::size_t ci : e.cases) {
+      const CaseResult& c = a.cases[ci];
+      if (c.status != "done") {
+        if (r.status == "done") r.status = c.status;
+        continue;
+      }
+      ++r.seeds;
+      r.wall_time_s += c.wall_time_s;
+      r.steps += c.steps;
+      for (std::size_t j = 0; j < kNumResults; ++j) {
+        if (!std::isfinite(c.value[j])) continue;
+        sum[j] += c.value[j];
+        se2[j] += c.cycle_stderr[j] * c.cycle_stderr[j];
+        ++n[j];
+      }
+    }
+    r.wall_time_s = r.seeds ? r.wall_time_s / r.seeds : kNaN;
+    r.steps = r.seeds ? r.steps / r.seeds : kNaN;
+    const lab::BiaxialDef& d0 = plan.cases[e.case_index()].def;
+    const auto it = rate.find(d0.numerics.integrator);
+    r.cost_s = it == rate.end() ? kNaN : r.steps * d0.sample.particles * it->second;
+    const double size = std::sqrt(static_cast<double>(plan.scene.sample.particles) /
+                                  plan.cases[e.case_index()].def.sample.particles);
+    for (std::size_t j = 0; j < kNumResults; ++j) {
+      // A result missing at one seed of a rung makes the rung's value NaN: a mean over fewer
+      // seeds than the other rungs' would not compare like with like.
+      const bool all = r.status == "done" && n[j] == static_cast<int>(e.cases.size());
+      r.value[j] = all ? sum[j] / n[j] : kNaN;
+      const double cycle = std::sqrt(se2[j]) / n[j];
+      // The rungs of the t0 and dt ladders share their compressed packing bit for bit (they
+      // change only the stages after the compression), so their differences carry the noise
+      // within a run, not the seed-to-seed spread. A change of N changes the sample: another
+      // realisation.
+      // (Without a compression first, the dt ladder changes every stage: another trajectory.)
+      const bool compresses_first = plan.scene.stages.front().kind == lab::StageKind::kCompression;
+      const bool shared_packing = e.knob == Knob::kT0 || (e.knob == Knob::kDt && compresses_first);
+      r.stat_error[j] = std::isfinite(replica_std[j]) && !shared_packing
+                            ? replica_std[j] * size / std::sqrt(static_cast<double>(n[j]))
+                            : cycle;
+    }
+    if (e.knob == Knob::kReplica) r.stat_error = base.cycle_stderr;
+    a.entries.push_back(r);
+  }
+
+  // With no result counted there is no error to speak of: every entry stays NaN.
+  const bool any_counted = std::any_of(
+      a.results.begin(), a.results.end(), [](const ResultSummary& r) { return r.counted; });
+
+  // Rows: per ladder, the reference of every result.
+  a.max_error.assign(plan.entries.size(), kNaN);
+  a.max_bound.assign(plan.entries.size(), kNaN);
+  auto ladder_of = [&](std::size_t e) {
+    std::vector<std::size_t> v;
+    for (std::size_t i = 0; i < plan.entries.size(); ++i) {
+      if (plan.entries[i].knob == plan.entries[e].knob &&
+          (plan.entries[i].knob != Knob::kDt ||
+           plan.entries[i].integrator == plan.entries[e].integrator)) {
+        v.push_back(i);
+      }
+    }
+    return v;
+  };
+  for (std::size_t e = 0; e < plan.entries.size(); ++e) {
+    const LadderEntry& entry = plan.entries[e];
+    const EntryResult& c = a.entries[e];
+    const std::vector<std::size_t> ladder = ladder_of(e);
+    double max_err = 0.0, max_bound = 0.0;
+    bool bad = false;
+    for (std::size_t j = 0; j < kNumResults; ++j) {
+      ConvergenceRow row;
+      row.entry = e;
+      row.result = j;
+      row.value = c.value[j];
+      row.cycle_stderr = a.cases[entry.case_index()].cycle_stderr[j];
+      row.rel_error_bound = kNaN;
+      if (entry.knob == Knob::kReplica) {
+        std::vector<double> reps;
+        for (std::size_t i : ladder) reps.push_back(a.entries[i].value[j]);
+        const Spread sp = SampleSpread(reps);
+        row.reference = {ReferenceKind::kNone, sp.mean, kNaN, kNaN, "replica mean"};
+        row.rel_error = RelativeError(row.value, row.reference.value);
+      } else {
+        std::vector<Rung> rungs;
+        double h_min = entry.h;
+        for (std::size_t i : ladder) {
+          rungs.push_back({plan.entries[i].h, a.entries[i].value[j], a.entries[i].stat_error[j]});
+          if (std::isfinite(a.entries[i].value[j])) h_min = std::min(h_min, plan.entries[i].h);
+        }
+        row.reference = EstimateReference(rungs);
+        row.is_reference = row.reference.kind == ReferenceKind::kFinest && entry.h == h_min &&
+                           std::isfinite(row.value);
+        if (!row.is_reference) {
+          row.rel_error = RelativeError(row.value, row.reference.value);
+          row.rel_error_bound =
+              row.rel_error + kNoiseSigmas * std::hypot(c.stat_error[j], row.reference.stat_error) /
+                                  std::abs(row.reference.value);
+        } else {
+          row.rel_error = kNaN;
+        }
+        if (a.results[j].counted) {
+          if (std::isfinite(row.rel_error) && std::isfinite(row.rel_error_bound)) {
+            max_err = std::max(max_err, row.rel_error);
+            max_bound = std::max(max_bound, row.rel_error_bound);
+          } else {
+            bad = true;
+          }
+        }
+      }
+      a.rows.push_back(row);
+    }
+    if (entry.knob != Knob::kReplica && c.status == "done" && !bad && any_counted) {
+      a.max_error[e] = max_err;
+      a.max_bound[e] = max_bound;
+    }
+  }
+  return a;
+}
+
+Recommendation Recommend(const ConvergencePlan& plan, const ConvergenceAnalysis& a, double tol) {
+  Recommendation r;
+  r.tolerance = tol;
+  auto pick = [&](Knob knob) {
+    KnobPick p{false, 0, false, kNaN, kNaN};
+    double best_time = std::numeric_limits<double>::infinity();
+    for (std::size_t e = 0; e < plan.entries.size(); ++e) {
+      if (plan.entries[e].knob != knob || !std::isfinite(a.max_bound[e])) continue;
+      const double bound = a.max_bound[e];
+      const double time = a.entries[e].cost_s;
+      if (bound <= tol && (!p.found || time < best_time)) {
+        p = {true, e, true, a.max_error[e], bound};
+        best_time = time;
+      } else if (!p.found && (!p.any || bound < p.bound)) {
+        p = {false, e, true, a.max_error[e], bound};  // the tightest so far
+      }
+    }
+    return p;
+  };
+  r.dt = pick(Knob::kDt);
+  r.t0 = pick(Knob::kT0);
+  r.n = pick(Knob::kN);
+  r.estimated_error = r.dt.error + r.t0.error + r.n.error;
+  r.error_bound = r.dt.bound + r.t0.bound + r.n.bound;
+  return r;
+}
+
+}  // namespace app

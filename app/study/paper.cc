@@ -1,0 +1,562 @@
+#include "app/study/paper.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "app/io/command_error.h"
+#include "app/io/atomic_file.h"
+#include "app/io/csv.h"
+#include "app/io/diagnostics.h"
+#include "app/io/plot.h"
+#include "app/io/yaml_reader.h"
+#include "app/calibrate/run_laws.h"
+#include "app/run/summary.h"
+#include "app/formats/scene_file.h"
+#include "app/run/simulate.h"
+#include "app/sweep/sweep.h"
+#include "app/sweep/definition.h"
+
+namespace app {
+
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Cost model of a run before it has run [s per particle-step]: Gear-5, overlap-area law and
+// friction at N = 400 on these 2-core machines, one run per core (bench/README.md; measured
+// 0.45 us with the machine shared). Replaced by the measured figure once runs have finished.
+constexpr double kSecondsPerParticleStep = 5e-7;
+// A compression to equilibrium takes about this long [t_s] (the Fig. 7-15 scenes: 4000-6000).
+constexpr double kCompressionTime = 6000.0;
+
+// ---------------------------------------------------------------- the definition (laws.yaml)
+
+struct LawDef {
+  std::string name, figure, sweep, kind = "power", result, factor;
+  double factor_min = 0.0, factor_max = 1e300, paper = 0.0, band = 0.0;
+  std::vector<std::string> regimes;  // strain rate: regimes that count (default: ratcheting)
+  bool magnitude = false;  // the verdict compares |value| with the paper (a sign in doubt)
+};
+
+struct StudyDef {
+  std::string dir;
+  double max_stderr = 0.1;
+  std::vector<LawDef> laws;
+};
+
+LawDef ReadLaw(const rio::YamlNode& n, const std::string& dir) {
+  LawDef l;
+  l.name = n.RequiredString("name");
+  l.figure = n.RequiredString("figure");
+  l.sweep = n.RequiredString("sweep");
+  l.kind = n.Enum("kind", "power", {"power", "mean", "bu_gt_bl"});
+  if (l.kind != "bu_gt_bl") {
+    l.result = n.Enum("result", "", RunResultNames());
+    l.factor = n.Enum("factor", "", RunFactorNames());
+    if (!n.Has("result")) n.Error("missing required key 'result'");
+    if (!n.Has("factor")) n.Error("missing required key 'factor'");
+  }
+  l.factor_min = n.Double("factor_min", l.factor_min, rio::Range::AtLeast(0.0));
+  l.factor_max = n.Double("factor_max", l.factor_max, rio::Range::Positive());
+  l.paper = n.RequiredDouble("paper");
+  l.band = n.RequiredDouble("band", rio::Range::AtLeast(0.0));
+  l.magnitude = n.Enum("compare", "value", {"value", "magnitude"}) == "magnitude";
+  const rio::YamlNode reg = n.Child("regimes");
+  if (reg.IsDefined()) {
+    for (const rio::YamlNode& r : reg.Items()) {
+      l.regimes.push_back(r.AsString());
+    }
+  }
+  if (l.sweep != "all" && !fs::exists(fs::path(dir) / l.sweep)) {
+    n.Error("sweep '" + l.sweep + "' is not a file of " + dir);
+  }
+  n.Finish();
+  return l;
+}
+
+StudyDef ReadStudyDef(const std::string& dir) {
+  StudyDef d;
+  d.dir = dir;
+  rio::YamlFile file = rio::YamlFile::Load((fs::path(dir) / "laws.yaml").string());
+  rio::YamlNode root = file.Root();
+  d.max_stderr = root.Double("max_stderr", d.max_stderr, rio::Range::Positive());
+  for (const rio::YamlNode& n : root.Required("laws").Items()) d.laws.push_back(ReadLaw(n, dir));
+  root.Finish();
+  file.ThrowIfErrors();
+  if (d.laws.empty()) throw rio::InputError(file.name(), "laws: the study has no law");
+  return d;
+}
+
+// ---------------------------------------------------------------- runs
+
+std::string Stem(const std::string& sweep_file) { return fs::path(sweep_file).stem().string(); }
+
+// The finished run directories of a sweep of the study (DIR/<stem>/runs/members/*).
+std::vector<std::string> FinishedRuns(const std::string& out_dir, const std::string& stem) {
+  std::vector<std::string> dirs;
+  const fs::path members = fs::path(out_dir) / stem / "runs" / "members";
+  if (!fs::is_directory(members)) return dirs;
+  for (const auto& e : fs::directory_iterator(members)) {
+    if (fs::exists(e.path() / "summary.yaml") && !fs::exists(e.path() / "checkpoint.bin")) {
+      dirs.push_back(e.path().string());
+    }
+  }
+  std::sort(dirs.begin(), dirs.end());
+  return dirs;
+}
+
+// Steps a member needs (a compression of about kCompressionTime, twice when prepared, and its
+// cyclic stages).
+double MemberSteps(const lab::BiaxialDef& d) {
+  double steps = 0.0;
+  for (std::size_t k = 0; k < d.stages.size(); ++k) {
+    const lab::StageDef& s = d.stages[k];
+    const double dt = d.StageDt(k);
+    if (s.kind == lab::StageKind::kCompression) {
+      steps += kCompressionTime / dt * (s.preparation.active() ? 2.0 : 1.0);
+    } else if (s.kind == lab::StageKind::kCyclic) {
+      steps += std::round(s.period / dt) * s.cycles;
+    } else {
+      steps += s.duration / dt;
+    }
+  }
+  return steps;
+}
+
+struct SweepPlan {
+  std::string file, stem;
+  SweepDef def;
+  bool prepare = false;               // the base scene's compression asks for a solid fraction
+  double preparation_friction = 0.0;  // 0: the sweep's scenes are not prepared by the study
+  std::string preparation_note;
+  double estimate_s = 0.0;  // CPU seconds its unfinished members need
+  std::string status;       // "done", "run", "not run: ..."
+};
+
+// Runs (or reads back) the compression-only run that finds the sweep's preparation friction.
+double PrepareOnce(const lab::BiaxialDef& base, const fs::path& dir, bool quiet, std::string* note) {
+  lab::BiaxialDef prep = base;
+  prep.name = base.name + "-preparation";
+  prep.stages = {base.stages.front()};
+  prep.output.plots = false;
+  SimulateOptions o;
+  o.out_dir = dir.string();
+  o.resume = true;
+  o.quiet = quiet;
+  const SimulateOutcome r = Simulate(prep, o);
+  if (!r.completed) throw CommandError(dir.string() + ": the preparation run stopped");
+  const YAML::Node s = YAML::LoadFile(r.summary_path);
+  const YAML::Node mu = SummaryNode(s, {"preparation", "friction"});
+  if (!mu.IsScalar()) {
+    throw CommandError(r.summary_path + ": no preparation.friction: the search did not run");
+  }
+  const YAML::Node stages = SummaryNode(s, {"stages"});
+  if (stages.IsSequence() && stages.size() > 0) *note = stages[0].as<std::string>();
+  return mu.as<double>();
+}
+
+// The sweep as its file gives it, with the CPU time its unfinished members (and a preparation
+// search not yet done) need.
+SweepPlan PlanSweep(const std::string& file, const PaperStudyOptions& opt) {
+  SweepPlan p;
+  p.file = file;
+  p.stem = Stem(file);
+  p.def = ReadSweep(file);
+  const lab::BiaxialDef base = ParseScene(p.def.base_scene_yaml, p.def.base);
+  p.prepare = !base.stages.empty() && base.stages.front().kind == lab::StageKind::kCompression &&
+              base.stages.front().preparation.solid_fraction > 0;
+  if (p.prepare && !fs::exists(fs::path(opt.out_dir) / p.stem / "preparation" / "summary.yaml")) {
+    const double trials = base.stages.front().preparation.max_trials + 1.0;
+    p.estimate_s += trials * 2.0 * kCompressionTime / base.StageDt(0) * base.sample.particles *
+                    kSecondsPerParticleStep;
+  }
+  for (const SweepMember& m : p.def.members) {
+    const fs::path dir = fs::path(opt.out_dir) / p.stem / "runs" / "members" / m.id;
+    if (!m.def || (fs::exists(dir / "summary.yaml") && !fs::exists(dir / "checkpoint.bin"))) {
+      continue;
+    }
+    p.estimate_s += MemberSteps(*m.def) * m.def->sample.particles * kSecondsPerParticleStep;
+  }
+  return p;
+}
+
+// Finds the sweep's preparation friction once (a compression-only run) and gives it to every
+// member: loading.stages[0].preparation becomes {friction: mu_p}.
+void PrepareSweep(const PaperStudyOptions& opt, SweepPlan* p) {
+  if (!p->prepare) return;
+  const lab::BiaxialDef base = ParseScene(p->def.base_scene_yaml, p->def.base);
+  const fs::path dir = fs::path(opt.out_dir) / p->stem / "preparation";
+  if (!opt.quiet) std::cerr << "ratchet study paper: " << p->stem << ": preparation\n";
+  p->preparation_friction = PrepareOnce(base, dir, opt.quiet, &p->preparation_note);
+  YAML::Node y = YAML::LoadFile(p->file);
+  YAML::Node prep(YAML::NodeType::Map);
+  prep["friction"] = rio::FormatDouble(p->preparation_friction);
+  y["overrides"]["loading.stages[0].preparation"] = prep;
+  YAML::Emitter e;
+  e << y;
+  p->def = ParseSweep(e.c_str(), p->stem, fs::path(p->file).parent_path().string());
+}
+
+// ---------------------------------------------------------------- fitting the laws
+
+double SummaryNumber(const YAML::Node& root, std::initializer_list<const char*> path) {
+  YAML::Node n = SummaryNode(root, path);
+  if (n.IsMap()) n.reset(n["value"]);
+  if (!n.IsDefined() || !n.IsScalar()) return kNaN;
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    return kNaN;
+  }
+}
+
+std::string CyclesSpan(const std::vector<std::string>& dirs) {
+  int lo = std::numeric_limits<int>::max(), hi = 0;
+  for (const std::string& d : dirs) {
+    const YAML::Node s = YAML::LoadFile((fs::path(d) / "summary.yaml").string());
+    const double c = SummaryNumber(s, {"run", "cycles"});
+    if (!std::isfinite(c)) continue;
+    lo = std::min(lo, static_cast<int>(c));
+    hi = std::max(hi, static_cast<int>(c));
+  }
+  if (hi == 0) return "";
+  return lo == hi ? std::to_string(lo) : std::to_string(lo) + "-" + std::to_string(hi);
+}
+
+std::string Num(double x) {
+  std::ostringstream o;
+  o.precision(4);
+  o << x;
+  return o.str();
+}
+
+void Verdict(const StudyDef& def, bool magnitude, LawOutcome* o) {
+  const double diff = std::fabs((magnitude ? std::fabs(o->value) : o->value) - o->paper_value);
+  const bool precise = std::isfinite(o->stderr_) && o->stderr_ <= def.max_stderr;
+  if (!std::isfinite(o->value)) {
+    o->verdict = "unresolved";
+  } else if (precise && diff <= o->paper_band) {
+    o->verdict = "within";
+  } else if (precise && diff > o->paper_band + 2.0 * o->stderr_) {
+    o->verdict = "outside";
+  } else {
+    o->verdict = "unresolved";
+  }
+  if (std::isfinite(o->stderr_) && o->stderr_ > def.max_stderr && o->runs >= 3) {
+    const double need = std::ceil(o->runs * (o->stderr_ / def.max_stderr) * (o->stderr_ / def.max_stderr));
+    o->notes.push_back("standard error " + Num(o->stderr_) + " > " + Num(def.max_stderr) +
+                       ": about " + Num(need) + " runs of this kind would be needed (" +
+                       std::to_string(o->runs) + " now), if the scatter stays as it is");
+  }
+}
+
+// A power law: the exponent.
+LawOutcome FitPowerLawOutcome(const LawDef& l, const std::vector<std::string>& dirs,
+                              RunLawFit* fit_out) {
+  LawOutcome o;
+  RunLawOptions opt;
+  if (!l.regimes.empty()) opt.regimes = {l.regimes.begin(), l.regimes.end()};
+  opt.factor_min = l.factor_min;
+  opt.factor_max = l.factor_max;
+  const RunLawFit fit = FitRunLaw(dirs, *RunResultFromString(l.result),
+                                  *RunFactorFromString(l.factor), opt);
+  o.runs = static_cast<int>(fit.used.size());
+  o.value = fit.fit ? fit.fit->parameters[1] : kNaN;
+  o.stderr_ = fit.fit ? fit.fit->standard_errors[1] : kNaN;
+  if (!fit.fit) o.notes.push_back("not fitted: " + fit.refusal);
+  std::map<std::string, int> regimes;
+  for (const std::string& w : fit.left_out) {
+    const auto at = w.find("regime ");
+    if (at != std::string::npos) ++regimes[w.substr(at + 7, w.find(' ', at + 7) - at - 7)];
+  }
+  for (const auto& [regime, count] : regimes) {
+    o.notes.push_back(std::to_string(count) + " run" + (count == 1 ? "" : "s") + " left out as " +
+                      regime + (regime == "decaying" ? " (the rate still falls: longer runs)" : ""));
+  }
+  if (fit.left_out.size() > 0 && regimes.empty()) {
+    o.notes.push_back(std::to_string(fit.left_out.size()) + " runs left out (" +
+                      fit.left_out.front() + (fit.left_out.size() > 1 ? ", ..." : "") + ")");
+  }
+  std::vector<std::string> used;
+  for (const RunLawPoint& p : fit.used) used.push_back(p.dir);
+  o.cycles = CyclesSpan(used);
+  *fit_out = fit;
+  return o;
+}
+
+// A mean of a result over the runs in the factor range.
+LawOutcome MeanOutcome(const LawDef& l, const std::vector<std::string>& dirs) {
+  LawOutcome o;
+  const std::string rkey = ResultKey(*RunResultFromString(l.result));
+  const std::string fkey = FactorKey(*RunFactorFromString(l.factor));
+  std::vector<double> v;
+  std::vector<std::string> used;
+  for (const std::string& d : dirs) {
+    const YAML::Node s = YAML::LoadFile((fs::path(d) / "summary.yaml").string());
+    const auto split = [](const std::string& k) { return std::pair(k.substr(0, k.find('.')), k.substr(k.find('.') + 1)); };
+    const auto [rs, rk] = split(rkey);
+    const auto [fs_, fk] = split(fkey);
+    const double x = SummaryNumber(s, {fs_.c_str(), fk.c_str()});
+    const double y = SummaryNumber(s, {rs.c_str(), rk.c_str()});
+    if (!std::isfinite(x) || !std::isfinite(y) || x < l.factor_min || x > l.factor_max) continue;
+    v.push_back(y);
+    used.push_back(d);
+  }
+  o.runs = static_cast<int>(v.size());
+  o.value = o.stderr_ = kNaN;
+  if (v.size() >= 2) {
+    double m = 0.0, ss = 0.0;
+    for (double y : v) m += y / static_cast<double>(v.size());
+    for (double y : v) ss += (y - m) * (y - m);
+    o.value = m;
+    o.stderr_ = std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
+  } else {
+    o.notes.push_back("fewer than 2 runs in the range");
+  }
+  o.cycles = CyclesSpan(used);
+  return o;
+}
+
+// The fraction of ratcheting runs with B_U > B_L (Sec. V).
+LawOutcome BuGtBlOutcome(const std::vector<std::string>& dirs) {
+  LawOutcome o;
+  int yes = 0;
+  std::vector<std::string> used;
+  for (const std::string& d : dirs) {
+    const YAML::Node s = YAML::LoadFile((fs::path(d) / "summary.yaml").string());
+    const YAML::Node regime = SummaryNode(s, {"permanent", "regime"});
+    if (!regime.IsScalar() || regime.Scalar() != "ratcheting") continue;
+    const double bl = SummaryNumber(s, {"hysteresis", "B_L"}), bu = SummaryNumber(s, {"hysteresis", "B_U"});
+    if (!std::isfinite(bl) || !std::isfinite(bu)) continue;
+    used.push_back(d);
+    yes += bu > bl ? 1 : 0;
+  }
+  o.runs = static_cast<int>(used.size());
+  o.value = o.runs ? static_cast<double>(yes) / o.runs : kNaN;
+  o.stderr_ = o.runs ? std::sqrt(o.value * (1.0 - o.value) / o.runs) : kNaN;
+  o.cycles = CyclesSpan(used);
+  return o;
+}
+
+// ---------------------------------------------------------------- outputs
+
+void PlotFigure(const std::string& figure, const std::vector<const LawDef*>& laws,
+                const std::vector<RunLawFit>& fits, const std::string& png) {
+  rio::PlotSpec spec;
+  spec.title = "Fig. " + figure + ": ratchet runs (points, run standard errors), fit (line), paper (dashed)";
+  spec.log_x = spec.log_y = true;
+  for (std::size_t k = 0; k < laws.size() && k < 2; ++k) {
+    const RunLawFit& f = fits[k];
+    if (f.used.empty()) continue;
+    const bool right = k == 1;
+    rio::PlotSeries pts{laws[k]->result + " (runs)", {}, {}, "yerrorbars", right};
+    std::vector<double> yerr;
+    double lo = 1e300, hi = 0.0, mean_ln = 0.0;
+    for (const RunLawPoint& p : f.used) {
+      pts.x.push_back(p.factor);
+      pts.y.push_back(p.value);
+      yerr.push_back(p.stderr_);
+      lo = std::min(lo, p.factor);
+      hi = std::max(hi, p.factor);
+      mean_ln += (std::log(p.value) - laws[k]->paper * std::log(p.factor)) / f.used.size();
+    }
+    rio::PlotSeries ours{laws[k]->result + " fit", {}, {}, "lines", right};
+    rio::PlotSeries paper{laws[k]->result + " paper: exponent " + Num(laws[k]->paper), {}, {},
+                          "lines dashtype 2", right};
+    for (int i = 0; i <= 20 && hi > 0; ++i) {
+      const double x = lo * std::pow(hi / lo, i / 20.0);
+      if (f.fit) {
+        ours.x.push_back(x);
+        ours.y.push_back(f.fit->parameters[0] * std::pow(x, f.fit->parameters[1]));
+      }
+      paper.x.push_back(x);
+      paper.y.push_back(std::exp(mean_ln) * std::pow(x, laws[k]->paper));
+    }
+    spec.x_label = laws[k]->factor;
+    (right ? spec.y2_label : spec.y_label) = laws[k]->result;
+    spec.y_errors.resize(spec.series.size());
+    spec.y_errors.push_back(yerr);
+    spec.series.push_back(pts);
+    spec.series.push_back(ours);
+    spec.series.push_back(paper);
+  }
+  if (spec.series.empty() || !rio::GnuplotAvailable()) return;
+  try {
+    rio::WritePlot(spec, png);
+  } catch (const std::exception& e) {
+    std::cerr << "ratchet: warning: " << e.what() << '\n';
+  }
+}
+
+std::string ReproductionCsv(const std::vector<LawOutcome>& laws) {
+  std::string out = rio::CsvLine({"law", "paper_value", "paper_band", "value", "stderr", "runs",
+                                  "cycles", "verdict"}) + "\n";
+  for (const LawOutcome& o : laws) {
+    out += rio::CsvLine({o.law, rio::FormatDouble(o.paper_value), rio::FormatDouble(o.paper_band),
+                         std::isfinite(o.value) ? rio::FormatDouble(o.value) : "",
+                         std::isfinite(o.stderr_) ? rio::FormatDouble(o.stderr_) : "",
+                         std::to_string(o.runs), o.cycles, o.verdict}) +
+           "\n";
+  }
+  return out;
+}
+
+std::string ReportMd(const PaperStudyOptions& opt, const std::vector<SweepPlan>& plans,
+                     const std::vector<LawOutcome>& laws) {
+  std::ostringstream r;
+  r << "# ratchet study paper: report\n\n";
+  r << "Definition: `" << opt.definition_dir << "` (laws.yaml and one sweep file per figure). "
+    << "Budget: " << opt.budget_cpu_hours << " CPU-hours for runs not yet done.\n\n";
+  r << "| law | paper | band | value | stderr | runs | cycles | verdict |\n|---|---|---|---|---|---|---|---|\n";
+  for (const LawOutcome& o : laws) {
+    r << "| " << o.law << " | " << Num(o.paper_value) << " | " << Num(o.paper_band) << " | "
+      << (std::isfinite(o.value) ? Num(o.value) : "–") << " | "
+      << (std::isfinite(o.stderr_) ? Num(o.stderr_) : "–") << " | " << o.runs << " | "
+      << o.cycles << " | " << o.verdict << " |\n";
+  }
+  r << "\n## Notes per law\n\n";
+  for (const LawOutcome& o : laws) {
+    if (o.notes.empty()) continue;
+    r << "* **" << o.law << "** (Fig. " << o.figure << "): ";
+    for (std::size_t i = 0; i < o.notes.size(); ++i) r << (i ? "; " : "") << o.notes[i];
+    r << ".\n";
+  }
+  r << "\n## Sweeps\n\n| sweep | members | status | preparation friction | estimated CPU-hours left |\n|---|---|---|---|---|\n";
+  for (const SweepPlan& p : plans) {
+    r << "| " << p.stem << " | " << p.def.members.size() << " | " << p.status << " | "
+      << (p.preparation_friction > 0 ? Num(p.preparation_friction) : "–") << " | "
+      << Num(p.estimate_s / 3600.0) << " |\n";
+  }
+  for (const SweepPlan& p : plans) {
+    if (!p.preparation_note.empty()) r << "\n* " << p.stem << " preparation: " << p.preparation_note << "\n";
+  }
+  return r.str();
+}
+
+void CheckOutDir(const PaperStudyOptions& opt) {
+  const fs::path marker = fs::path(opt.out_dir) / "study.yaml";
+  if (fs::exists(marker)) {
+    const YAML::Node s = YAML::LoadFile(marker.string());
+    if (!s["study"].IsDefined() || s["study"].as<std::string>() != "paper") {
+      throw CommandError(opt.out_dir + " holds another study", "choose another --out directory");
+    }
+    if (!opt.resume) {
+      throw CommandError(opt.out_dir + " holds a paper study already",
+                         "use --resume to continue it, or choose another --out directory");
+    }
+  } else if (fs::exists(opt.out_dir) && !fs::is_empty(opt.out_dir)) {
+    throw CommandError(opt.out_dir + " is not empty and holds no paper study",
+                       "choose another --out directory");
+  }
+}
+
+}  // namespace
+
+std::string DefaultPaperStudyDefinition() { return std::string(RATCHET_SOURCE_DIR) + "/data/sweeps/paper"; }
+
+PaperStudyResult RunPaperStudy(const PaperStudyOptions& given) {
+  PaperStudyOptions opt = given;
+  if (opt.definition_dir.empty()) opt.definition_dir = DefaultPaperStudyDefinition();
+  const StudyDef def = ReadStudyDef(opt.definition_dir);
+  std::vector<const LawDef*> laws;
+  for (const LawDef& l : def.laws) {
+    if (opt.figures.empty() || opt.figures.count(l.figure)) laws.push_back(&l);
+  }
+  if (laws.empty()) throw CommandError("--figures selects no law of " + opt.definition_dir + "/laws.yaml");
+  CheckOutDir(opt);
+  fs::create_directories(opt.out_dir);
+  {
+    YAML::Emitter e;
+    e << YAML::BeginMap << YAML::Key << "study" << YAML::Value << "paper" << YAML::Key
+      << "definition" << YAML::Value << opt.definition_dir << YAML::EndMap;
+    rio::WriteFileAtomically((fs::path(opt.out_dir) / "study.yaml").string(), std::string(e.c_str()) + "\n");
+  }
+
+  // The sweeps the selected laws use, in laws.yaml order.
+  std::vector<std::string> files;
+  for (const LawDef* l : laws) {
+    if (l->sweep == "all") continue;
+    const std::string f = (fs::path(opt.definition_dir) / l->sweep).string();
+    if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
+  }
+  std::vector<SweepPlan> plans;
+  double budget_s = opt.budget_cpu_hours * 3600.0;
+  for (const std::string& f : files) {
+    SweepPlan p = PlanSweep(f, opt);
+    if (p.estimate_s == 0.0) {
+      p.status = "done";
+    } else if (p.estimate_s > budget_s) {
+      p.status = "not run: needs about " + Num(p.estimate_s / 3600.0) + " CPU-hours, " +
+                 Num(budget_s / 3600.0) + " left of --budget";
+    } else {
+      PrepareSweep(opt, &p);
+      SweepOptions so;
+      so.out_dir = (fs::path(opt.out_dir) / p.stem / "runs").string();
+      so.jobs = opt.jobs;
+      so.resume = true;  // the study owns its sweep directories (checked above)
+      so.quiet = opt.quiet;
+      if (!opt.quiet) std::cerr << "ratchet study paper: " << p.stem << ": " << p.def.members.size() << " runs\n";
+      const SweepResult res = RunSweep(p.def, so);
+      budget_s -= p.estimate_s;
+      p.status = res.failed.empty() ? "done" : std::to_string(res.failed.size()) + " failed";
+    }
+    plans.push_back(p);
+  }
+
+  PaperStudyResult result;
+  std::map<std::string, std::vector<std::pair<const LawDef*, RunLawFit>>> by_figure;
+  for (const LawDef* l : laws) {
+    std::vector<std::string> dirs;
+    for (const std::string& f : files) {
+      if (l->sweep == "all" || Stem(f) == Stem(l->sweep)) {
+        const std::vector<std::string> d = FinishedRuns(opt.out_dir, Stem(f));
+        dirs.insert(dirs.end(), d.begin(), d.end());
+      }
+    }
+    LawOutcome o;
+    RunLawFit fit;
+    if (l->kind == "power") {
+      o = FitPowerLawOutcome(*l, dirs, &fit);
+      by_figure[l->figure].push_back({l, fit});
+    } else if (l->kind == "mean") {
+      o = MeanOutcome(*l, dirs);
+    } else {
+      o = BuGtBlOutcome(dirs);
+    }
+    o.law = l->name;
+    o.figure = l->figure;
+    o.paper_value = l->paper;
+    o.paper_band = l->band;
+    if (l->kind == "bu_gt_bl") {
+      o.verdict = o.runs < 3 ? "unresolved" : o.value >= 1.0 ? "within" : "outside";
+    } else {
+      Verdict(def, l->magnitude, &o);
+      if (l->magnitude) o.notes.push_back("compared in magnitude: |value| against the paper");
+    }
+    result.laws.push_back(o);
+  }
+  for (const auto& [figure, entries] : by_figure) {
+    std::vector<const LawDef*> ls;
+    std::vector<RunLawFit> fs_;
+    for (const auto& [l, f] : entries) {
+      ls.push_back(l);
+      fs_.push_back(f);
+    }
+    PlotFigure(figure, ls, fs_, (fs::path(opt.out_dir) / ("fig" + figure + ".png")).string());
+  }
+  result.reproduction_csv = (fs::path(opt.out_dir) / "reproduction.csv").string();
+  result.report_md = (fs::path(opt.out_dir) / "report.md").string();
+  rio::WriteFileAtomically(result.reproduction_csv, ReproductionCsv(result.laws));
+  rio::WriteFileAtomically(result.report_md, ReportMd(opt, plans, result.laws));
+  return result;
+}
+
+}  // namespace app
