@@ -4,7 +4,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/flag_number.h"
-#include "app/run/fit_loops.h"
+#include "app/run/fit_run.h"
 
 namespace app {
 

@@ -12,7 +12,8 @@ add_library(ratchet_run
   vtk_series.cc
   fit_loops.cc
   fit_run.cc
-  simulate.cc)
+  simulate.cc
+  simulate_command.cc)
 target_include_directories(ratchet_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ratchet_run PUBLIC ratchet_formats ratchet_io dem_lab calibration ZLIB::ZLIB)
 ratchet_warnings(ratchet_run)

@@ -4,7 +4,7 @@
 // Layout (little-endian, as written by this machine):
 //   "ratchet-run-checkpoint\n"      magic
 //   u32  format version             kRunCheckpointVersion
-//   u64  scene hash                 FNV-1a of scene.resolved.yaml: a checkpoint of another scene
+//   u64  scene hash                 FNV-1a (dem::Fnv1a64) of scene.resolved.yaml
 //   u64  timeseries.csv length      [bytes] at the checkpoint (resume cuts the file back to it)
 //   f64  wall time                  [s] spent before the checkpoint
 //   u64  body length                [bytes]
@@ -19,7 +19,9 @@
 
 namespace app {
 
-inline constexpr std::uint32_t kRunCheckpointVersion = 2;
+// 2: framed with a CRC; 3: the scene hash is the standard 64-bit FNV-1a (dem/state_hash.h; format
+// 2 hashed with a mistyped offset basis).
+inline constexpr std::uint32_t kRunCheckpointVersion = 3;
 
 struct RunCheckpoint {
   std::uint64_t scene_hash = 0;

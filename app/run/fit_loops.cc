@@ -115,45 +115,51 @@ calib::LoopSeries SeriesFromCsv(const rio::CsvTable& table,
 
 }  // namespace
 
-LoopInput ReadLoopInput(const std::string& path, std::optional<double> p0) {
+LoopInput ReadRunLoops(const std::string& dir, rio::YamlFile& summary) {
   LoopInput in;
+  in.run_directory = true;
+  in.run_dir = dir;
+  in.summary_path = (fs::path(dir) / "summary.yaml").string();
+  in.data_path = (fs::path(dir) / "timeseries.csv").string();
+  rio::YamlNode root = summary.Root();
+  if (root.Has("loading")) {
+    rio::YamlNode loading = root.Child("loading");
+    if (loading.Has("dsigma")) {
+      const double ds = loading.Double("dsigma", 0.0, rio::Range::AtLeast(0.0));
+      if (ds > 0.0) in.dsigma = ds;
+    }
+  }
+  if (root.Has("steady")) {
+    rio::YamlNode steady = root.Child("steady");
+    const bool found = steady.Has("found") ? steady.Bool("found", false) : true;
+    if (found && steady.Has("first_cycle") && steady.Has("last_cycle")) {
+      in.steady_first = static_cast<int>(steady.Int("first_cycle", 0));
+      in.steady_last = static_cast<int>(steady.Int("last_cycle", 0));
+    }
+  }
+  summary.ThrowIfErrors();
+  in.series = SeriesFromCsv(rio::ReadCsv(in.data_path), std::nullopt, true);
+  return in;
+}
+
+LoopInput ReadLoopInput(const std::string& path, std::optional<double> p0) {
   if (fs::is_directory(path)) {
     if (p0) {
       throw rio::InputError(path,
                             "--p0 applies to a loops CSV; a run directory's stresses are already "
                             "in units of P0");
     }
-    in.run_directory = true;
-    in.run_dir = path;
-    in.summary_path = (fs::path(path) / "summary.yaml").string();
-    in.data_path = (fs::path(path) / "timeseries.csv").string();
-    if (!fs::exists(in.summary_path)) {
+    const std::string summary_path = (fs::path(path) / "summary.yaml").string();
+    if (!fs::exists(summary_path)) {
       throw rio::InputError(path, "not a run directory: summary.yaml is missing");
     }
-    rio::YamlFile file = rio::YamlFile::Load(in.summary_path);
-    rio::YamlNode root = file.Root();
-    if (root.Has("loading")) {
-      rio::YamlNode loading = root.Child("loading");
-      if (loading.Has("dsigma")) {
-        const double ds = loading.Double("dsigma", 0.0, rio::Range::AtLeast(0.0));
-        if (ds > 0.0) in.dsigma = ds;
-      }
-    }
-    if (root.Has("steady")) {
-      rio::YamlNode steady = root.Child("steady");
-      const bool found = steady.Has("found") ? steady.Bool("found", false) : true;
-      if (found && steady.Has("first_cycle") && steady.Has("last_cycle")) {
-        in.steady_first = static_cast<int>(steady.Int("first_cycle", 0));
-        in.steady_last = static_cast<int>(steady.Int("last_cycle", 0));
-      }
-    }
-    file.ThrowIfErrors();
-    in.series = SeriesFromCsv(rio::ReadCsv(in.data_path), std::nullopt, true);
-  } else {
-    if (p0 && !(*p0 > 0.0)) throw rio::InputError(path, "--p0 must be > 0");
-    in.data_path = path;
-    in.series = SeriesFromCsv(rio::ReadCsv(path), p0, false);
+    rio::YamlFile summary = rio::YamlFile::Load(summary_path);
+    return ReadRunLoops(path, summary);
   }
+  if (p0 && !(*p0 > 0.0)) throw rio::InputError(path, "--p0 must be > 0");
+  LoopInput in;
+  in.data_path = path;
+  in.series = SeriesFromCsv(rio::ReadCsv(path), p0, false);
   return in;
 }
 
@@ -240,20 +246,30 @@ std::string HysteresisCyclesCsv(const calib::HysteresisResult& r) {
   return out;
 }
 
-void UpdateSummaryHysteresis(const std::string& summary_path, const std::string& block_yaml) {
-  rio::YamlFile file = rio::YamlFile::Load(summary_path);
-  YAML::Node root = YAML::Clone(file.Root().raw());
-  if (!root.IsMap()) throw rio::InputError(summary_path, "summary.yaml is not a mapping");
-  root["hysteresis"] = YAML::Load(block_yaml);
-  YAML::Emitter e;
-  e << root;
-  rio::WriteFileAtomically(summary_path, std::string(e.c_str()) + "\n");
+namespace {
+
+YAML::Node SummaryRoot(rio::YamlFile& summary) {
+  YAML::Node root = YAML::Clone(summary.Root().raw());
+  if (!root.IsMap()) throw rio::InputError(summary.name(), "summary.yaml is not a mapping");
+  return root;
 }
 
-void RecordHysteresisFailure(const std::string& summary_path, const std::string& reason) {
-  rio::YamlFile file = rio::YamlFile::Load(summary_path);
-  YAML::Node root = YAML::Clone(file.Root().raw());
-  if (!root.IsMap()) throw rio::InputError(summary_path, "summary.yaml is not a mapping");
+std::string Emit(const YAML::Node& root) {
+  YAML::Emitter e;
+  e << root;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace
+
+std::string SummaryWithHysteresis(rio::YamlFile& summary, const std::string& block_yaml) {
+  YAML::Node root = SummaryRoot(summary);
+  root["hysteresis"] = YAML::Load(block_yaml);
+  return Emit(root);
+}
+
+std::string SummaryWithHysteresisFailure(rio::YamlFile& summary, const std::string& reason) {
+  YAML::Node root = SummaryRoot(summary);
   YAML::Node block(YAML::NodeType::Map);
   block["fitted"] = false;
   block["reason"] = reason;
@@ -262,9 +278,7 @@ void RecordHysteresisFailure(const std::string& summary_path, const std::string&
   if (!warnings.IsSequence()) warnings = YAML::Node(YAML::NodeType::Sequence);
   warnings.push_back("hysteresis not fitted: " + reason);
   root["warnings"] = warnings;
-  YAML::Emitter e;
-  e << root;
-  rio::WriteFileAtomically(summary_path, std::string(e.c_str()) + "\n");
+  return Emit(root);
 }
 
 void WriteHysteresisPlot(const calib::HysteresisResult& r, const std::string& png_path) {

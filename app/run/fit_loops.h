@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "app/io/yaml_reader.h"
 #include "calibration/hysteresis_fit.h"
 
 namespace app {
@@ -25,6 +26,9 @@ struct LoopInput {
 // `p0` divides the stresses of a CSV given in physical units. Throws rio::InputError naming
 // file, line and column for bad input.
 LoopInput ReadLoopInput(const std::string& path, std::optional<double> p0);
+// The loops of run directory `dir` whose summary is `summary` (read from DIR/summary.yaml, or the
+// text a run is about to write there).
+LoopInput ReadRunLoops(const std::string& dir, rio::YamlFile& summary);
 
 // The hysteresis block (DESIGN §8 keys and the extras documented in docs/calibration.md) as a
 // YAML mapping text without the `hysteresis:` key, indented by `indent` spaces.
@@ -33,28 +37,15 @@ std::string HysteresisBlockYaml(const calib::HysteresisResult& r,
                                 const std::string& cycles_csv,
                                 const std::string& plot_png);
 
-// What `ratchet fit` was asked (its options, DESIGN §9 and docs/calibration.md).
-struct FitArgs {
-  std::string input, out, centre = "eq16";
-  double p0 = 0.0, dsigma = 0.0;
-  int first_cycle = 0, last_cycle = 0;
-  bool force = false, quiet = false;
-};
-
-// `ratchet fit`: fits the loops of a run directory or a loops CSV and writes the hysteresis
-// YAML, the per-cycle table, the Fig. 8 plot and, for a run directory, its summary.yaml's
-// hysteresis block. Throws rio::InputError / CommandError (a refused fit) on failure.
-void RunFit(const FitArgs& args);
-
 // One row per complete cycle: both variants with standard errors, A_H three ways.
 std::string HysteresisCyclesCsv(const calib::HysteresisResult& r);
 
-// Replaces the `hysteresis` block of summary.yaml (all other keys kept, in order) and writes the
-// file atomically.
-void UpdateSummaryHysteresis(const std::string& summary_path, const std::string& block_yaml);
+// The summary `summary` (the text of a summary.yaml) with its `hysteresis` block replaced by
+// `block_yaml` (all other keys kept, in order).
+std::string SummaryWithHysteresis(rio::YamlFile& summary, const std::string& block_yaml);
 // A fit that failed: the hysteresis block becomes {fitted: false, reason: ...} and the reason is
 // added to the summary's warnings, so the run says why it has no loop constants.
-void RecordHysteresisFailure(const std::string& summary_path, const std::string& reason);
+std::string SummaryWithHysteresisFailure(rio::YamlFile& summary, const std::string& reason);
 
 // Fig. 8: the last cycle of the steady window in (gamma*, q*) with both fitted branches.
 void WriteHysteresisPlot(const calib::HysteresisResult& r, const std::string& png_path);

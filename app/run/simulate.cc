@@ -18,7 +18,7 @@
 #include "app/io/command_error.h"
 #include "app/run/field_outputs.h"
 #include "app/run/vtk_series.h"
-#include "app/run/fit_loops.h"
+#include "app/run/fit_run.h"
 #include "app/io/atomic_file.h"
 #include "app/io/csv.h"
 #include "app/io/plot.h"
@@ -29,6 +29,7 @@
 #include "app/formats/scene_file.h"
 #include "app/run/stop_signals.h"
 #include "dem/lab/biaxial_test.h"
+#include "dem/state_hash.h"
 
 namespace app {
 
@@ -36,13 +37,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::uint64_t Fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
+// The scene's fingerprint a checkpoint carries: a checkpoint of another scene is not resumed.
+std::uint64_t SceneHash(const std::string& resolved_scene) {
+  dem::Fnv1a64 h;
+  h.Bytes(resolved_scene.data(), resolved_scene.size());
+  return h.digest();
 }
 
 class RunWriter : public lab::BiaxialObserver {
@@ -225,6 +224,16 @@ bool ReadCheckpoint(const std::string& path, std::uint64_t scene_hash, RunCheckp
   return true;
 }
 
+void RestoreOrRefuse(const RunCheckpoint& checkpoint, const std::string& path,
+                     lab::BiaxialTest* test) {
+  std::istringstream in(checkpoint.body, std::ios::binary);
+  try {
+    test->Restore(in);
+  } catch (const std::exception& e) {
+    throw CommandError(path + ": damaged checkpoint (" + e.what() + "); it is not resumed");
+  }
+}
+
 // The entries of `dir` (names), to remove what a refused run created and nothing else.
 std::set<std::string> Entries(const fs::path& dir) {
   std::set<std::string> names;
@@ -260,6 +269,72 @@ class CleanupOnFailure {
   bool armed_ = true;
 };
 
+// Removes the temporary files of atomic writes (NAME.tmp.PID) a killed process left behind in
+// the run directory. Called with the directory's lock held.
+void RemoveStaleTemporaries(const fs::path& dir) {
+  for (const std::string& name : Entries(dir)) {
+    const std::size_t at = name.rfind(".tmp.");
+    if (at == std::string::npos || at + 5 == name.size()) continue;
+    if (name.find_first_not_of("0123456789", at + 5) != std::string::npos) continue;
+    std::error_code ec;
+    if (fs::is_regular_file(dir / name, ec)) fs::remove(dir / name, ec);
+  }
+}
+
+// What the summary says about how the run went: counts, the preparation of the sample, one line
+// per stage, and the warnings of stages that ended badly (also printed).
+RunFacts FactsOf(const lab::BiaxialTest& test, const RunWriter& writer, const lab::BiaxialDef& def,
+                 const std::string& out_dir) {
+  RunFacts facts;
+  facts.steps = test.steps_done();
+  facts.wall_time_s = writer.WallTime();
+  facts.particles = static_cast<int>(test.world().num_particles());
+  facts.solid_fraction_start = test.CyclingStartSolidFraction();
+  const auto& ends = test.stage_ends();
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    const lab::StageEnd& e = ends[i];
+    if (e.preparation_friction > 0) {
+      facts.preparation_friction = e.preparation_friction;
+      facts.preparation_trials = e.preparation_trials;
+    }
+    const auto& s = def.stages[static_cast<std::size_t>(e.stage)];
+    facts.stage_lines.push_back(s.name + ": " + e.ended);
+    if (e.ended.find("warning") != std::string::npos) {
+      facts.warnings.push_back("stage " + s.name + ": " + e.ended);
+    }
+    // A compression that ran out of max_time left the sample loose or unbalanced: every result
+    // measured after it is unreliable, and the summary and the terminal say so.
+    if (s.kind == lab::StageKind::kCompression && e.ended.rfind("max_time reached", 0) == 0 &&
+        i + 1 < ends.size()) {
+      const std::string w = "results after stage " + s.name +
+                            " are unreliable: it ended on max_time without equilibrium "
+                            "(raise its until.max_time or relax its criteria)";
+      facts.warnings.push_back(w);
+      std::cerr << "ratchet: warning: " << out_dir << ": " << w << '\n';
+    }
+  }
+  return facts;
+}
+
+// The results of a finished run: cycles.csv, the plots, the run's own hysteresis fit and then
+// summary.yaml, written once with the fit's block in it (docs/design.md §8).
+void WriteResults(const lab::BiaxialDef& def, const lab::BiaxialTest& test, const RunFacts& facts,
+                  const SimulateOptions& opt, SimulateOutcome* outcome) {
+  const fs::path dir(opt.out_dir);
+  rio::WriteFileAtomically((dir / "cycles.csv").string(), CyclesCsv(test.cycles()));
+  std::string summary = SummaryYaml(def, test.cycles(), facts, &outcome->unmeasured);
+  if (def.output.plots) WriteRunPlots(opt.out_dir);
+  if (!test.cycles().empty()) {
+    std::string failure;
+    summary = FitOwnRun(opt.out_dir, summary, &failure);
+    if (!failure.empty()) {
+      std::cerr << "ratchet: warning: " << opt.out_dir << ": hysteresis not fitted: " << failure
+                << '\n';
+    }
+  }
+  rio::WriteFileAtomically(outcome->summary_path, summary);
+}
+
 }  // namespace
 
 SimulateOutcome Simulate(const lab::BiaxialDef& def, const SimulateOptions& opt) {
@@ -274,17 +349,11 @@ SimulateOutcome Simulate(const lab::BiaxialDef& def, const SimulateOptions& opt)
   std::optional<CleanupOnFailure> cleanup;
   if (created) cleanup.emplace(dir, true, std::set<std::string>{});
   const DirLock lock(opt.out_dir);
-  // With the lock held, a temporary file of an atomic write (NAME.tmp.PID) can only be left by
-  // a process that was killed in the middle of that write: remove it.
-  for (const std::string& name : Entries(dir)) {
-    const std::size_t at = name.rfind(".tmp.");
-    if (at == std::string::npos || at + 5 == name.size()) continue;
-    if (name.find_first_not_of("0123456789", at + 5) != std::string::npos) continue;
-    std::error_code ec;
-    if (fs::is_regular_file(dir / name, ec)) fs::remove(dir / name, ec);
-  }
+  // With the lock held, a temporary file of an atomic write can only be left by a process that
+  // was killed in the middle of that write.
+  RemoveStaleTemporaries(dir);
   const std::string resolved = ResolvedSceneYaml(def);
-  const std::uint64_t scene_hash = Fnv1a(resolved);
+  const std::uint64_t scene_hash = SceneHash(resolved);
   const std::string ckpt_path = (dir / "checkpoint.bin").string();
   outcome.summary_path = (dir / "summary.yaml").string();
 
@@ -309,16 +378,8 @@ SimulateOutcome Simulate(const lab::BiaxialDef& def, const SimulateOptions& opt)
 
   // The sample is built (and refused: particle file, placement) before anything is written.
   lab::BiaxialTest test(def);
-  if (have_checkpoint) {
-    std::istringstream in(checkpoint.body, std::ios::binary);
-    try {
-      test.Restore(in);
-    } catch (const std::exception& e) {
-      throw CommandError(ckpt_path + ": damaged checkpoint (" + e.what() + "); it is not resumed");
-    }
-  } else {
-    rio::WriteFileAtomically((dir / "scene.resolved.yaml").string(), resolved);
-  }
+  if (have_checkpoint) RestoreOrRefuse(checkpoint, ckpt_path, &test);
+  else rio::WriteFileAtomically((dir / "scene.resolved.yaml").string(), resolved);
   SimulateOptions o = opt;
   o.resume = have_checkpoint;
   std::optional<StopSignals> signals;
@@ -347,55 +408,7 @@ SimulateOutcome Simulate(const lab::BiaxialDef& def, const SimulateOptions& opt)
     return outcome;
   }
 
-  RunFacts facts;
-  facts.steps = test.steps_done();
-  facts.wall_time_s = writer.WallTime();
-  facts.particles = static_cast<int>(test.world().num_particles());
-  facts.solid_fraction_start = test.CyclingStartSolidFraction();
-  const auto& ends = test.stage_ends();
-  for (std::size_t i = 0; i < ends.size(); ++i) {
-    const lab::StageEnd& e = ends[i];
-    if (e.preparation_friction > 0) {
-      facts.preparation_friction = e.preparation_friction;
-      facts.preparation_trials = e.preparation_trials;
-    }
-    const auto& s = def.stages[static_cast<std::size_t>(e.stage)];
-    facts.stage_lines.push_back(s.name + ": " + e.ended);
-    if (e.ended.find("warning") != std::string::npos) {
-      facts.warnings.push_back("stage " + s.name + ": " + e.ended);
-    }
-    // A compression that ran out of max_time left the sample loose or unbalanced: every result
-    // measured after it is unreliable, and the summary and the terminal say so.
-    if (s.kind == lab::StageKind::kCompression && e.ended.rfind("max_time reached", 0) == 0 &&
-        i + 1 < ends.size()) {
-      const std::string w = "results after stage " + s.name +
-                            " are unreliable: it ended on max_time without equilibrium "
-                            "(raise its until.max_time or relax its criteria)";
-      facts.warnings.push_back(w);
-      std::cerr << "ratchet: warning: " << opt.out_dir << ": " << w << '\n';
-    }
-  }
-  rio::WriteFileAtomically((dir / "cycles.csv").string(), CyclesCsv(test.cycles()));
-  rio::WriteFileAtomically(outcome.summary_path,
-                           SummaryYaml(def, test.cycles(), facts, &outcome.unmeasured));
-  if (def.output.plots) WriteRunPlots(opt.out_dir);
-  // The hysteresis block of summary.yaml: `ratchet fit DIR`, with its defaults (steady window of
-  // the summary, loading.dsigma). A run too short or too noisy for the fit gets
-  // {fitted: false, reason} and a warning.
-  if (!test.cycles().empty()) {
-    try {
-      FitArgs fit;
-      fit.input = opt.out_dir;
-      fit.quiet = true;
-      RunFit(fit);
-    } catch (const std::exception& e) {
-      const std::string what = e.what();
-      const std::string why = what.substr(0, what.find('\n'));
-      std::cerr << "ratchet: warning: " << opt.out_dir << ": hysteresis not fitted: " << why
-                << '\n';
-      RecordHysteresisFailure(outcome.summary_path, why);
-    }
-  }
+  WriteResults(def, test, FactsOf(test, writer, def, opt.out_dir), opt, &outcome);
   fs::remove(ckpt_path);
   outcome.completed = true;
   return outcome;

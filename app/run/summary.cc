@@ -96,30 +96,29 @@ void Window(YAML::Emitter& e, const char* key, int first, int last) {
 
 }  // namespace
 
-std::string SummaryYaml(const lab::BiaxialDef& def,
-                        const std::vector<lab::CycleRecord>& cycles,
-                        const RunFacts& facts,
-                        std::vector<std::string>* unmeasured) {
-  using rio::FormatDouble;
-  std::vector<lab::CycleRecord> sc;
-  const lab::SteadyState ss = AnalyseLastCyclicStage(def, cycles, &sc);
-  const lab::StageDef* cyclic = nullptr;
-  if (!sc.empty()) cyclic = &def.stages[static_cast<std::size_t>(sc.front().stage)];
-  const double p0_kpa = def.P0Pascal() / 1000.0;
+namespace {
 
-  YAML::Emitter e;
-  Emit emit(e, WhyUnmeasured(ss, cyclic != nullptr), unmeasured);
-  e << YAML::BeginMap;
+using rio::FormatDouble;
+
+// run: how the run went (steps, cycles, wall time, particles, scene, program).
+void RunBlock(YAML::Emitter& e, const lab::BiaxialDef& def, std::size_t cycles,
+              const RunFacts& facts) {
   e << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "steps" << YAML::Value << facts.steps;
-  e << YAML::Key << "cycles" << YAML::Value << static_cast<int>(cycles.size());
+  e << YAML::Key << "cycles" << YAML::Value << static_cast<int>(cycles);
   e << YAML::Key << "wall_time_s" << YAML::Value << FormatDouble(facts.wall_time_s);
   e << YAML::Key << "particles" << YAML::Value << facts.particles;
   e << YAML::Key << "scene" << YAML::Value << def.name;
   e << YAML::Key << "program" << YAML::Value << std::string("ratchet ") + Version();
   e << YAML::EndMap;
 
-  // What calibration needs to place this run in stress space (docs/calibration.md).
+}
+
+// loading (and preparation): what calibration needs to place this run in stress space.
+void LoadingBlock(YAML::Emitter& e, Emit& emit, const lab::BiaxialDef& def,
+                  const lab::StageDef* cyclic, const RunFacts& facts) {
+  const double p0_kpa = def.P0Pascal() / 1000.0;
+  // (docs/calibration.md)
   e << YAML::Key << "loading" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "P0" << YAML::Value << FormatDouble(p0_kpa);
   e << YAML::Key << "stress_unit" << YAML::Value << "kPa";
@@ -135,6 +134,7 @@ std::string SummaryYaml(const lab::BiaxialDef& def,
   emit.Number("solid_fraction_start", facts.solid_fraction_start);
   e << YAML::EndMap;
 
+
   if (facts.preparation_friction > 0) {  // a compression with a preparation (docs/scenes.md)
     e << YAML::Key << "preparation" << YAML::Value << YAML::BeginMap;
     e << YAML::Key << "friction" << YAML::Value << FormatDouble(facts.preparation_friction);
@@ -142,6 +142,10 @@ std::string SummaryYaml(const lab::BiaxialDef& def,
     e << YAML::EndMap;
   }
 
+}
+
+// steady, resilient, permanent: the results of the steady window (Secs. IV-VI).
+void ResultBlocks(YAML::Emitter& e, Emit& emit, const lab::SteadyState& ss, double p0_kpa) {
   e << YAML::Key << "steady" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "first_cycle" << YAML::Value << ss.first_cycle;
   e << YAML::Key << "last_cycle" << YAML::Value << ss.last_cycle;
@@ -165,8 +169,11 @@ std::string SummaryYaml(const lab::BiaxialDef& def,
   e << YAML::Key << "note" << YAML::Value << ss.note;
   e << YAML::EndMap;
 
-  e << YAML::Key << "hysteresis" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::EndMap;
+}
 
+// checks and energy: the run's own checks (energy balance, stress control) and the loop energy.
+void CheckBlocks(YAML::Emitter& e, Emit& emit, const lab::SteadyState& ss,
+                 const std::vector<lab::CycleRecord>& sc) {
   // Checks of the run itself.
   double balance_max = 0, sigma1_max = 0, sigma1_rms_max = 0, diss = 0;
   for (const auto& c : sc) {
@@ -191,6 +198,27 @@ std::string SummaryYaml(const lab::BiaxialDef& def,
   emit.Number("dissipated_energy_steady", diss);
   e << YAML::EndMap;
 
+}
+
+}  // namespace
+
+std::string SummaryYaml(const lab::BiaxialDef& def,
+                        const std::vector<lab::CycleRecord>& cycles,
+                        const RunFacts& facts,
+                        std::vector<std::string>* unmeasured) {
+  std::vector<lab::CycleRecord> sc;
+  const lab::SteadyState ss = AnalyseLastCyclicStage(def, cycles, &sc);
+  const lab::StageDef* cyclic = nullptr;
+  if (!sc.empty()) cyclic = &def.stages[static_cast<std::size_t>(sc.front().stage)];
+
+  YAML::Emitter e;
+  Emit emit(e, WhyUnmeasured(ss, cyclic != nullptr), unmeasured);
+  e << YAML::BeginMap;
+  RunBlock(e, def, cycles.size(), facts);
+  LoadingBlock(e, emit, def, cyclic, facts);
+  ResultBlocks(e, emit, ss, def.P0Pascal() / 1000.0);
+  e << YAML::Key << "hysteresis" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::EndMap;
+  CheckBlocks(e, emit, ss, sc);
   e << YAML::Key << "stages" << YAML::Value << YAML::BeginSeq;
   for (const auto& s : facts.stage_lines) e << s;
   e << YAML::EndSeq;
