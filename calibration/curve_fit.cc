@@ -7,18 +7,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "models/numbers.h"
+
 namespace calib {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string Num(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
+using models::kNaN;
 
 ceres::LossFunction* MakeLoss(LossType t, double scale) {
   switch (t) {
@@ -113,7 +108,7 @@ bool CurveFitOptions::IsValid(int num_parameters, std::string* error) const {
              ". Violated constraint: " + rule;
     return false;
   };
-  if (!(loss_scale > 0.0)) return fail("loss_scale", Num(loss_scale), "loss_scale > 0");
+  if (!(loss_scale > 0.0)) return fail("loss_scale", models::FormatSignificant(loss_scale), "loss_scale > 0");
   if (!lower_bounds.empty() && static_cast<int>(lower_bounds.size()) != num_parameters) {
     return fail("lower_bounds.size()",
                 std::to_string(lower_bounds.size()),
@@ -132,7 +127,7 @@ bool CurveFitOptions::IsValid(int num_parameters, std::string* error) const {
     }
   }
   if (!(max_condition_number > 1.0)) {
-    return fail("max_condition_number", Num(max_condition_number), "max_condition_number > 1");
+    return fail("max_condition_number", models::FormatSignificant(max_condition_number), "max_condition_number > 1");
   }
   return true;
 }
@@ -154,11 +149,11 @@ double CurveFitResult::StandardError(const std::string& name) const {
 std::string CurveFitResult::BriefReport() const {
   std::ostringstream os;
   os << (accepted ? "accepted" : "refused") << ": N=" << num_residuals
-     << " p=" << num_free_parameters << " r2=" << Num(r2) << " s2=" << Num(residual_variance)
-     << " cond=" << Num(condition_number) << " space=" << ToString(residual_space);
+     << " p=" << num_free_parameters << " r2=" << models::FormatSignificant(r2) << " s2=" << models::FormatSignificant(residual_variance)
+     << " cond=" << models::FormatSignificant(condition_number) << " space=" << ToString(residual_space);
   for (std::size_t i = 0; i < parameters.size(); ++i) {
-    os << ' ' << parameter_names[i] << '=' << Num(parameters[i]) << "+-"
-       << Num(standard_errors[i]);
+    os << ' ' << parameter_names[i] << '=' << models::FormatSignificant(parameters[i]) << "+-"
+       << models::FormatSignificant(standard_errors[i]);
   }
   if (!refusal.empty()) os << " (" << refusal << ')';
   return os.str();
@@ -324,7 +319,7 @@ CurveFitResult CurveFitProblem::Solve(const CurveFitOptions& options) const {
                               1e-10 * std::max(1.0, std::abs(v));
     if (at_lower || at_upper) {
       result.warnings.push_back("parameter " + names_[i] + " is at its " +
-                                (at_lower ? "lower" : "upper") + " bound " + Num(v) +
+                                (at_lower ? "lower" : "upper") + " bound " + models::FormatSignificant(v) +
                                 "; its standard error assumes the bound is not active");
     }
   }
@@ -333,8 +328,8 @@ CurveFitResult CurveFitProblem::Solve(const CurveFitOptions& options) const {
   if (p_free > 0) {
     result.condition_number = ScaledConditionNumber(FreeJacobian(&problem, result.fixed));
     if (!(result.condition_number <= options.max_condition_number)) {
-      Refuse("ill-conditioned Jacobian: condition number " + Num(result.condition_number) +
-                 " of the scaled Jacobian exceeds " + Num(options.max_condition_number) +
+      Refuse("ill-conditioned Jacobian: condition number " + models::FormatSignificant(result.condition_number) +
+                 " of the scaled Jacobian exceeds " + models::FormatSignificant(options.max_condition_number) +
                  " (parameters not separately identifiable from these data)",
              options.force,
              &result);

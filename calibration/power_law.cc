@@ -6,6 +6,7 @@
 
 #include "calibration/linear_least_squares.h"
 #include "calibration/predictor_check.h"
+#include "models/numbers.h"
 
 namespace calib {
 
@@ -53,13 +54,6 @@ CurveFitResult Refused(const std::vector<PowerLawPredictor>& predictors,
 
 std::string Label(const PowerLawPredictor& p) { return p.label.empty() ? p.name : p.label; }
 
-std::string Num(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
-
 }  // namespace
 
 CurveFitResult FitPowerLaw(const std::vector<PowerLawPredictor>& predictors,
@@ -78,14 +72,14 @@ CurveFitResult FitPowerLaw(const std::vector<PowerLawPredictor>& predictors,
   for (int i = 0; i < n; ++i) {
     const std::string at = "point " + std::to_string(i + 1) + ": ";
     if (!std::isfinite(y[i]) || !(y[i] > 0.0)) {
-      return Refused(predictors, n, options.space, at + "the response must be > 0, got " + Num(y[i]));
+      return Refused(predictors, n, options.space, at + "the response must be > 0, got " + models::FormatSignificant(y[i]));
     }
     for (const PowerLawPredictor& p : predictors) {
       if (!std::isfinite(p.values[i]) || !(p.values[i] > 0.0)) {
         return Refused(predictors,
                        n,
                        options.space,
-                       at + Label(p) + " must be > 0, got " + Num(p.values[i]));
+                       at + Label(p) + " must be > 0, got " + models::FormatSignificant(p.values[i]));
       }
     }
   }
@@ -154,7 +148,7 @@ CurveFitResult FitStrainRateLaw(const std::vector<StrainRatePoint>& points,
     if (Varies(p.values)) {
       varying.push_back(std::move(p));
     } else if (!p.values.empty()) {
-      notes.push_back(Label(p) + " = " + Num(p.values.front()) +
+      notes.push_back(Label(p) + " = " + models::FormatSignificant(p.values.front()) +
                       " in every run: its exponent is not fitted and is absorbed into C");
     }
   }

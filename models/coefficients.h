@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "models/catalog.h"
+#include "models/numbers.h"
 #include "models/permanent.h"
 #include "models/resilient.h"
 #include "models/units.h"
@@ -139,12 +140,6 @@ inline MepdgFamily ToMepdg(const ModelCoefficients& c) {
   throw std::logic_error("not in the MEPDG family: " + c.model);
 }
 
-inline std::string Num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
-
 inline std::string Name(std::string_view model, std::string_view form) {
   return std::string(model) + " (" + std::string(form) + ")";
 }
@@ -163,7 +158,7 @@ inline ModelCoefficients FromPower(const PowerFamily& p,
   if (UsesReference(to)) out.reference = ref;
   if (to.model == "k-theta") {
     if (p.b != 0.0) {
-      refuse("its deviator/shear exponent is " + Num(p.b) +
+      refuse("its deviator/shear exponent is " + FormatSignificant(p.b) +
              ", and k-theta has none (exact only when it is 0)");
     }
     out.values = to.form == "normalised" ? std::vector<double>{p.C * std::pow(ref, p.a), p.a}
@@ -174,7 +169,7 @@ inline ModelCoefficients FromPower(const PowerFamily& p,
     out.values = {p.C, p.a, p.b};
   } else if (to.model == "uzan" && to.form == "equal-exponents") {
     if (p.a != p.b) {
-      refuse("its exponents differ (n = " + Num(p.a) + ", m = " + Num(p.b) +
+      refuse("its exponents differ (n = " + FormatSignificant(p.a) + ", m = " + FormatSignificant(p.b) +
              "; exact only when n = m)");
     }
     out.values = {p.C * std::pow(ref, 2.0 * p.a), p.a};
@@ -182,7 +177,7 @@ inline ModelCoefficients FromPower(const PowerFamily& p,
     out.values = {p.C * std::pow(ref, p.a + p.b - 1.0) * std::pow(kTauOverSigmaD, -p.b), p.a, p.b};
   } else if (InMepdgFamily(to.model)) {
     if (p.b != 0.0) {
-      refuse("its deviator/shear exponent is " + Num(p.b) +
+      refuse("its deviator/shear exponent is " + FormatSignificant(p.b) +
              "; the MEPDG shear term (tau_oct/pa + k7)^k3 cannot reproduce a power of sigma_d "
              "(exact only when that exponent is 0)");
     }
@@ -323,7 +318,7 @@ inline std::string CoefficientUnit(const ModelCoefficients& c, std::size_t i) {
   if (rule == "1/stress^2") return "1/" + u + "^2";
   double e = 1.0 - c.values.at(1);
   if (rule == "stress^(1-K2-K3)") e -= c.values.at(2);
-  return u + "^" + internal::Num(e);
+  return u + "^" + FormatSignificant(e);
 }
 
 // --- Forms -----------------------------------------------------------------------------------
@@ -380,13 +375,13 @@ inline ModelCoefficients ConvertModel(const ModelCoefficients& c,
       return out;
     }
     throw ConversionRefused(what + " has no exact mepdg form: it needs k6 = 0 and k7 = 1 at p_a = " +
-                            internal::Num(ref) + " (has k6 = " + internal::Num(m.k6) +
-                            ", k7 = " + internal::Num(k7) + ")");
+                            FormatSignificant(ref) + " (has k6 = " + FormatSignificant(m.k6) +
+                            ", k7 = " + FormatSignificant(k7) + ")");
   }
   if (m.k3 != 0.0 || m.k6 != 0.0) {
     throw ConversionRefused(
         what + " has no exact " + internal::Name(to_model, to_form) + " form: k3 = " +
-        internal::Num(m.k3) + ", k6 = " + internal::Num(m.k6) +
+        FormatSignificant(m.k3) + ", k6 = " + FormatSignificant(m.k6) +
         " (exact only when k3 = 0 and k6 = 0; otherwise give a stress state to approximate at)");
   }
   const internal::PowerFamily p{m.k1 * std::pow(m.pa, 1.0 - m.k2), m.k2, 0.0};
@@ -462,13 +457,13 @@ inline Approximation ApproximateAt(const ModelCoefficients& c,
   const double value = ResilientModulusAt(c, sigma3, sigma_d);
   auto [a, b] = LogSlopes(c, sigma3, sigma_d);
   const double ref = reference.value_or(DefaultReference(c));
-  const std::string state = "sigma3 = " + internal::Num(sigma3) + ", sigma_d = " +
-                            internal::Num(sigma_d) + " " + c.UnitName();
+  const std::string state = "sigma3 = " + FormatSignificant(sigma3) + ", sigma_d = " +
+                            FormatSignificant(sigma_d) + " " + c.UnitName();
   if (to->model == "uzan" && to->form == "equal-exponents") {
     throw ConversionRefused(internal::Name(c.model, c.form) +
                             " cannot be approximated by uzan (equal-exponents): one exponent "
-                            "cannot match the two slopes " + internal::Num(a) + ", " +
-                            internal::Num(b));
+                            "cannot match the two slopes " + FormatSignificant(a) + ", " +
+                            FormatSignificant(b));
   }
   if (internal::InPowerFamily(to->model)) {
     if (to->model == "k-theta") {

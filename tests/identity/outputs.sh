@@ -1,8 +1,9 @@
 #!/bin/sh
 # tests/identity/outputs.sh: the outputs a refactoring must leave byte-identical (issue 11).
 #
-#   tests/identity/outputs.sh run BINARY DIR   run the four reference jobs with BINARY into DIR
+#   tests/identity/outputs.sh run BINARY DIR   run the four reference jobs with BINARY in DIR
 #   tests/identity/outputs.sh compare A B      compare two such directories; exit 1 on a difference
+#   tests/identity/outputs.sh diff A B FILE    show how FILE (a path inside both) differs
 #
 # The jobs: `ratchet demo`, a default-scene `ratchet simulate`, `ratchet study stability --quick`
 # and a `ratchet lab` reduction of the shipped T 307 example. The comparison ignores only what
@@ -12,7 +13,7 @@ set -eu
 here=$(cd "$(dirname "$0")/../.." && pwd)
 
 run() {
-  bin=$1 out=$2
+  bin=$2 out=$3
   mkdir -p "$out"
   "$bin" demo --out "$out/demo" --jobs 1 --quiet > "$out/demo.stdout"
   "$bin" simulate default --out "$out/simulate" --quiet > "$out/simulate.stdout"
@@ -20,15 +21,54 @@ run() {
   "$bin" lab "$here/data/lab/t307_base_example.csv" --units kPa --out "$out/lab" > "$out/lab.stdout"
 }
 
-# Drop clock readings: any line mentioning wall time or seconds of elapsed time, and the
-# wall_time_s column of CSV tables (found by its header).
+# scrub FILE ROOT: FILE's bytes as compared (python3, a developer's tool). What goes:
+#   - the tree's root and the checkout's directory in recorded paths (two runs in different
+#     places are the same run);
+#   - clock readings: the wall_time_s / wall_seconds / wall_s columns of CSV tables and of the
+#     stability report's table, `created` time stamps, and lines naming a wall time or a rate
+#     per second;
+#   - the changes a refactoring is allowed to make to output text, each named here: the source
+#     files and the design reference that outputs cite (issue 11 moved app/ into folders and
+#     brought the design into the repository as docs/design.md).
 scrub() {
   case "$1" in
-    *.csv)
-      awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "wall_time_s") w = i }
-               { if (w) $w = ""; print }' OFS=, "$1" ;;
     *.png) cat "$1" ;;
-    *) grep -v -i -E 'wall|elapsed|[0-9] ?s\)|took|seconds|per second|steps/s' "$1" || true ;;
+    *) python3 - "$1" "$2" "$here" <<'PY'
+import csv, io, re, sys
+path, root, here = sys.argv[1:4]
+text = open(path, encoding="utf-8", errors="surrogateescape").read()
+text = text.replace(root + "/", "").replace(here + "/", "")
+for old, new in [("app/lab/lab_run.h", "app/records/lab_run.h"),
+                 ("app/material/material_file.h", "app/formats/material_file.h"),
+                 ("DESIGN §", "docs/design.md §")]:
+    text = text.replace(old, new)
+clock = {"wall_time_s", "wall_seconds", "wall_s"}
+if path.endswith(".csv"):
+    rows = list(csv.reader(io.StringIO(text)))
+    drop = [i for i, h in enumerate(rows[0]) if h in clock] if rows else []
+    out = io.StringIO()
+    w = csv.writer(out, lineterminator="\n")
+    for r in rows:
+        w.writerow([c for i, c in enumerate(r) if i not in drop])
+    text = out.getvalue()
+else:
+    lines, drop = [], None
+    for line in text.split("\n"):
+        cells = line.split()
+        if "wall_s" in cells:  # a fixed-width table with a wall-time column
+            drop = cells.index("wall_s")
+        elif not cells:
+            drop = None
+        if drop is not None and len(cells) > drop:
+            cells[drop] = "-"
+            line = " ".join(cells)
+        if re.search(r"created|wall|elapsed|took|seconds|per second|steps/s", line, re.I):
+            continue
+        lines.append(line)
+    text = "\n".join(lines)
+sys.stdout.write(text)
+PY
+    ;;
   esac
 }
 
@@ -41,8 +81,8 @@ compare() {
   fi
   while read -r f; do
     [ -f "$b/$f" ] || continue
-    scrub "$a/$f" > /tmp/identity.sa.$$
-    scrub "$b/$f" > /tmp/identity.sb.$$
+    scrub "$a/$f" "$a" > /tmp/identity.sa.$$
+    scrub "$b/$f" "$b" > /tmp/identity.sb.$$
     if ! cmp -s /tmp/identity.sa.$$ /tmp/identity.sb.$$; then
       echo "differs: $f"; bad=1
     fi
@@ -53,7 +93,13 @@ compare() {
 }
 
 case "${1:-}" in
-  run) run "$2" "$3" ;;
+  run) run "$@" ;;
   compare) compare "$2" "$3" ;;
-  *) echo "usage: $0 run BINARY DIR | compare A B" >&2; exit 2 ;;
+  diff)
+    scrub "$2/$4" "$2" > /tmp/identity.da.$$
+    scrub "$3/$4" "$3" > /tmp/identity.db.$$
+    diff /tmp/identity.da.$$ /tmp/identity.db.$$; st=$?
+    rm -f /tmp/identity.d?.$$
+    exit $st ;;
+  *) echo "usage: $0 run BINARY DIR | compare A B | diff A B FILE" >&2; exit 2 ;;
 esac
