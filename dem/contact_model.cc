@@ -6,38 +6,6 @@
 
 namespace dem {
 
-std::string_view ToString(NormalLaw law) {
-  switch (law) {
-    case NormalLaw::kOverlapArea:
-      return "area";
-    case NormalLaw::kHooke:
-      return "hooke";
-  }
-  return "?";
-}
-
-std::string_view ToString(TangentialLaw law) {
-  switch (law) {
-    case TangentialLaw::kNone:
-      return "none";
-    case TangentialLaw::kCundallStrack:
-      return "cundall-strack";
-  }
-  return "?";
-}
-
-std::optional<NormalLaw> NormalLawFromString(std::string_view s) {
-  if (s == "area") return NormalLaw::kOverlapArea;
-  if (s == "hooke") return NormalLaw::kHooke;
-  return std::nullopt;
-}
-
-std::optional<TangentialLaw> TangentialLawFromString(std::string_view s) {
-  if (s == "none") return TangentialLaw::kNone;
-  if (s == "cundall-strack") return TangentialLaw::kCundallStrack;
-  return std::nullopt;
-}
-
 namespace {
 void Check(bool ok,
            const char* field,
@@ -52,6 +20,12 @@ void Check(bool ok,
 }  // namespace
 
 void ContactModel::Validate(std::vector<std::string>* d) const {
+  if (!IsRegistered(normal_law)) {
+    std::string names;
+    for (const std::string& n : NormalLawNames()) names += (names.empty() ? "" : ", ") + n;
+    d->push_back("ContactModel::normal_law = " + std::to_string(static_cast<int>(normal_law)) +
+                 ", violated constraint: one of: " + names);
+  }
   Check(std::isfinite(normal_stiffness) && normal_stiffness > 0,
         "normal_stiffness",
         normal_stiffness,

@@ -11,31 +11,34 @@
 // v_t = (v_i - v_j).t - (l_i w_i + l_j w_j) (Eq. 6 with branch vectors R_i = -l_i n, R_j = l_j n).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace dem {
+#include "dem/contact_law.h"  // NormalLaw, its string table and the laws themselves
+#include "dem/enum_names.h"
 
-enum class NormalLaw {
-  kOverlapArea,  // f_n = k_n A / L_c, L_c = R_i + R_j (Eq. 3): the paper's law, the default
-  kHooke,        // f_n = k_n delta: linear spring, for comparison with other DEM codes
-};
+namespace dem {
 
 enum class TangentialLaw {
   kNone,           // frictionless: no tangential history stored or computed
   kCundallStrack,  // scalar spring f_t = -k_t xi with the Coulomb cap |f_t| <= mu f_n (Eqs. 4-5)
 };
 
-std::string_view ToString(NormalLaw law);
-std::string_view ToString(TangentialLaw law);
-std::optional<NormalLaw> NormalLawFromString(std::string_view s);  // "area" | "hooke"
-std::optional<TangentialLaw> TangentialLawFromString(
-    std::string_view s);  // "none" | "cundall-strack"
+// The string table of TangentialLaw.
+inline constexpr std::array<EnumName<TangentialLaw>, 2> kTangentialLawNames{{
+    {TangentialLaw::kNone, "none"},
+    {TangentialLaw::kCundallStrack, "cundall-strack"},
+}};
+constexpr std::string_view ToString(TangentialLaw law) { return NameOf(kTangentialLawNames, law); }
+constexpr std::optional<TangentialLaw> TangentialLawFromString(std::string_view s) {
+  return ValueOf(kTangentialLawNames, s);
+}
 
 struct ContactModel {
-  NormalLaw normal_law = NormalLaw::kOverlapArea;
+  NormalLaw normal_law = NormalLaw::kOverlapArea;  // one of the laws registered in contact_law.h
   // k_n [N/m], > 0. Paper Fig. 1: 2e6 N/m. Also the disk-wall stiffness of Eq. 9.
   double normal_stiffness = 1.0e6;
 

@@ -14,7 +14,8 @@
 //   evaluation, integrated with the trapezoidal rule.
 // * Boundary work: mobile walls F_applied (s_new - s_old) (F_applied is held over the step);
 //   prescribed walls the trapezoidal mean of F_particles times the step displacement.
-// * Stored energy is evaluated at the current state (stored_energy.cc / World).
+// * Stored energy is evaluated at the current state (World::Stored, with each law's Energy from
+//   contact_law.h).
 #pragma once
 
 namespace dem {
@@ -36,7 +37,8 @@ struct StoredEnergy {                  // [J/m]
   double kinetic_translational = 0.0;  // sum m v^2 / 2
   double kinetic_rotational = 0.0;     // sum I omega^2 / 2
   double wall_kinetic = 0.0;           // sum M_w s'^2 / 2 (mobile walls)
-  double normal_elastic = 0.0;         // Hooke: k_n delta^2 / 2; area law: (k_n/L_c) int A ddelta
+  double normal_elastic = 0.0;         // the law's Energy (contact_law.h): Hooke k_n delta^2 / 2,
+                                       // area law (k_n/L_c) int A ddelta
   double tangential_elastic = 0.0;     // k_t xi^2 / 2, pairs and walls
   double wall_elastic = 0.0;           // k_n delta^2 / 2 of disk-wall contacts (Eq. 9)
   double gravitational = 0.0;          // -sum m g.x (0 without gravity)

@@ -1,8 +1,9 @@
 // dem/force_kernels.h  (internal to dem/)
 // The hot loops: contact forces for pairs (Eqs. 1-8) and disk-wall contacts (Eq. 9), templated on
-// the configuration so that a scene pays only for what it uses: without friction the tangential
-// history is neither stored nor touched, without damping no velocity is read. The World picks
-// one instantiation at construction ("dispatch once").
+// the normal law (a struct of contact_law.h) and the configuration so that a scene pays only for
+// what it uses: without friction the tangential history is neither stored nor touched, without
+// damping no velocity is read. The World picks one instantiation at construction ("dispatch
+// once": WithNormalLaw, then WithFlags below).
 //
 // Forces are accumulated in contact-list order (sorted keys): a fixed order, hence bit-for-bit
 // deterministic, and independent of how many non-touching candidates the skin admits (adding
@@ -11,9 +12,11 @@
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "dem/contact_geometry.h"
+#include "dem/contact_law.h"
 #include "dem/contact_list.h"
 #include "dem/contact_model.h"
 #include "dem/walls.h"
@@ -47,25 +50,18 @@ struct KernelOutput {
   double friction = 0.0;       // sliding work this step [J/m]
 };
 
-// Cundall-Strack scalar spring with the Coulomb cap (Eqs. 4-5), advanced once per step by the
-// relative tangential displacement du of the contact points. Returns the elastic tangential
-// force along t; updates *xi and the friction ledger; sets *sliding.
-inline double CundallStrack(
-    double du, double cap, double k_t, double* xi, double* friction, std::uint8_t* sliding) {
-  const double xi_old = *xi;
-  const double xi_trial = xi_old + du;  // Eq. 5 while |f_t| < mu f_n
-  double xi_new = xi_trial;
-  *sliding = 0;
-  if (k_t * std::abs(xi_trial) > cap) {  // sliding: the spring holds the cap, |f_t| = mu f_n
-    xi_new = std::copysign(cap / k_t, xi_trial);
-    *sliding = 1;
-    *friction += k_t * 0.5 * (xi_old + xi_new) * (xi_trial - xi_new);
-  }
-  *xi = xi_new;
-  return -k_t * xi_new;  // Eq. 4
+// Turns two run-time flags into template arguments, once: returns
+// f(std::bool_constant<a>{}, std::bool_constant<b>{}) (all four instantiations of f must return
+// the same type).
+template <typename F>
+auto WithFlags(bool a, bool b, F&& f) {
+  const auto with_a = [&](auto fa) {
+    return b ? f(fa, std::true_type{}) : f(fa, std::false_type{});
+  };
+  return a ? with_a(std::true_type{}) : with_a(std::false_type{});
 }
 
-template <NormalLaw kLaw, bool kFriction, bool kDamping>
+template <typename Law, bool kFriction, bool kDamping>
 void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
   // Everything in locals so that the compiler keeps pointers in registers (stores of doubles
   // through fx could otherwise be assumed to alias the KernelInput fields).
@@ -102,7 +98,7 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
     const double d2 = dx * dx + dy * dy;
     if (d2 >= r_sum * r_sum) {  // open: Cundall-Strack resets the spring
       if constexpr (kFriction) {
-        fric += 0.5 * k_t * xi[c] * xi[c];
+        fric += SpringEnergy(k_t, xi[c]);
         xi[c] = 0.0;
       }
       fn_out[c] = 0.0;
@@ -116,14 +112,8 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
     // Chord midpoint (contact_geometry.h): sagittas and branch lengths l_i + l_j = d.
     const double s_i = delta * (2.0 * r_j - delta) * 0.5 * inv_d, s_j = delta - s_i;
     const double l_i = r_i - s_i, l_j = r_j - s_j;
-    double f_el;
-    if constexpr (kLaw == NormalLaw::kHooke) {
-      f_el = k_n * delta;
-    } else {  // Eq. 3: f_n = k_n A / L_c, L_c = R_i + R_j
-      const double area = r_i * r_i * NormalisedSegmentArea(s_i * inv_radius[i]) +
-                          r_j * r_j * NormalisedSegmentArea(s_j * inv_radius[j]);
-      f_el = k_n * area * inv_lc[c];
-    }
+    const PairOverlap o{r_i, r_j, inv_radius[i], inv_radius[j], inv_lc[c], delta, s_i, s_j};
+    const double f_el = Law::Force(k_n, o);  // Eq. 3 or Hooke (contact_law.h)
     double f_n = f_el, f_t = 0.0, m_eff = 0.0, rvx = 0.0, rvy = 0.0;
     if constexpr (kDamping) {  // Eq. 8, normal part; no tension
       m_eff = reduced_mass[c];
@@ -180,7 +170,7 @@ void WallForces(const KernelInput& in,
     const double delta = in.radius[i] - gap;
     if (delta <= 0.0) {
       if constexpr (kFriction) {
-        fric += 0.5 * in.k_t * cl->xi[c] * cl->xi[c];
+        fric += SpringEnergy(in.k_t, cl->xi[c]);
         cl->xi[c] = 0.0;
       }
       cl->normal_force[c] = 0.0;
@@ -188,7 +178,7 @@ void WallForces(const KernelInput& in,
       cl->sliding[c] = 0;
       continue;
     }
-    const double f_el = in.k_n * delta;
+    const double f_el = LinearSpring::Force(in.k_n, delta);  // Eq. 9
     double f_n = f_el, f_t = 0.0;
     if constexpr (kDamping) {
       const double ddelta = w.v - (in.vx[i] * nx + in.vy[i] * ny);  // penetration rate

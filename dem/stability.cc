@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "dem/contact_geometry.h"
+#include "dem/contact_law.h"
 #include "dem/world.h"
 
 namespace dem {
@@ -20,6 +20,14 @@ double StableTimeStepBound(IntegratorType type, double k_max, double m_min) {
   return CriticalOmegaDt(type) / std::sqrt(4.0 * k_max / m_min);
 }
 
+namespace {
+// The overlap delta of disks i, j, with the centre distance R_i + R_j - delta.
+PairOverlap PairOverlapOf(const Particles& p, std::uint32_t i, std::uint32_t j, double delta) {
+  const double r_i = p.radius[i], r_j = p.radius[j];
+  return MakePairOverlap(r_i, r_j, delta, r_i + r_j - delta);
+}
+}  // namespace
+
 StabilityEstimate EstimateStability(const World& world) {
   const Particles& p = world.particles();
   const ContactModel& c = world.def().contact;
@@ -29,13 +37,10 @@ StabilityEstimate EstimateStability(const World& world) {
   double w2_contact = 0.0;
   world.ForEachContact([&](const ContactInfo& ci) {
     const double im_i = p.inv_mass[ci.i];
-    double k_tan;
-    if (ci.with_wall || c.normal_law == NormalLaw::kHooke) {
-      k_tan = c.normal_stiffness;
-    } else {
-      const LensGeometry g = ComputeLens(p.radius[ci.i], p.radius[ci.j], ci.overlap);
-      k_tan = c.normal_stiffness * 2.0 * g.half_chord / (p.radius[ci.i] + p.radius[ci.j]);
-    }
+    const double k_tan = ci.with_wall ? LinearSpring::Stiffness(c.normal_stiffness)  // Eq. 9
+                                      : TangentStiffness(c.normal_law,
+                                                         c.normal_stiffness,
+                                                         PairOverlapOf(p, ci.i, ci.j, ci.overlap));
     est.max_stiffness = std::max(est.max_stiffness, k_tan);
     const double im_j = ci.with_wall ? 0.0 : p.inv_mass[ci.j];
     w2_contact = std::max(w2_contact, k_tan * (im_i + im_j));

@@ -11,8 +11,9 @@
 //   grows slowly at every omega dt (1.4e-4 in energy per 1e5 steps at omega dt = 0.1), which is
 //   why 3/16 is the default (docs/engine.md).
 //   The stiffest mode is estimated from the current contacts: for each contact
-//     normal:      omega^2 = k_tan (1/m_i + 1/m_j),  k_tan = k_n (Hooke), k_n 2h / L_c (area law:
-//                  dA/d delta = 2h, the chord length, grows like sqrt(delta)), k_n for walls;
+//     normal:      omega^2 = k_tan (1/m_i + 1/m_j),  k_tan the law's Stiffness (contact_law.h):
+//                  k_n (Hooke), k_n 2h / L_c (area law: dA/d delta = 2h, the chord length,
+//                  grows like sqrt(delta)), k_n for walls (Eq. 9);
 //     tangential:  omega^2 = k_t (1/m_i + 1/m_j + l_i^2/I_i + l_j^2/I_j)   (rotation included);
 //   and, as a network bound, Gershgorin on M^-1/2 K M^-1/2 (translational):
 //     omega^2 <= max_i sum_{c at i} k_c (1/m_i + 1/sqrt(m_i m_j)).

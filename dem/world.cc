@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "dem/contact_geometry.h"
+#include "dem/contact_law.h"
 #include "dem/force_kernels.h"
 #include "dem/input_error.h"
 
@@ -131,27 +132,22 @@ World::World(const WorldDef& def,
   x_old_.resize(n);
   y_old_.resize(n);
 
-  // Pick the kernels once.
+  // Pick the kernels once: one instantiation per normal law, friction and damping.
   const ContactModel& c = def_.contact;
   const bool fr = c.HasFriction(), dm = c.HasDamping();
-  if (c.normal_law == NormalLaw::kHooke) {
-    pair_kernel_ = fr ? (dm ? &PairKernelImpl<NormalLaw::kHooke, true, true>
-                            : &PairKernelImpl<NormalLaw::kHooke, true, false>)
-                      : (dm ? &PairKernelImpl<NormalLaw::kHooke, false, true>
-                            : &PairKernelImpl<NormalLaw::kHooke, false, false>);
-  } else {
-    pair_kernel_ = fr ? (dm ? &PairKernelImpl<NormalLaw::kOverlapArea, true, true>
-                            : &PairKernelImpl<NormalLaw::kOverlapArea, true, false>)
-                      : (dm ? &PairKernelImpl<NormalLaw::kOverlapArea, false, true>
-                            : &PairKernelImpl<NormalLaw::kOverlapArea, false, false>);
-  }
+  pair_kernel_ = WithNormalLaw(c.normal_law, [&](auto law) {
+    return internal::WithFlags(fr, dm, [](auto f, auto d) -> PairKernel {
+      return &PairKernelImpl<decltype(law), decltype(f)::value, decltype(d)::value>;
+    });
+  });
   const bool wfr = c.HasWallFriction(), wdm = c.wall_damping > 0;
-  wall_kernel_ = wfr ? (wdm ? &WallKernelImpl<true, true> : &WallKernelImpl<true, false>)
-                     : (wdm ? &WallKernelImpl<false, true> : &WallKernelImpl<false, false>);
+  wall_kernel_ = internal::WithFlags(wfr, wdm, [](auto f, auto d) -> PairKernel {
+    return &WallKernelImpl<decltype(f)::value, decltype(d)::value>;
+  });
 
   neighbors_.Rebuild(particles_, walls_, fr, wfr, &pairs_, &wall_contacts_);
   // Initial evaluation: the step displacement is zero, so no spring moves.
-  EvaluateForces(false);
+  EvaluateForces();
   integrator_.InitialAccelerations(particles_, &walls_);
   ledger_ = EnergyLedger{};
 }
@@ -187,11 +183,11 @@ internal::KernelInput MakeKernelInput(const WorldDef& def, Particles* p, const I
 }
 }  // namespace
 
-template <NormalLaw L, bool F, bool D>
+template <typename Law, bool F, bool D>
 void World::PairKernelImpl(World* w, double* visc, double* fric) {
   const internal::KernelInput in = MakeKernelInput(w->def_, &w->particles_, w->integrator_);
   internal::KernelOutput out;
-  internal::PairForces<L, F, D>(in, &w->pairs_, &out);
+  internal::PairForces<Law, F, D>(in, &w->pairs_, &out);
   *visc = out.viscous_power;
   *fric = out.friction;
 }
@@ -207,7 +203,7 @@ void World::WallKernelImpl(World* w, double* visc, double* fric) {
 
 // ClearForces + body forces + ContactForces; updates the "power of this evaluation" members and
 // the friction ledger.
-void World::EvaluateForces(bool /*rebuild_allowed*/) {
+void World::EvaluateForces() {
   const std::size_t n = particles_.size();
   Particles& p = particles_;
   const double gx = def_.gravity.x, gy = def_.gravity.y, drag = def_.global_damping;
@@ -290,7 +286,7 @@ void World::Step() {
                        &wall_contacts_);
   }
   // 3-4. Forces at the predicted state (tangential springs advance here, once).
-  EvaluateForces(true);
+  EvaluateForces();
   // 5. Correct disks and mobile walls.
   integrator_.Correct(dt, &particles_, &walls_);
 
@@ -373,6 +369,24 @@ HealthReport World::CheckHealth(double max_overlap_ratio) const {
   return h;
 }
 
+namespace {
+// The overlap of pair candidate q, with the reciprocals the kernel reads (stored per disk and per
+// contact), so that a law evaluated here gives the kernel's value to the bit.
+PairOverlap KernelOverlap(
+    const Particles& p, const ContactList& cl, std::size_t q, double delta, double d) {
+  const std::uint32_t i = cl.i[q], j = cl.j[q];
+  const LensSagittas s = ComputeSagittas(p.radius[i], p.radius[j], delta, d);
+  return {p.radius[i],
+          p.radius[j],
+          p.inv_radius[i],
+          p.inv_radius[j],
+          cl.inv_contact_length[q],
+          delta,
+          s.s_i,
+          s.s_j};
+}
+}  // namespace
+
 StoredEnergy World::Stored() const {
   StoredEnergy e;
   const Particles& p = particles_;
@@ -391,27 +405,22 @@ StoredEnergy World::Stored() const {
   for (std::size_t q = 0; q < pairs_.size(); ++q) {
     const std::uint32_t i = pairs_.i[q], j = pairs_.j[q];
     const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
-    const double delta = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
+    const double d = std::sqrt(dx * dx + dy * dy), delta = p.radius[i] + p.radius[j] - d;
     if (delta > 0) {
-      if (c.normal_law == NormalLaw::kHooke) {
-        e.normal_elastic += 0.5 * c.normal_stiffness * delta * delta;
-      } else {
-        e.normal_elastic += c.normal_stiffness / (p.radius[i] + p.radius[j]) *
-                            LensAreaIntegral(p.radius[i], p.radius[j], delta);
-      }
+      e.normal_elastic +=
+          ElasticEnergy(c.normal_law, c.normal_stiffness, KernelOverlap(p, pairs_, q, delta, d));
     }
     if (!pairs_.xi.empty()) {
-      e.tangential_elastic += 0.5 * c.tangential_stiffness * pairs_.xi[q] * pairs_.xi[q];
+      e.tangential_elastic += SpringEnergy(c.tangential_stiffness, pairs_.xi[q]);
     }
   }
   for (std::size_t q = 0; q < wall_contacts_.size(); ++q) {
     const std::uint32_t i = wall_contacts_.i[q];
     const Wall& w = walls_[wall_contacts_.j[q]];
     const double delta = p.radius[i] - (p.x[i] * w.normal.x + p.y[i] * w.normal.y - w.s);
-    if (delta > 0) e.wall_elastic += 0.5 * c.normal_stiffness * delta * delta;
+    if (delta > 0) e.wall_elastic += LinearSpring::Energy(c.normal_stiffness, delta);  // Eq. 9
     if (!wall_contacts_.xi.empty()) {
-      e.tangential_elastic +=
-          0.5 * c.tangential_stiffness * wall_contacts_.xi[q] * wall_contacts_.xi[q];
+      e.tangential_elastic += SpringEnergy(c.tangential_stiffness, wall_contacts_.xi[q]);
     }
   }
   return e;
@@ -452,16 +461,13 @@ void World::ForEachContact(const std::function<void(const ContactInfo&)>& visit)
     info.id_i = p.id[i];
     info.id_j = p.id[j];
     info.normal = {dx / d, dy / d};
-    const LensSagittas s = ComputeSagittas(r_i, r_j, delta, d);
-    const double l_i = r_i - s.s_i, l_j = r_j - s.s_j;
+    const PairOverlap o = KernelOverlap(p, pairs_, q, delta, d);
+    const double l_i = r_i - o.s_i, l_j = r_j - o.s_j;
     info.branch_i = -l_i * info.normal;
     info.branch_j = l_j * info.normal;
     info.point = Vec2{p.x[i], p.y[i]} + info.branch_i;
     info.overlap = delta;
-    info.elastic_normal_force =
-        c.normal_law == NormalLaw::kHooke
-            ? c.normal_stiffness * delta
-            : c.normal_stiffness * LensArea(r_i, r_j, delta, d) / (r_i + r_j);
+    info.elastic_normal_force = ElasticForce(c.normal_law, c.normal_stiffness, o);
     CopyRecord(pairs_, q, c.tangential_stiffness, c.friction_coefficient, &info);
     visit(info);
   }
@@ -481,7 +487,7 @@ void World::ForEachContact(const std::function<void(const ContactInfo&)>& visit)
     info.branch_i = -gap * w.normal;
     info.point = Vec2{p.x[i], p.y[i]} + info.branch_i;
     info.overlap = delta;
-    info.elastic_normal_force = c.normal_stiffness * delta;
+    info.elastic_normal_force = LinearSpring::Force(c.normal_stiffness, delta);  // Eq. 9
     CopyRecord(wall_contacts_, q, c.tangential_stiffness, c.wall_friction_coefficient, &info);
     visit(info);
   }

@@ -150,7 +150,6 @@ class World {
   void ForEachContact(const std::function<void(const ContactInfo&)>& visit) const;
   std::vector<ContactInfo> Contacts() const;
   const ContactList& pair_candidates() const { return pairs_; }
-  const ContactList& wall_candidates() const { return wall_contacts_; }
   std::int64_t neighbor_rebuilds() const { return neighbors_.rebuild_count(); }
 
   // --- checkpoint (checkpoint.cc): the entire dynamic state, binary. Restore() requires a World
@@ -164,7 +163,7 @@ class World {
   std::uint64_t StateHash() const;
 
  private:
-  void EvaluateForces(bool rebuild_allowed);
+  void EvaluateForces();
   std::uint64_t ConfigFingerprint() const;
 
   WorldDef def_;
@@ -187,7 +186,7 @@ class World {
   using PairKernel = void (*)(World*, double* visc, double* fric);
   PairKernel pair_kernel_ = nullptr;
   PairKernel wall_kernel_ = nullptr;
-  template <NormalLaw L, bool F, bool D>
+  template <typename Law, bool F, bool D>  // Law: a normal law of contact_law.h
   static void PairKernelImpl(World* w, double* visc, double* fric);
   template <bool F, bool D>
   static void WallKernelImpl(World* w, double* visc, double* fric);
