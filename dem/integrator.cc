@@ -3,16 +3,6 @@
 
 namespace dem {
 
-std::string_view ToString(IntegratorType t) {
-  return t == IntegratorType::kGear5 ? "gear5" : "verlet";
-}
-
-std::optional<IntegratorType> IntegratorTypeFromString(std::string_view s) {
-  if (s == "gear5") return IntegratorType::kGear5;
-  if (s == "verlet") return IntegratorType::kVelocityVerlet;
-  return std::nullopt;
-}
-
 void Integrator::Init(IntegratorType type, double gear_c0, std::size_t n) {
   type_ = type;
   c_[0] = gear_c0;

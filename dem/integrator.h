@@ -21,19 +21,31 @@
 // displacement of the contact points computed from it, once per step (contact_law.h).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
+#include "dem/enum_names.h"
 #include "dem/particles.h"
 #include "dem/walls.h"
 
 namespace dem {
 
 enum class IntegratorType { kGear5, kVelocityVerlet };
-std::string_view ToString(IntegratorType t);
-std::optional<IntegratorType> IntegratorTypeFromString(std::string_view s);  // "gear5" | "verlet"
+
+// The string table of IntegratorType (scene files, study tables, flags, messages).
+inline constexpr std::array<EnumName<IntegratorType>, 2> kIntegratorTypeNames{{
+    {IntegratorType::kGear5, "gear5"},
+    {IntegratorType::kVelocityVerlet, "verlet"},
+}};
+constexpr std::string_view ToString(IntegratorType t) { return NameOf(kIntegratorTypeNames, t); }
+constexpr std::optional<IntegratorType> IntegratorTypeFromString(std::string_view s) {
+  return ValueOf(kIntegratorTypeNames, s);
+}
+inline std::vector<std::string> IntegratorTypeNames() { return NamesOf(kIntegratorTypeNames); }
 
 inline constexpr double kGearC0Standard = 3.0 / 16.0;  // Allen & Tildesley Table E.1
 inline constexpr double kGearC0VelocityDependent = 3.0 / 20.0;

@@ -75,7 +75,7 @@ void RegisterConvergence(CLI::App* study) {
   cmd->add_flag("--quick", args->quick, "three rungs per ladder and four replicas");
   cmd->add_option("--integrators", args->integrators, "integrators of the dt ladder (gear5,verlet)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"gear5", "verlet"}));
+      ->check(CLI::IsMember(dem::IntegratorTypeNames()));
   cmd->add_option("--dt-fractions", args->dt, "dt ladder, fractions of the stability limit")
       ->delimiter(',')
       ->check(FlagNumber<double>(rio::Range::Positive()));
@@ -107,8 +107,7 @@ void RegisterConvergence(CLI::App* study) {
     if (!args->integrators.empty()) {
       l.integrators.clear();
       for (const std::string& s : args->integrators) {
-        l.integrators.push_back(s == "verlet" ? lab::IntegratorKind::kVerlet
-                                              : lab::IntegratorKind::kGear5);
+        l.integrators.push_back(*dem::IntegratorTypeFromString(s));  // checked by IsMember
       }
     }
     if (!args->dt.empty()) l.dt_fractions = args->dt;

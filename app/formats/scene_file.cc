@@ -63,6 +63,18 @@ lab::StageDef ReadStage(const YamlNode& n) {
   return s;
 }
 
+// An enum-valued key read through the enum's string table (dem/enum_names.h): the default is
+// `def`, and a value not in the table is reported with the table's names.
+template <typename E, std::size_t N>
+E EnumKey(const YamlNode& node,
+          const std::string& key,
+          E def,
+          const std::array<dem::EnumName<E>, N>& table) {
+  const std::string name =
+      node.Enum(key, std::string(dem::NameOf(table, def)), dem::NamesOf(table));
+  return dem::ValueOf(table, name).value_or(def);
+}
+
 lab::BiaxialDef FromYaml(rio::YamlFile& file, const std::string& base_dir) {
   file.RefuseNullValues();
   lab::BiaxialDef d;
@@ -96,9 +108,7 @@ lab::BiaxialDef FromYaml(rio::YamlFile& file, const std::string& base_dir) {
 
   const YamlNode mt = root.Child("material");
   lab::MaterialDef& m = d.material;
-  m.normal_law = mt.Enum("normal_law", "area", {"area", "hooke"}) == "hooke"
-                     ? lab::NormalLawKind::kHooke
-                     : lab::NormalLawKind::kOverlapArea;
+  m.normal_law = EnumKey(mt, "normal_law", m.normal_law, dem::kNormalLawNames);
   m.kn = mt.Double("kn", m.kn, Range::Positive());
   m.kt_over_kn = mt.Double("kt_over_kn", m.kt_over_kn, Range::Between(0, 100));
   m.friction = mt.Double("friction", m.friction, Range::Between(0, 100));
@@ -109,9 +119,8 @@ lab::BiaxialDef FromYaml(rio::YamlFile& file, const std::string& base_dir) {
   mt.Finish();
 
   const YamlNode nm = root.Child("numerics");
-  d.numerics.integrator = nm.Enum("integrator", "gear5", {"gear5", "verlet"}) == "verlet"
-                              ? lab::IntegratorKind::kVerlet
-                              : lab::IntegratorKind::kGear5;
+  d.numerics.integrator =
+      EnumKey(nm, "integrator", d.numerics.integrator, dem::kIntegratorTypeNames);
   d.numerics.dt = nm.Double("dt", d.numerics.dt, Range::Positive());
   d.numerics.skin = nm.Double("skin", d.numerics.skin, Range::Positive());
   nm.Finish();
@@ -233,7 +242,7 @@ std::string ResolvedSceneYaml(const lab::BiaxialDef& d) {
   }
   e << YAML::EndMap;
   e << YAML::Key << "material" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "normal_law" << YAML::Value << lab::ToString(d.material.normal_law);
+  e << YAML::Key << "normal_law" << YAML::Value << std::string(dem::ToString(d.material.normal_law));
   num("kn", d.material.kn);
   num("kt_over_kn", d.material.kt_over_kn);
   num("friction", d.material.friction);
@@ -242,7 +251,7 @@ std::string ResolvedSceneYaml(const lab::BiaxialDef& d) {
   num("wall_damping_time", d.material.wall_damping_time);
   e << YAML::EndMap;
   e << YAML::Key << "numerics" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "integrator" << YAML::Value << lab::ToString(d.numerics.integrator);
+  e << YAML::Key << "integrator" << YAML::Value << std::string(dem::ToString(d.numerics.integrator));
   num("dt", d.numerics.dt);
   num("skin", d.numerics.skin);
   e << YAML::EndMap;

@@ -174,7 +174,7 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
   }
   // A rung: the definition at seeds_per_rung seeds.
   auto rung = [&](Knob knob,
-                  lab::IntegratorKind in,
+                  dem::IntegratorType in,
                   double setting,
                   double h,
                   const std::string& id,
@@ -192,7 +192,7 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
   // the rungs of one integrator cycle the same compressed packing, the scene's own when the
   // integrator is the scene's. (A dt that also changed the compression would give every rung
   // another realisation of the packing, and its differences would be the seed-to-seed spread.)
-  for (lab::IntegratorKind in : ladders.integrators) {
+  for (dem::IntegratorType in : ladders.integrators) {
     lab::BiaxialDef d = scene;
     d.numerics.integrator = in;
     const double limit = d.DtLimit();  // [t_s]
@@ -210,10 +210,10 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
       for (lab::StageDef& st : d.stages) {
         if (st.kind != lab::StageKind::kCompression) st.dt = dt == d.numerics.dt ? 0.0 : dt;
       }
-      rung(Knob::kDt, in, f, dt, "dt-" + lab::ToString(in) + "-" + Setting(f), d);
+      rung(Knob::kDt, in, f, dt, "dt-" + std::string(dem::ToString(in)) + "-" + Setting(f), d);
     }
   }
-  const lab::IntegratorKind in0 = scene.numerics.integrator;
+  const dem::IntegratorType in0 = scene.numerics.integrator;
   for (double f : ladders.t0_factors) {
     lab::BiaxialDef d = scene;
     for (lab::StageDef& s : d.stages) {
@@ -333,8 +333,8 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
   }
 
   // Wall time per particle-step of each integrator: the median over the finished runs.
-  std::map<lab::IntegratorKind, double> rate;
-  for (lab::IntegratorKind in : {lab::IntegratorKind::kGear5, lab::IntegratorKind::kVerlet}) {
+  std::map<dem::IntegratorType, double> rate;
+  for (dem::IntegratorType in : {dem::IntegratorType::kGear5, dem::IntegratorType::kVelocityVerlet}) {
     std::vector<double> v;
     for (std::size_t i = 0; i < plan.cases.size(); ++i) {
       const CaseResult& c = a.cases[i];

@@ -57,8 +57,8 @@ enum class Knob { kDt, kT0, kN, kReplica };
 std::string ToString(Knob k);
 
 struct ConvergenceLadders {
-  std::vector<lab::IntegratorKind> integrators{lab::IntegratorKind::kGear5,
-                                               lab::IntegratorKind::kVerlet};
+  std::vector<dem::IntegratorType> integrators{dem::IntegratorType::kGear5,
+                                               dem::IntegratorType::kVelocityVerlet};
   std::vector<double> dt_fractions{0.8, 0.4, 0.2, 0.1};  // of each integrator's dt limit
   std::vector<double> t0_factors{0.5, 1.0, 2.0, 4.0};    // times the scene's cyclic periods
   std::vector<double> n_factors{0.25, 0.5, 1.0, 2.0};    // times the scene's particles
@@ -88,7 +88,7 @@ struct ConvergenceCase {
 // A rung of a ladder: which cases run it and its step h (convergence_analysis.h).
 struct LadderEntry {
   Knob knob = Knob::kDt;
-  lab::IntegratorKind integrator = lab::IntegratorKind::kGear5;
+  dem::IntegratorType integrator = dem::IntegratorType::kGear5;
   double setting = 0.0;            // dt fraction, t0 factor, N factor, or the seed
   double h = 0.0;                  // dt [t_s], 1/t0 [1/t_s], 1/N; 0 for replicas
   std::vector<std::size_t> cases;  // every seed's run (seeds_per_rung; one for replicas)

@@ -52,7 +52,7 @@ std::string CaseDir(const std::string& dir, const ConvergenceCase& c) {
 }
 
 std::string Curve(const LadderEntry& e) {
-  return ToString(e.knob) + " (" + lab::ToString(e.integrator) + ")";
+  return ToString(e.knob) + " (" + std::string(dem::ToString(e.integrator)) + ")";
 }
 
 void WritePlots(const ConvergencePlan& plan,
@@ -144,7 +144,7 @@ std::string ConvergenceCsv(const ConvergencePlan& plan, const ConvergenceAnalysi
       note = row.is_reference ? "this rung is the reference" : row.reference.why;
     }
     out += rio::CsvLine({ToString(e.knob),
-                         lab::ToString(e.integrator),
+                         std::string(dem::ToString(e.integrator)),
                          replica ? std::to_string(c.def.seed) : F(e.setting),
                          c.id,
                          std::to_string(e.cases.size()),
@@ -185,7 +185,7 @@ std::string StudyYaml(const ConvergencePlan& plan, double tolerance) {
   const ConvergenceLadders& l = plan.ladders;
   e << YAML::Key << "ladders" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "integrators" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (lab::IntegratorKind k : l.integrators) e << lab::ToString(k);
+  for (dem::IntegratorType k : l.integrators) e << std::string(dem::ToString(k));
   e << YAML::EndSeq;
   auto list = [&](const char* key, const std::vector<double>& v) {
     e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
@@ -205,7 +205,7 @@ std::string StudyYaml(const ConvergencePlan& plan, double tolerance) {
   for (const ConvergenceCase& c : plan.cases) {
     e << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "id" << YAML::Value << c.id;
-    e << YAML::Key << "integrator" << YAML::Value << lab::ToString(c.def.numerics.integrator);
+    e << YAML::Key << "integrator" << YAML::Value << std::string(dem::ToString(c.def.numerics.integrator));
     e << YAML::Key << "dt" << YAML::Value << F(CycleDt(c.def));
     e << YAML::Key << "t0" << YAML::Value << F(CyclePeriod(c.def));
     e << YAML::Key << "particles" << YAML::Value << c.def.sample.particles;
@@ -234,7 +234,7 @@ std::string RecommendationYaml(const ConvergencePlan& plan,
       const LadderEntry& en = plan.entries[p.entry];
       const ConvergenceCase& c = plan.cases[en.case_index()];
       e << YAML::Key << "case" << YAML::Value << c.id;
-      e << YAML::Key << "integrator" << YAML::Value << lab::ToString(c.def.numerics.integrator);
+      e << YAML::Key << "integrator" << YAML::Value << std::string(dem::ToString(c.def.numerics.integrator));
       e << YAML::Key << "setting" << YAML::Value << F(en.setting);
       e << YAML::Key << "dt" << YAML::Value << F(CycleDt(c.def));
       e << YAML::Key << "t0" << YAML::Value << F(CyclePeriod(c.def));
@@ -331,7 +331,7 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
     const LadderEntry& en = plan.entries[p.entry];
     const ConvergenceCase& c = plan.cases[en.case_index()];
     o << (p.found ? "" : "NOT WITHIN TOLERANCE; tightest: ") << c.id << " ("
-      << lab::ToString(c.def.numerics.integrator) << ", dt " << Short(CycleDt(c.def)) << " t_s, t0 "
+      << std::string(dem::ToString(c.def.numerics.integrator)) << ", dt " << Short(CycleDt(c.def)) << " t_s, t0 "
       << Short(CyclePeriod(c.def)) << " t_s, N " << c.def.sample.particles << "): error "
       << Pct(p.error) << ", bound " << Pct(p.bound) << ", " << Short(a.entries[p.entry].cost_s)
       << " s a run\n";
@@ -406,7 +406,7 @@ ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
   for (const ConvergenceCase& c : plan.cases) {
     SweepMember m;
     m.id = c.id;
-    m.values = {lab::ToString(c.def.numerics.integrator),
+    m.values = {std::string(dem::ToString(c.def.numerics.integrator)),
                 F(c.def.numerics.dt),
                 std::to_string(c.def.sample.particles),
                 std::to_string(c.def.seed),
@@ -482,12 +482,14 @@ ConvergencePlan ReadConvergencePlan(const std::string& dir) {
   l.integrators.clear();
   for (const rio::YamlNode& n : ln.Required("integrators").Items()) {
     const std::string s = n.AsString();
-    if (s == "gear5") {
-      l.integrators.push_back(lab::IntegratorKind::kGear5);
-    } else if (s == "verlet") {
-      l.integrators.push_back(lab::IntegratorKind::kVerlet);
+    if (const auto in = dem::IntegratorTypeFromString(s)) {
+      l.integrators.push_back(*in);
     } else {
-      n.Error("'" + s + "' is not one of: gear5, verlet");
+      std::string names;
+      for (const std::string& name : dem::IntegratorTypeNames()) {
+        names += (names.empty() ? "" : ", ") + name;
+      }
+      n.Error("'" + s + "' is not one of: " + names);
     }
   }
   l.dt_fractions = ln.Required("dt_fractions").AsDoubleList();
@@ -615,7 +617,7 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
   if (chosen) {
     std::ostringstream o;
     o << "from " << study_dir << " at tolerance " << Pct(tol) << ": integrator "
-      << lab::ToString(d.numerics.integrator) << ", dt " << Short(CycleDt(d))
+      << std::string(dem::ToString(d.numerics.integrator)) << ", dt " << Short(CycleDt(d))
       << " t_s in the cycles (" << Short(dt.setting) << " of the limit; error " << Pct(r.dt.error)
       << ", bound " << Pct(r.dt.bound) << "), t0 " << Short(CyclePeriod(d)) << " t_s (x"
       << Short(t0.setting) << "; error " << Pct(r.t0.error) << ", bound " << Pct(r.t0.bound)

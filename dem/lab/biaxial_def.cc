@@ -8,12 +8,6 @@
 
 namespace lab {
 
-std::string ToString(NormalLawKind k) {
-  return k == NormalLawKind::kHooke ? "hooke" : "area";
-}
-std::string ToString(IntegratorKind k) {
-  return k == IntegratorKind::kVerlet ? "verlet" : "gear5";
-}
 std::string ToString(StageKind k) {
   switch (k) {
     case StageKind::kCompression: return "compression";
@@ -224,10 +218,7 @@ double BiaxialDef::DtLimit() const {
   const double m_min =
       MeanDiskMass() * std::min(sample.radius_min * sample.radius_min, walls.mass);
   const double k_max = std::max(material.kn, 3.0 * material.kt_over_kn * material.kn);
-  const dem::IntegratorType type = numerics.integrator == IntegratorKind::kVerlet
-                                       ? dem::IntegratorType::kVelocityVerlet
-                                       : dem::IntegratorType::kGear5;
-  return dem::StableTimeStepBound(type, k_max, m_min) / CharacteristicTime();
+  return dem::StableTimeStepBound(numerics.integrator, k_max, m_min) / CharacteristicTime();
 }
 
 BiaxialDef DefaultBiaxial() {

@@ -14,6 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "dem/contact_law.h"  // dem::NormalLaw and its names
+#include "dem/integrator.h"   // dem::IntegratorType and its names
+
 namespace lab {
 
 // Largest step count of one stage (a duration / dt): far beyond any run that can finish, far
@@ -21,12 +24,6 @@ namespace lab {
 constexpr double kMaxStageSteps = 1e12;
 // Smallest fraction of the radius Gaussian the truncation [radius_min, radius_max] may keep.
 constexpr double kMinRadiusAcceptance = 1e-3;
-
-enum class NormalLawKind { kOverlapArea, kHooke };  // Eq. 3 (default) | f_n = k_n delta
-enum class IntegratorKind { kGear5, kVerlet };      // Eq. 10 with Gear-5 (default) | velocity Verlet
-
-std::string ToString(NormalLawKind k);
-std::string ToString(IntegratorKind k);
 
 struct SampleDef {
   int particles = 400;                  // N
@@ -42,7 +39,7 @@ struct SampleDef {
 };
 
 struct MaterialDef {
-  NormalLawKind normal_law = NormalLawKind::kOverlapArea;
+  dem::NormalLaw normal_law = dem::NormalLaw::kOverlapArea;  // Eq. 3 ("area") or "hooke"
   double kn = 2.0e6;                     // normal stiffness k_n [N/m] (Eq. 3)
   double kt_over_kn = 0.33;              // tangential stiffness ratio k_t / k_n (Eq. 4)
   double friction = 0.1;                 // Coulomb coefficient mu (Eq. 5)
@@ -52,7 +49,7 @@ struct MaterialDef {
 };
 
 struct NumericsDef {
-  IntegratorKind integrator = IntegratorKind::kGear5;
+  dem::IntegratorType integrator = dem::IntegratorType::kGear5;  // Eq. 10: "gear5" or "verlet"
   double dt = 0.05;     // time step [t_s]
   double skin = 0.2;    // Verlet skin [mean radius]
 };

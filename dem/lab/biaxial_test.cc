@@ -102,8 +102,7 @@ BiaxialTest::BiaxialTest(const BiaxialDef& def) : def_(def), acc_(new CycleAccum
   p0_ = def.p0_over_kn * m.kn;
 
   dem::WorldDef w;
-  w.contact.normal_law = m.normal_law == NormalLawKind::kHooke ? dem::NormalLaw::kHooke
-                                                               : dem::NormalLaw::kOverlapArea;
+  w.contact.normal_law = m.normal_law;
   w.contact.normal_stiffness = m.kn;
   w.contact.tangential_stiffness = m.kt_over_kn * m.kn;
   w.contact.friction_coefficient = m.friction;
@@ -115,9 +114,7 @@ BiaxialTest::BiaxialTest(const BiaxialDef& def) : def_(def), acc_(new CycleAccum
   w.contact.normal_damping = rate(m.normal_damping_time);
   w.contact.tangential_damping = rate(m.tangential_damping_time);
   w.contact.wall_damping = rate(m.wall_damping_time);
-  w.integrator = def.numerics.integrator == IntegratorKind::kVerlet
-                     ? dem::IntegratorType::kVelocityVerlet
-                     : dem::IntegratorType::kGear5;
+  w.integrator = def.numerics.integrator;
   w.time_step = dt_;
   w.skin = def.numerics.skin * mean_r;
   w.density = rho_area;

@@ -43,8 +43,8 @@ TEST(SceneYaml, TheDefaultSceneFileIsTheProgramsDefault) {
 TEST(SceneYaml, ResolvedSceneReadsBackToTheSameDefinition) {
   lab::BiaxialDef d = ParseScene(DefaultSceneYaml(), "default");
   d.material.friction = 0.3;
-  d.numerics.integrator = lab::IntegratorKind::kVerlet;
-  d.material.normal_law = lab::NormalLawKind::kHooke;
+  d.numerics.integrator = dem::IntegratorType::kVelocityVerlet;
+  d.material.normal_law = dem::NormalLaw::kHooke;
   lab::StageDef hold;
   hold.kind = lab::StageKind::kHold;
   hold.name = "rest";
@@ -57,7 +57,7 @@ TEST(SceneYaml, ResolvedSceneReadsBackToTheSameDefinition) {
   EXPECT_EQ(back.stages.back().dt, 0.025);
   EXPECT_EQ(back.StageDt(0), d.numerics.dt);  // the others keep numerics.dt
   EXPECT_EQ(back.material.friction, 0.3);
-  EXPECT_EQ(back.numerics.integrator, lab::IntegratorKind::kVerlet);
+  EXPECT_EQ(back.numerics.integrator, dem::IntegratorType::kVelocityVerlet);
   EXPECT_EQ(back.stages.back().duration, 12.5);
   EXPECT_THAT(y, HasSubstr("version:"));
 }

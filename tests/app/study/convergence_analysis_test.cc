@@ -175,13 +175,13 @@ TEST(ConvergencePlan, LaddersAroundTheSceneShareItsRun) {
 
 TEST(ConvergencePlan, ARungEqualToTheSceneSharesItsRun) {
   lab::BiaxialDef scene = Scene();
-  scene.numerics.integrator = lab::IntegratorKind::kVerlet;
+  scene.numerics.integrator = dem::IntegratorType::kVelocityVerlet;
   scene.numerics.dt = 0.1 * scene.DtLimit();
   const ConvergencePlan plan = PlanConvergence(scene, ConvergenceLadders{});
   EXPECT_EQ(plan.cases.size(), 21u);
   int shared = 0;
   for (const LadderEntry& e : plan.entries) {
-    if (e.knob == Knob::kDt && e.integrator == lab::IntegratorKind::kVerlet && e.setting == 0.1) {
+    if (e.knob == Knob::kDt && e.integrator == dem::IntegratorType::kVelocityVerlet && e.setting == 0.1) {
       EXPECT_EQ(e.case_index(), 0u);
       ++shared;
     }
@@ -233,7 +233,7 @@ TEST(ConvergencePlan, RefusesASceneWithoutCyclesAndBadLadders) {
 // A plan with synthetic results: M_R(dt) = 100 (1 + dt), M_R(t0) = 100 (1 + 200 / t0).
 TEST(ConvergenceRecommendation, TakesTheCheapestRungWithinTheTolerance) {
   ConvergenceLadders l;
-  l.integrators = {lab::IntegratorKind::kGear5};
+  l.integrators = {dem::IntegratorType::kGear5};
   l.results = {"M_R"};
   const ConvergencePlan plan = PlanConvergence(Scene(), l);
   ConvergenceAnalysis a;
@@ -314,7 +314,7 @@ std::vector<std::string> WriteSummaries(const ConvergencePlan& plan,
 
 ConvergenceLadders GearOnly() {
   ConvergenceLadders l;
-  l.integrators = {lab::IntegratorKind::kGear5};
+  l.integrators = {dem::IntegratorType::kGear5};
   l.t0_factors = {1.0, 2.0, 4.0};
   l.n_factors = {1.0, 2.0};
   l.replicas = 3;
