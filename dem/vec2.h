@@ -30,16 +30,10 @@ constexpr Vec2& operator-=(Vec2& a, Vec2 b) {
 constexpr bool operator==(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
 
 constexpr double Dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-// z component of the 3D cross product (a, 0) x (b, 0).
-constexpr double Cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 // Counter-clockwise perpendicular: t = perp(n) = (-n_y, n_x). Used as the contact tangent.
 constexpr Vec2 Perp(Vec2 a) { return {-a.y, a.x}; }
 constexpr double LengthSquared(Vec2 a) { return Dot(a, a); }
 inline double Length(Vec2 a) { return std::sqrt(Dot(a, a)); }
-inline Vec2 Normalized(Vec2 a) {
-  const double l = Length(a);
-  return {a.x / l, a.y / l};
-}
 // Rotation of a by the angle theta [rad], counter-clockwise.
 inline Vec2 Rotate(Vec2 a, double theta) {
   const double c = std::cos(theta), s = std::sin(theta);

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "dem/lab/sample.h"
+#include "dem/state_hash.h"
 
 namespace lab {
 
@@ -98,7 +99,6 @@ BiaxialTest::BiaxialTest(const BiaxialDef& def) : def_(def), acc_(new CycleAccum
   mean_mass_ = rho_area * M_PI * mean_r * mean_r;
   const MaterialDef& m = def.material;
   t_s_ = std::sqrt(mean_mass_ / m.kn);  // DESIGN §1
-  dt_ = def.numerics.dt * t_s_;
   p0_ = def.p0_over_kn * m.kn;
 
   dem::WorldDef w;
@@ -115,7 +115,7 @@ BiaxialTest::BiaxialTest(const BiaxialDef& def) : def_(def), acc_(new CycleAccum
   w.contact.tangential_damping = rate(m.tangential_damping_time);
   w.contact.wall_damping = rate(m.wall_damping_time);
   w.integrator = def.numerics.integrator;
-  w.time_step = dt_;
+  w.time_step = def.numerics.dt * t_s_;
   w.skin = def.numerics.skin * mean_r;
   w.density = rho_area;
 
@@ -698,16 +698,14 @@ void BiaxialTest::Restore(std::istream& in) {
 }
 
 std::uint64_t BiaxialTest::StateHash() const {
-  std::uint64_t h = world_->StateHash();
-  // Fold in the test's own counters (FNV-1a style).
-  auto mix = [&](std::uint64_t v) {
-    h ^= v;
-    h *= 1099511628211ull;
-  };
-  mix(static_cast<std::uint64_t>(stage_));
-  mix(static_cast<std::uint64_t>(stage_step_));
-  mix(cycles_.size());
-  return h;
+  // The world's hash and the test's own counters. Compared only within a process (tests of
+  // resume and determinism), never stored: a checkpoint holds the state itself.
+  dem::Fnv1a64 h;
+  h.Value(world_->StateHash());
+  h.Value(static_cast<std::uint64_t>(stage_));
+  h.Value(static_cast<std::uint64_t>(stage_step_));
+  h.Value(static_cast<std::uint64_t>(cycles_.size()));
+  return h.digest();
 }
 
 }  // namespace lab

@@ -146,7 +146,7 @@ class BiaxialTest {
 
   BiaxialDef def_;
   std::unique_ptr<dem::World> world_;
-  double t_s_ = 0, dt_ = 0, p0_ = 0, solid_area_ = 0, mean_mass_ = 0;
+  double t_s_ = 0, p0_ = 0, solid_area_ = 0, mean_mass_ = 0;
   double initial_lx_ = 0, initial_ly_ = 0;
   // --- state saved in checkpoints
   int stage_ = 0;                  // stage under way
