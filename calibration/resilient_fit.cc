@@ -6,38 +6,19 @@
 
 #include "calibration/linear_least_squares.h"
 #include "calibration/predictor_check.h"
+#include "models/catalog.h"
+#include "models/numbers.h"
 #include "models/resilient.h"
 
 namespace calib {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using models::kNaN;
 
-struct ModelInfo {
-  ResilientModel model;
-  const char* name;
-  std::vector<std::string> parameters;
-  const char* normaliser;
-};
-
-const std::vector<ModelInfo>& Table() {
-  static const std::vector<ModelInfo> table = {
-      {ResilientModel::kKTheta, "k-theta", {"k", "n"}, "eta"},
-      {ResilientModel::kUzan, "uzan", {"k", "n", "m"}, "eta"},
-      {ResilientModel::kUzanEqual, "uzan-equal", {"k", "n"}, "eta"},
-      {ResilientModel::kMepdg, "mepdg", {"k1", "k2", "k3"}, "pa"},
-      {ResilientModel::kNchrp128a, "nchrp-1-28a", {"k1", "k2", "k3", "k6", "k7"}, "pa"},
-      {ResilientModel::kWitczakUzan, "witczak-uzan", {"k1", "k2", "k3"}, "pa"},
-  };
-  return table;
-}
-
-const ModelInfo& Info(ResilientModel m) {
-  for (const ModelInfo& i : Table()) {
-    if (i.model == m) return i;
-  }
-  return Table().front();
+// The catalogue form's normalising stress ("eta" or "pa").
+std::string Normaliser(ResilientModel m) {
+  return std::string(models::ResilientForm(m).constants.front());
 }
 
 // The model equation of models/resilient.h, dispatched at run time. N is the size of the
@@ -104,7 +85,7 @@ ceres::CostFunction* MakeCost(ResilientModel m,
                               const ResilientPoint& s,
                               double eta,
                               ResidualSpace space) {
-  switch (Info(m).parameters.size()) {
+  switch (models::ResilientForm(m).coefficients.size()) {
     case 2:
       return new ceres::AutoDiffCostFunction<ResilientResidual<2>, 1, 2>(
           new ResilientResidual<2>(m, s, eta, space));
@@ -166,7 +147,7 @@ std::vector<double> StartValues(ResilientModel m,
   for (const ResilientPoint& s : pts) ln_mr.push_back(std::log(s.M_R));
   std::vector<double> p = LinearLeastSquaresWithIntercept(pred.columns, ln_mr);
   p[0] = std::exp(p[0]);
-  if (std::string(Info(m).normaliser) == "pa") p[0] /= eta;  // k1 p_a = exp(b0)
+  if (Normaliser(m) == "pa") p[0] /= eta;  // k1 p_a = exp(b0)
   if (m == ResilientModel::kNchrp128a) {
     p.push_back(0.0);  // k6
     p.push_back(1.0);  // k7: the MEPDG model
@@ -184,17 +165,10 @@ bool NeedsPositiveShear(ResilientModel m) {
          m == ResilientModel::kWitczakUzan;
 }
 
-std::string Num(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
-
 // Data the model cannot be evaluated on: refused even with force.
 std::string InvalidData(ResilientModel m, const std::vector<ResilientPoint>& pts, double eta) {
   if (!(eta > 0.0) || !std::isfinite(eta)) {
-    return std::string(Info(m).normaliser) + " must be > 0, got " + Num(eta);
+    return Normaliser(m) + " must be > 0, got " + models::FormatSignificant(eta);
   }
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const ResilientPoint& s = pts[i];
@@ -202,13 +176,17 @@ std::string InvalidData(ResilientModel m, const std::vector<ResilientPoint>& pts
     for (double v : {s.sigma3, s.sigma_d, s.theta, s.tau_oct, s.M_R}) {
       if (!std::isfinite(v)) return at + "non-finite value";
     }
-    if (!(s.M_R > 0.0)) return at + "M_R must be > 0, got " + Num(s.M_R);
-    if (!(s.theta > 0.0)) return at + "theta must be > 0, got " + Num(s.theta);
-    if (s.sigma3 < 0.0) return at + "sigma3 must be >= 0, got " + Num(s.sigma3);
-    if (s.sigma_d < 0.0) return at + "sigma_d must be >= 0, got " + Num(s.sigma_d);
-    if (s.tau_oct < 0.0) return at + "tau_oct must be >= 0, got " + Num(s.tau_oct);
+    if (!(s.M_R > 0.0)) return at + "M_R must be > 0, got " + models::FormatSignificant(s.M_R);
+    if (!(s.theta > 0.0))
+      return at + "theta must be > 0, got " + models::FormatSignificant(s.theta);
+    if (s.sigma3 < 0.0)
+      return at + "sigma3 must be >= 0, got " + models::FormatSignificant(s.sigma3);
+    if (s.sigma_d < 0.0)
+      return at + "sigma_d must be >= 0, got " + models::FormatSignificant(s.sigma_d);
+    if (s.tau_oct < 0.0)
+      return at + "tau_oct must be >= 0, got " + models::FormatSignificant(s.tau_oct);
     if (NeedsPositiveShear(m) && !(s.sigma_d > 0.0 && s.tau_oct > 0.0)) {
-      return at + ToString(m) + " needs sigma_d > 0 and tau_oct > 0";
+      return at + std::string(ToString(m)) + " needs sigma_d > 0 and tau_oct > 0";
     }
   }
   return "";
@@ -226,27 +204,24 @@ ResilientPoint TriaxialPoint(double sigma3, double sigma_d, double m_r) {
   return p;
 }
 
-std::optional<ResilientModel> ResilientModelFromString(const std::string& s) {
-  for (const ModelInfo& i : Table()) {
-    if (s == i.name) return i.model;
-  }
-  return std::nullopt;
-}
-
-std::string ToString(ResilientModel m) { return Info(m).name; }
-
 const std::vector<ResilientModel>& AllResilientModels() {
   static const std::vector<ResilientModel> all = [] {
     std::vector<ResilientModel> v;
-    for (const ModelInfo& i : Table()) v.push_back(i.model);
+    for (const models::ResilientModelName& n : models::ResilientModelNames()) v.push_back(n.model);
     return v;
   }();
   return all;
 }
 
-std::vector<std::string> ResilientParameterNames(ResilientModel m) { return Info(m).parameters; }
+std::vector<std::string> ResilientParameterNames(ResilientModel m) {
+  std::vector<std::string> names;
+  for (const models::CoefficientInfo& c : models::ResilientForm(m).coefficients) {
+    names.emplace_back(c.name);
+  }
+  return names;
+}
 
-std::string NormalisingStressName(ResilientModel m) { return Info(m).normaliser; }
+std::string NormalisingStressName(ResilientModel m) { return Normaliser(m); }
 
 double PredictResilientModulus(ResilientModel m,
                                const std::vector<double>& p,
@@ -260,7 +235,7 @@ double PredictResilientModulus(ResilientModel m,
     case 5: ok = Evaluate<5>(m, p.data(), point, normalising_stress, &mr); break;
     default: break;
   }
-  return ok && p.size() == Info(m).parameters.size() ? mr : kNaN;
+  return ok && p.size() == models::ResilientForm(m).coefficients.size() ? mr : kNaN;
 }
 
 ResilientFitResult FitResilientModel(ResilientModel model,
@@ -270,7 +245,7 @@ ResilientFitResult FitResilientModel(ResilientModel model,
   ResilientFitResult out;
   out.model = model;
   out.normalising_stress = normalising_stress;
-  const std::vector<std::string> names = Info(model).parameters;
+  const std::vector<std::string> names = ResilientParameterNames(model);
   const int p = static_cast<int>(names.size());
 
   auto refused_early = [&](const std::string& reason) {
@@ -279,12 +254,12 @@ ResilientFitResult FitResilientModel(ResilientModel model,
   };
 
   const std::string invalid = InvalidData(model, points, normalising_stress);
-  if (!invalid.empty()) return refused_early(ToString(model) + ": " + invalid);
+  if (!invalid.empty()) return refused_early(std::string(ToString(model)) + ": " + invalid);
   const int p_free = p - static_cast<int>(options.fit.fixed_parameters.size());
   if (static_cast<int>(points.size()) <= p_free) {
-    return refused_early("too few points: " + std::to_string(points.size()) +
-                         " observations for " + std::to_string(p_free) +
-                         " free parameters of " + ToString(model) + " (need at least " +
+    return refused_early("too few points: " + std::to_string(points.size()) + " observations for " +
+                         std::to_string(p_free) + " free parameters of " +
+                         std::string(ToString(model)) + " (need at least " +
                          std::to_string(p_free + 1) + ")");
   }
 
@@ -296,9 +271,10 @@ ResilientFitResult FitResilientModel(ResilientModel model,
     for (const ResilientPoint& s : points) s3.push_back(s.sigma3);
     if (!Varies(s3)) {
       reasons.push_back("collinear predictors: a single confining stress (sigma3 = " +
-                        Num(s3.front()) + ") cannot separate the theta and the " +
+                        models::FormatSignificant(s3.front()) +
+                        ") cannot separate the theta and the " +
                         (model == ResilientModel::kUzan ? "sigma_d" : "tau_oct") + " terms of " +
-                        ToString(model) + "; test at several confining stresses");
+                        std::string(ToString(model)) + "; test at several confining stresses");
     }
   }
   for (std::string r : CollinearityProblems(pred.names, pred.columns,

@@ -37,6 +37,7 @@
 
 #include "calibration/curve_fit.h"
 #include "calibration/residual_space.h"
+#include "models/catalog.h"
 
 namespace calib {
 
@@ -52,15 +53,17 @@ struct ResilientPoint {
 // A triaxial point: theta and tau_oct from sigma3 and sigma_d (models/resilient.h).
 ResilientPoint TriaxialPoint(double sigma3, double sigma_d, double m_r);
 
-enum class ResilientModel { kKTheta, kUzan, kUzanEqual, kMepdg, kNchrp128a, kWitczakUzan };
-
-// "k-theta", "uzan", "uzan-equal", "mepdg", "nchrp-1-28a", "witczak-uzan".
-std::optional<ResilientModel> ResilientModelFromString(const std::string& s);
-std::string ToString(ResilientModel m);
+// The models and their names: the catalogue's enum (models/catalog.h), one string table for the
+// calibration library, the material file, the exports and the CLI: "k-theta", "uzan",
+// "uzan-equal", "mepdg", "nchrp-1-28a", "witczak-uzan".
+using models::ResilientModel;
+using models::ResilientModelFromString;
+using models::ToString;
 const std::vector<ResilientModel>& AllResilientModels();
-// Coefficient names in parameter-block order (see the table above).
+// Coefficient names in parameter-block order: the catalogue form's (see the table above).
 std::vector<std::string> ResilientParameterNames(ResilientModel m);
-// "eta" for k-theta and Uzan (paper notation), "pa" for the MEPDG family.
+// The catalogue form's normalising stress: "eta" for k-theta and Uzan (paper notation), "pa"
+// for the MEPDG family.
 std::string NormalisingStressName(ResilientModel m);
 
 // The model's M_R at a point, with coefficients p in ResilientParameterNames order.

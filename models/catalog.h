@@ -14,6 +14,8 @@
 // Spellings are stable: they are the keys of material files (DESIGN §9).
 #pragma once
 
+#include <optional>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -206,10 +208,72 @@ inline std::vector<std::string_view> FormNames(std::string_view model) {
   return names;
 }
 
+// --- The resilient models, keyed by an enum ------------------------------------------------
+// The models `ratchet calibrate` and `ratchet lab` fit to resilient moduli (calibration/
+// resilient_fit.h), one enum for the calibration library, the material file, the exports and
+// the CLI. Each is one catalogue form: the names are the catalogue's model names except
+// "uzan-equal", which is model "uzan", form "equal-exponents". The coefficient names and the
+// normalising stress are those of the form (ResilientForm).
+enum class ResilientModel { kKTheta, kUzan, kUzanEqual, kMepdg, kNchrp128a, kWitczakUzan };
+
+struct ResilientModelName {
+  ResilientModel model;
+  std::string_view name;  // as on the command line: "k-theta", "uzan-equal", ...
+  std::string_view catalog_model, catalog_form;
+};
+
+// The one string table of ResilientModel, in the order --help and messages list the models.
+inline const std::vector<ResilientModelName>& ResilientModelNames() {
+  static const std::vector<ResilientModelName> kNames = {
+      {ResilientModel::kKTheta, "k-theta", "k-theta", "normalised"},
+      {ResilientModel::kUzan, "uzan", "uzan", "normalised"},
+      {ResilientModel::kUzanEqual, "uzan-equal", "uzan", "equal-exponents"},
+      {ResilientModel::kMepdg, "mepdg", "mepdg", "normalised"},
+      {ResilientModel::kNchrp128a, "nchrp-1-28a", "nchrp-1-28a", "normalised"},
+      {ResilientModel::kWitczakUzan, "witczak-uzan", "witczak-uzan", "normalised"},
+  };
+  return kNames;
+}
+
+inline const ResilientModelName& NameOf(ResilientModel m) {
+  for (const ResilientModelName& n : ResilientModelNames()) {
+    if (n.model == m) return n;
+  }
+  return ResilientModelNames().front();
+}
+
+inline std::string_view ToString(ResilientModel m) { return NameOf(m).name; }
+
+// nullopt for a name that is not a resilient model (spellings are exact: "MEPDG" is not one).
+inline std::optional<ResilientModel> ResilientModelFromString(std::string_view s) {
+  for (const ResilientModelName& n : ResilientModelNames()) {
+    if (n.name == s) return n.model;
+  }
+  return std::nullopt;
+}
+
+// The names joined by ", " (for --help and messages).
+inline std::string ResilientModelChoices() {
+  std::string s;
+  for (const ResilientModelName& n : ResilientModelNames()) {
+    s += (s.empty() ? "" : ", ") + std::string(n.name);
+  }
+  return s;
+}
+
+// The catalogue form of a resilient model: its coefficients in parameter-block order and its
+// normalising stress (constants.front(): "eta" for k-theta and Uzan, "pa" for the MEPDG family).
+inline const FormInfo& ResilientForm(ResilientModel m) {
+  const ResilientModelName& n = NameOf(m);
+  return *FindForm(n.catalog_model, n.catalog_form);
+}
+
 // The catalogue model and form of a `ratchet calibrate --model` name: the names are the same
 // except "uzan-equal", which is model "uzan", form "equal-exponents". {"", ""} when unknown.
 inline std::pair<std::string_view, std::string_view> CatalogFormOf(std::string_view calibrate_name) {
-  if (calibrate_name == "uzan-equal") return {"uzan", "equal-exponents"};
+  if (const auto m = ResilientModelFromString(calibrate_name)) {
+    return {NameOf(*m).catalog_model, NameOf(*m).catalog_form};
+  }
   if (const FormInfo* f = DefaultForm(calibrate_name)) return {f->model, f->form};
   return {"", ""};
 }

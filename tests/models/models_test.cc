@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <functional>
+#include <set>
 
 #include "models/catalog.h"
 #include "models/fit_statistics.h"
@@ -252,6 +253,28 @@ TEST(Catalog, NamesAreUniqueAndEveryFormHasCoefficients) {
   EXPECT_EQ(models::CatalogFormOf("uzan-equal"), (std::pair<std::string_view, std::string_view>{"uzan", "equal-exponents"}));
   EXPECT_EQ(models::CatalogFormOf("mepdg").second, "normalised");
   EXPECT_EQ(models::CatalogFormOf("nope").first, "");
+}
+
+TEST(Catalog, EveryResilientModelIsOneCatalogueFormWithANormalisingStress) {
+  std::set<std::string_view> names;
+  for (const models::ResilientModelName& n : models::ResilientModelNames()) {
+    EXPECT_TRUE(names.insert(n.name).second) << n.name;
+    EXPECT_EQ(models::ResilientModelFromString(n.name), n.model) << n.name;
+    EXPECT_EQ(models::ToString(n.model), n.name);
+    const models::FormInfo* f = models::FindForm(n.catalog_model, n.catalog_form);
+    ASSERT_NE(f, nullptr) << n.name;
+    EXPECT_EQ(&models::ResilientForm(n.model), f);
+    EXPECT_TRUE(f->resilient) << n.name;
+    ASSERT_EQ(f->constants.size(), 1u) << n.name;  // eta or pa
+    EXPECT_TRUE(f->constants[0] == "eta" || f->constants[0] == "pa") << n.name;
+    EXPECT_EQ(models::CatalogFormOf(n.name),
+              (std::pair<std::string_view, std::string_view>{f->model, f->form}));
+  }
+  EXPECT_EQ(names.size(), 6u);
+  EXPECT_EQ(models::ResilientModelFromString("MEPDG"), std::nullopt);
+  EXPECT_EQ(models::ResilientModelFromString("poisson-poly"), std::nullopt);  // not resilient
+  EXPECT_EQ(models::ResilientModelChoices(),
+            "k-theta, uzan, uzan-equal, mepdg, nchrp-1-28a, witczak-uzan");
 }
 
 TEST(StudentT, QuantilesOfTheTablesAndTheClosedForms) {
