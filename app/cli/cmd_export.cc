@@ -1,13 +1,11 @@
 // ratchet export MATERIAL.yaml --format FORMAT [--out FILE]   (DESIGN §9; docs/export.md)
-#include <iostream>
+//
+// Parses the flags; the job is app/formats/export/export_file.h.
 #include <memory>
 
 #include "app/cli/commands.h"
-#include "app/formats/export/export.h"
 #include "app/cli/flag_number.h"
-#include "app/io/atomic_file.h"
-#include "app/io/output_path.h"
-#include "app/formats/material_file.h"
+#include "app/formats/export/export_file.h"
 #include "models/stress_mapping.h"
 
 namespace app {
@@ -68,8 +66,6 @@ void RegisterExport(CLI::App& cli) {
   cmd->add_option("--poisson", a->poisson, "Poisson ratio to use instead of the material's")
       ->check(FlagNumber<double>(rio::Range{-1.0, 0.5, true, true}));
   cmd->callback([a]() {
-    if (!a->out.empty()) rio::RefuseOutputOverInput(a->out, {a->material}, "--out");
-    const material::MaterialFile m = material::ReadMaterialFile(a->material);
     exporter::ExportOptions o;
     o.format = *exporter::ParseFormat(a->format);
     o.model = a->model;
@@ -82,20 +78,7 @@ void RegisterExport(CLI::App& cli) {
     o.force = a->force;
     o.program_version = Version();
     o.material_path = a->material;
-    exporter::ExportResult r;
-    try {
-      r = exporter::Export(m, o);
-    } catch (const models::ConversionRefused& e) {
-      throw CommandError("export refused: " + std::string(e.what()));
-    }
-    if (a->out.empty()) {
-      std::cout << r.text;
-      for (const auto& n : r.notes) std::cerr << "ratchet export: " << n << '\n';
-    } else {
-      rio::WriteFileAtomically(a->out, r.text);
-      std::cout << "wrote " << a->out << " (" << a->format << ")\n";
-      for (const auto& n : r.notes) std::cout << "  " << n << '\n';
-    }
+    exporter::ExportMaterialFile(o, a->out);
   });
 }
 

@@ -1,12 +1,40 @@
 // ratchet lab RECORDS.csv [--units kPa|MPa|psi] --out DIR   (DESIGN §9; docs/models.md)
-#include <iostream>
 #include <memory>
 
 #include "app/cli/commands.h"
 #include "app/records/lab_run.h"
-#include "calibration/resilient_fit.h"
+#include "models/catalog.h"
 
 namespace app {
+
+namespace {
+
+// --models: comma-separated resilient models (spaces ignored), each a calibrate model name.
+std::vector<std::string> ModelList(const std::string& list) {
+  std::vector<std::string> models;
+  std::string item;
+  for (char c : list + ",") {
+    if (c == ',') {
+      if (!item.empty()) models.push_back(item);
+      item.clear();
+    } else if (c != ' ') {
+      item += c;
+    }
+  }
+  if (models.empty()) {
+    throw CommandError("--models: the list is empty; name at least one of: " +
+                       models::ResilientModelChoices());
+  }
+  for (const std::string& m : models) {
+    if (!models::ResilientModelFromString(m)) {
+      throw CommandError("--models: '" + m + "' is not a resilient model (" +
+                         models::ResilientModelChoices() + ")");
+    }
+  }
+  return models;
+}
+
+}  // namespace
 
 void RegisterLab(CLI::App& cli) {
   auto* cmd = cli.add_subcommand(
@@ -56,40 +84,12 @@ void RegisterLab(CLI::App& cli) {
     o.protocol = a->protocol;
     o.out_dir = a->out;
     o.material_name = a->name;
-    if (models_opt->count() > 0) {
-      o.models.clear();
-      std::string item;
-      for (char c : a->models + ",") {
-        if (c == ',') {
-          if (!item.empty()) o.models.push_back(item);
-          item.clear();
-        } else if (c != ' ') {
-          item += c;
-        }
-      }
-    }
-    if (o.models.empty()) {
-      throw CommandError("--models: the list is empty; name at least one of: k-theta, uzan, "
-                         "uzan-equal, mepdg, nchrp-1-28a, witczak-uzan");
-    }
-    for (const std::string& m : o.models) {
-      if (!calib::ResilientModelFromString(m)) {
-        throw CommandError("--models: '" + m + "' is not a resilient model (k-theta, uzan, "
-                           "uzan-equal, mepdg, nchrp-1-28a, witczak-uzan)");
-      }
-    }
+    if (models_opt->count() > 0) o.models = ModelList(a->models);
     o.force = a->force;
     o.plots = !a->no_plots;
     o.program_version = Version();
     o.command_line = "ratchet lab " + a->records + " --out " + a->out;
-    const labrec::LabOutcome r = labrec::RunLab(a->records, o);
-    for (const auto& line : r.report) std::cout << line << '\n';
-    std::cout << "wrote " << a->out << " (" << r.written.size() << " files)\n";
-    if (r.attempted_fits > 0 && r.accepted_fits == 0) {
-      throw CommandError("every fit was refused (reasons above and in " + a->out +
-                             "/lab_summary.yaml): no material.yaml was written",
-                         "--force keeps fits the identifiability guard refuses, with a warning");
-    }
+    labrec::RunLabCommand(a->records, o);
   });
 }
 

@@ -20,12 +20,14 @@ add_library(ratchet_formats
   scene_file.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cc
   material_file.cc
+  material_blocks.cc
   lab_table.cc
   protocol.cc
   ${CMAKE_CURRENT_BINARY_DIR}/protocols_embedded.cc
   export/export.cc
   export/card_tree.cc
-  export/read_back.cc)
+  export/read_back.cc
+  export/export_file.cc)
 target_include_directories(ratchet_formats PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ratchet_formats PUBLIC ratchet_io dem_lab models)
 ratchet_warnings(ratchet_formats)

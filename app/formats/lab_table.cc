@@ -136,31 +136,30 @@ std::string CanonicalColumn(const std::string& cell) {
   return it == Aliases().end() ? base : it->second;
 }
 
-LabTable ParseLabTable(const std::string& raw_text, const std::string& name, const TableFormat& f) {
-  LabTable out;
-  std::string text = raw_text;
-  if (text.rfind("\xEF\xBB\xBF", 0) == 0) {
-    text.erase(0, 3);
-    out.notes.push_back("UTF-8 byte-order mark dropped");
-  }
+namespace {
+
+// The lines of `text`, without '\r' line ends.
+std::vector<std::string> SplitLines(const std::string& text) {
   std::vector<std::string> lines;
-  {
-    std::istringstream in(text);
-    for (std::string l; std::getline(in, l);) {
-      if (!l.empty() && l.back() == '\r') l.pop_back();
-      lines.push_back(l);
-    }
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) {
+    if (!l.empty() && l.back() == '\r') l.pop_back();
+    lines.push_back(l);
   }
-  // The header row: the first line naming two known columns; else the first line read.
-  int header = -1, first = -1;
+  return lines;
+}
+
+// The header row: the first line naming two known columns; else the first line read (-1 when
+// every line is skipped). A header separated by another delimiter than f's throws
+// rio::InputError saying how to read it (a European file read as ',', or the other way round).
+int FindHeader(const std::vector<std::string>& lines,
+               const std::string& name,
+               const TableFormat& f) {
+  int first = -1;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (Skipped(lines[i])) continue;
     if (first < 0) first = static_cast<int>(i);
-    if (KnownCount(lines[i], f.delimiter) >= 2) {
-      header = static_cast<int>(i);
-      break;
-    }
-    // A European file read as ',' (or the other way round): say how to read it.
+    if (KnownCount(lines[i], f.delimiter) >= 2) return static_cast<int>(i);
     for (char other : {';', '\t', ','}) {
       if (other == f.delimiter || KnownCount(lines[i], other) < 2) continue;
       std::string hint = "the header row is separated by " + DelimiterName(other) +
@@ -170,22 +169,32 @@ LabTable ParseLabTable(const std::string& raw_text, const std::string& name, con
       throw rio::InputError({{name, static_cast<int>(i) + 1, 0, "", hint}});
     }
   }
-  if (header < 0) header = first;
-  // Lines before the header row: metadata, kept and hidden from the CSV parser (as comments,
-  // so that line numbers stay those of the file).
+  return first;
+}
+
+// Lines before the header row: metadata, kept and hidden from the CSV parser (as comments, so
+// that line numbers stay those of the file).
+void KeepMetadata(int header, std::vector<std::string>* lines, LabTable* out) {
   for (int i = 0; i < header; ++i) {
-    if (Skipped(lines[static_cast<std::size_t>(i)])) continue;
-    out.metadata.push_back(Trim(lines[static_cast<std::size_t>(i)]));
-    lines[static_cast<std::size_t>(i)] = "# " + lines[static_cast<std::size_t>(i)];
+    std::string& line = (*lines)[static_cast<std::size_t>(i)];
+    if (Skipped(line)) continue;
+    out->metadata.push_back(Trim(line));
+    line = "# " + line;
   }
-  if (!out.metadata.empty()) {
-    out.notes.push_back("metadata block of " + std::to_string(out.metadata.size()) +
-                        " line(s) before the header row kept as provenance");
+  if (!out->metadata.empty()) {
+    out->notes.push_back("metadata block of " + std::to_string(out->metadata.size()) +
+                         " line(s) before the header row kept as provenance");
   }
-  // Decimal commas read as '.'-decimals, or the other way round.
+}
+
+// Decimal commas read as '.'-decimals: refused with the line and how to read them. (With ','
+// separators a decimal comma can only hide in a quoted cell, which then fails as "not a
+// number" with its line; the scan is for the other separators.)
+void RefuseDecimalCommas(const std::vector<std::string>& lines,
+                         int header,
+                         const std::string& name,
+                         const TableFormat& f) {
   static const std::regex kDecimalComma("^[+-]?[0-9]+,[0-9]+([eE][+-]?[0-9]+)?$");
-  // (With ',' separators a decimal comma can only hide in a quoted cell, which then fails as
-  // "not a number" with its line; the scan is for the other separators.)
   for (std::size_t i = static_cast<std::size_t>(std::max(header, 0)) + 1;
        f.delimiter != ',' && i < lines.size(); ++i) {
     if (Skipped(lines[i])) continue;
@@ -198,48 +207,74 @@ LabTable ParseLabTable(const std::string& raw_text, const std::string& name, con
       }
     }
   }
-  // Rewrite as ','-separated, '.'-decimal text for the CSV parser.
-  if (f.delimiter != ',' || f.decimal != '.') {
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-      if (Skipped(lines[i])) continue;
-      std::vector<std::string> cells = rio::SplitCsvLine(lines[i], f.delimiter);
-      if (static_cast<int>(i) > header && f.decimal == ',') {
-        for (auto& c : cells) {
-          for (auto& ch : c) {
-            if (ch == ',') ch = '.';
-          }
+}
+
+// Rewrites the lines as ','-separated, '.'-decimal text for the CSV parser.
+void ToPlainCsv(int header, const TableFormat& f, std::vector<std::string>* lines, LabTable* out) {
+  if (f.delimiter == ',' && f.decimal == '.') return;
+  for (std::size_t i = 0; i < lines->size(); ++i) {
+    std::string& line = (*lines)[i];
+    if (Skipped(line)) continue;
+    std::vector<std::string> cells = rio::SplitCsvLine(line, f.delimiter);
+    if (static_cast<int>(i) > header && f.decimal == ',') {
+      for (auto& c : cells) {
+        for (auto& ch : c) {
+          if (ch == ',') ch = '.';
         }
       }
-      lines[i] = rio::CsvLine(cells);
     }
-    out.notes.push_back("read with separator " + DelimiterName(f.delimiter) + " and decimal '" +
-                        std::string(1, f.decimal) + "'");
+    line = rio::CsvLine(cells);
   }
-  std::string joined;
-  for (const auto& l : lines) joined += l + "\n";
-  out.table = rio::ParseCsv(joined, name);
-  // Canonical header names and units.
+  out->notes.push_back("read with separator " + DelimiterName(f.delimiter) + " and decimal '" +
+                       std::string(1, f.decimal) + "'");
+}
+
+// Canonical header names (aliases) and units by column; a column given twice is an error.
+void CanonicalHeader(const std::string& name, LabTable* out) {
   const bool time_series = [&] {
-    for (const auto& h : out.table.header) {
+    for (const auto& h : out->table.header) {
       if (CanonicalColumn(h) == "time") return true;
     }
     return false;
   }();
   rio::DiagnosticList d;
-  for (std::string& h : out.table.header) {
+  for (std::string& h : out->table.header) {
     const auto [base, unit] = SplitUnit(h);
     std::string canon = CanonicalColumn(h);
     if (canon == "sigma3" && time_series) canon = "confining_pressure";  // a time series' confinement
-    if (out.unit.count(canon)) {
-      d.Add(name, out.table.header_line, 0, "column '" + canon + "'",
-            "appears twice in the header ('" + out.written[canon] + "' and '" + h + "')");
+    if (out->unit.count(canon)) {
+      d.Add(name,
+            out->table.header_line,
+            0,
+            "column '" + canon + "'",
+            "appears twice in the header ('" + out->written[canon] + "' and '" + h + "')");
     }
-    if (canon != base) out.notes.push_back("column '" + h + "' read as " + canon);
-    out.unit[canon] = unit;
-    out.written[canon] = h;
+    if (canon != base) out->notes.push_back("column '" + h + "' read as " + canon);
+    out->unit[canon] = unit;
+    out->written[canon] = h;
     h = canon;
   }
   d.ThrowIfAny();
+}
+
+}  // namespace
+
+LabTable ParseLabTable(const std::string& raw_text, const std::string& name, const TableFormat& f) {
+  LabTable out;
+  std::string text = raw_text;
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) {
+    text.erase(0, 3);
+    out.notes.push_back("UTF-8 byte-order mark dropped");
+  }
+  std::vector<std::string> lines = SplitLines(text);
+  const int header = FindHeader(lines, name, f);
+  KeepMetadata(header, &lines, &out);
+  RefuseDecimalCommas(lines, header, name, f);
+  ToPlainCsv(header, f, &lines, &out);
+  std::string joined;
+  for (const auto& l : lines) joined += l + "\n";
+  out.table = rio::ParseCsv(joined, name);
+  CanonicalHeader(name, &out);
   return out;
 }
 

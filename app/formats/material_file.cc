@@ -5,10 +5,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/formats/material_blocks.h"
 #include "app/io/atomic_file.h"
-#include "app/io/quoted.h"
 #include "app/io/csv.h"
 #include "app/io/diagnostics.h"
+#include "app/io/quoted.h"
 #include "app/io/yaml_reader.h"
 #include "models/student_t.h"
 
@@ -91,55 +92,88 @@ std::string JoinViews(const std::vector<std::string_view>& v) {
   return s;
 }
 
-Estimate ReadEstimate(const rio::YamlNode& n) {
-  Estimate e;
-  if (n.IsScalar()) {  // a bare number: value without a standard error
-    e.value = n.AsDouble();
-    return e;
-  }
-  if (!n.IsMap()) {
-    n.Error("expected {value: x, stderr: s} or a number");
-    return e;
-  }
-  e.value = n.RequiredDouble("value");
-  if (n.Has("stderr")) e.std_error = n.Double("stderr", e.std_error, rio::Range::AtLeast(0.0));
-  n.Finish();
-  return e;
+// The catalogue's default form of `name`, or nullptr with "unknown model" (and a guess) on n.
+const models::FormInfo* DefaultFormOf(const rio::YamlNode& n, const std::string& name) {
+  const models::FormInfo* def = models::DefaultForm(name);
+  if (def != nullptr) return def;
+  std::vector<std::string> names;
+  for (auto v : models::ModelNames()) names.emplace_back(v);
+  std::string msg =
+      "unknown model '" + name + "', expected one of: " + JoinViews(models::ModelNames());
+  const std::string guess = rio::ClosestMatch(name, names);
+  if (!guess.empty()) msg += " (did you mean '" + guess + "'?)";
+  n.Error(msg);
+  return nullptr;
 }
 
-std::optional<Interval> ReadInterval(const rio::YamlNode& parent, const std::string& key) {
-  rio::YamlNode n = parent.Child(key);
-  if (!n.IsDefined()) return std::nullopt;
-  if (!n.IsSequence() || n.Items().size() != 2) {
-    n.Error("expected [min, max]");
-    return std::nullopt;
+// The coefficients, units and constants of the form `info`.
+void ReadCoefficients(const rio::YamlNode& n, const models::FormInfo& info, ModelEntry* m) {
+  for (const models::CoefficientInfo& c : info.coefficients) {
+    rio::YamlNode cn = n.Required(std::string(c.name));
+    m->coefficients.emplace_back(std::string(c.name),
+                                 cn.IsDefined() ? ReadEstimate(cn) : Estimate{});
   }
-  const std::vector<double> v = n.AsDoubleList();
-  if (v[0] > v[1]) n.Error("min must not exceed max, got [" + rio::FormatDouble(v[0]) + ", " +
-                           rio::FormatDouble(v[1]) + "]");
-  return Interval{v[0], v[1]};
+  rio::YamlNode un = info.needs_units ? n.Required("units") : n.Child("units");
+  if (un.IsDefined()) {
+    const std::string s = un.AsString();
+    if (auto u = Units::Parse(s)) {
+      m->units = *u;
+    } else if (!s.empty()) {
+      un.Error("'" + s + "' is not one of: kPa, MPa, psi, P0");
+    }
+  }
+  for (auto c : info.constants) {
+    m->constants[std::string(c)] = n.RequiredDouble(std::string(c), rio::Range::Positive());
+  }
+  for (auto c : info.optional_constants) {
+    if (n.Has(std::string(c))) {
+      m->constants[std::string(c)] = n.Double(std::string(c), 0.0, rio::Range::Positive());
+    }
+  }
 }
 
-std::vector<std::string> ReadStringList(const rio::YamlNode& n) {
-  std::vector<std::string> out;
-  for (const rio::YamlNode& item : n.Items()) out.push_back(item.AsString());
-  return out;
+// residual_space, r2, r2_arithmetic, se_over_sy, n_points, warnings.
+void ReadFitStatistics(const rio::YamlNode& n, ModelEntry* m) {
+  m->residual_space = n.Enum("residual_space", "", {"log", "linear"});
+  if (n.Has("r2")) m->r2 = n.Double("r2", 0.0, rio::Range::Between(-1e300, 1.0));
+  if (n.Has("r2_arithmetic")) {
+    m->r2_arithmetic = n.Double("r2_arithmetic", 0.0, rio::Range::Between(-1e300, 1.0));
+  }
+  if (n.Has("se_over_sy")) m->se_over_sy = n.Double("se_over_sy", 0.0, rio::Range::AtLeast(0.0));
+  if (n.Has("n_points")) m->n_points = n.Int("n_points", 0, rio::Range::AtLeast(0));
+  if (n.Has("warnings")) m->warnings = ReadStringList(n.Child("warnings"));
+}
+
+// stress_definitions and stress_range (material_blocks.h).
+void ReadStressBlocks(const rio::YamlNode& n, ModelEntry* m) {
+  if (rio::YamlNode d = n.Child("stress_definitions"); d.IsDefined()) ReadStressDefinitions(d, m);
+  if (rio::YamlNode r = n.Child("stress_range"); r.IsDefined())
+    m->stress_range = ReadStressRange(r);
+}
+
+// covariance: p rows of p numbers (p coefficients).
+void ReadCovariance(const rio::YamlNode& n, std::size_t p, ModelEntry* m) {
+  rio::YamlNode cov = n.Child("covariance");
+  if (!cov.IsDefined()) return;
+  const std::vector<rio::YamlNode> rows = cov.Items();
+  if (cov.IsSequence() && rows.size() != p) {
+    cov.Error("expected " + std::to_string(p) + " rows (one per coefficient), got " +
+              std::to_string(rows.size()));
+  }
+  for (const rio::YamlNode& row : rows) {
+    std::vector<double> r = row.AsDoubleList();
+    if (r.size() != p) {
+      row.Error("expected " + std::to_string(p) + " numbers, got " + std::to_string(r.size()));
+    }
+    m->covariance.push_back(std::move(r));
+  }
 }
 
 ModelEntry ReadModel(const rio::YamlNode& n, const std::string& name) {
   ModelEntry m;
   m.model = name;
-  const models::FormInfo* def = models::DefaultForm(name);
-  if (def == nullptr) {
-    std::vector<std::string> names;
-    for (auto v : models::ModelNames()) names.emplace_back(v);
-    std::string msg = "unknown model '" + name + "', expected one of: " +
-                      JoinViews(models::ModelNames());
-    const std::string guess = rio::ClosestMatch(name, names);
-    if (!guess.empty()) msg += " (did you mean '" + guess + "'?)";
-    n.Error(msg);
-    return m;
-  }
+  const models::FormInfo* def = DefaultFormOf(n, name);
+  if (def == nullptr) return m;
   if (!n.IsMap()) {
     n.Error("expected a map of coefficients and fit details");
     return m;
@@ -150,77 +184,10 @@ ModelEntry ReadModel(const rio::YamlNode& n, const std::string& name) {
   const models::FormInfo* info = models::FindForm(name, m.form);
   if (info == nullptr) info = def;
   m.form = std::string(info->form);
-
-  for (const models::CoefficientInfo& c : info->coefficients) {
-    rio::YamlNode cn = n.Required(std::string(c.name));
-    m.coefficients.emplace_back(std::string(c.name), cn.IsDefined() ? ReadEstimate(cn) : Estimate{});
-  }
-
-  rio::YamlNode un = info->needs_units ? n.Required("units") : n.Child("units");
-  if (un.IsDefined()) {
-    const std::string s = un.AsString();
-    if (auto u = Units::Parse(s)) {
-      m.units = *u;
-    } else if (!s.empty()) {
-      un.Error("'" + s + "' is not one of: kPa, MPa, psi, P0");
-    }
-  }
-  for (auto c : info->constants) {
-    m.constants[std::string(c)] = n.RequiredDouble(std::string(c), rio::Range::Positive());
-  }
-  for (auto c : info->optional_constants) {
-    if (n.Has(std::string(c))) {
-      m.constants[std::string(c)] = n.Double(std::string(c), 0.0, rio::Range::Positive());
-    }
-  }
-  m.residual_space = n.Enum("residual_space", "", {"log", "linear"});
-  if (n.Has("r2")) m.r2 = n.Double("r2", 0.0, rio::Range::Between(-1e300, 1.0));
-  if (n.Has("r2_arithmetic")) {
-    m.r2_arithmetic = n.Double("r2_arithmetic", 0.0, rio::Range::Between(-1e300, 1.0));
-  }
-  if (n.Has("se_over_sy")) m.se_over_sy = n.Double("se_over_sy", 0.0, rio::Range::AtLeast(0.0));
-  if (n.Has("n_points")) m.n_points = n.Int("n_points", 0, rio::Range::AtLeast(0));
-  if (n.Has("warnings")) m.warnings = ReadStringList(n.Child("warnings"));
-
-  if (rio::YamlNode d = n.Child("stress_definitions"); d.IsDefined()) {
-    m.theta_definition = d.String("theta", "");
-    m.shear_definition = d.String("shear", "");
-    m.stress_mapping = d.String("mapping", "");
-    const std::string basis = d.Enum("basis", "", {"triaxial", "biaxial-2d"});
-    if (!basis.empty()) {
-      m.stress_basis = *models::ParseStressBasis(basis);
-    } else if (m.theta_definition.find("2D") != std::string::npos) {
-      m.stress_basis = models::StressBasis::kBiaxial2d;
-    }
-    d.Finish();
-  }
-  if (rio::YamlNode r = n.Child("stress_range"); r.IsDefined()) {
-    if (!r.IsMap()) {
-      r.Error("expected a map of [min, max] intervals");
-    } else {
-      m.stress_range.sigma3 = ReadInterval(r, "sigma3");
-      m.stress_range.sigma_d = ReadInterval(r, "sigma_d");
-      m.stress_range.theta = ReadInterval(r, "theta");
-      m.stress_range.tau_oct = ReadInterval(r, "tau_oct");
-      m.stress_range.dsigma = ReadInterval(r, "dsigma");
-      r.Finish();
-    }
-  }
-  if (rio::YamlNode cov = n.Child("covariance"); cov.IsDefined()) {
-    const std::size_t p = info->coefficients.size();
-    const std::vector<rio::YamlNode> rows = cov.Items();
-    if (cov.IsSequence() && rows.size() != p) {
-      cov.Error("expected " + std::to_string(p) + " rows (one per coefficient), got " +
-                std::to_string(rows.size()));
-    }
-    for (const rio::YamlNode& row : rows) {
-      std::vector<double> r = row.AsDoubleList();
-      if (r.size() != p) {
-        row.Error("expected " + std::to_string(p) + " numbers, got " + std::to_string(r.size()));
-      }
-      m.covariance.push_back(std::move(r));
-    }
-  }
+  ReadCoefficients(n, *info, &m);
+  ReadFitStatistics(n, &m);
+  ReadStressBlocks(n, &m);
+  ReadCovariance(n, info->coefficients.size(), &m);
   n.Finish();
   return m;
 }
@@ -245,16 +212,7 @@ MaterialFile ReadFrom(rio::YamlFile& file) {
     }
     mat.Finish();
   }
-  if (rio::YamlNode p = root.Child("provenance"); p.IsDefined()) {
-    Provenance pv;
-    pv.program = p.String("program", pv.program);
-    pv.version = p.String("version", "");
-    pv.command = p.String("command", "");
-    if (p.Has("inputs")) pv.inputs = ReadStringList(p.Child("inputs"));
-    pv.created = p.String("created", "");
-    p.Finish();
-    out.provenance = pv;
-  }
+  if (rio::YamlNode p = root.Child("provenance"); p.IsDefined()) out.provenance = ReadProvenance(p);
   rio::YamlNode models_node = root.Required("models");
   if (models_node.IsDefined()) {
     if (!models_node.IsMap()) {
@@ -268,16 +226,7 @@ MaterialFile ReadFrom(rio::YamlFile& file) {
       models_node.Finish();  // duplicate model names
     }
   }
-  if (rio::YamlNode s = root.Child("shakedown"); s.IsDefined()) {
-    Shakedown sd;
-    sd.range = s.Enum("range", "", {"A", "B", "C"});
-    if (sd.range.empty()) s.Required("range");
-    sd.eps_p_3000 = s.RequiredDouble("eps_p_3000");
-    sd.eps_p_5000 = s.RequiredDouble("eps_p_5000");
-    sd.criterion = s.String("criterion", "");
-    s.Finish();
-    out.shakedown = sd;
-  }
+  if (rio::YamlNode s = root.Child("shakedown"); s.IsDefined()) out.shakedown = ReadShakedown(s);
   root.Finish();
   file.ThrowIfErrors();
   return out;
@@ -303,11 +252,9 @@ namespace {
 // Always double-quoted (rio::DoubleQuoted), so that no value is re-typed on reading.
 std::string Q(const std::string& s) { return rio::DoubleQuoted(s); }
 
-std::string Num(double x) { return rio::FormatDouble(x); }
-
 std::string EstimateText(const Estimate& e) {
-  std::string s = "{value: " + Num(e.value);
-  if (!std::isnan(e.std_error)) s += ", stderr: " + Num(e.std_error);
+  std::string s = "{value: " + rio::FormatDouble(e.value);
+  if (!std::isnan(e.std_error)) s += ", stderr: " + rio::FormatDouble(e.std_error);
   return s + "}";
 }
 
@@ -318,7 +265,9 @@ std::string StringList(const std::vector<std::string>& v) {
 }
 
 void IntervalLine(std::ostringstream& o, const char* key, const std::optional<Interval>& i) {
-  if (i) o << "      " << key << ": [" << Num(i->min) << ", " << Num(i->max) << "]\n";
+  if (i)
+    o << "      " << key << ": [" << rio::FormatDouble(i->min) << ", " << rio::FormatDouble(i->max)
+      << "]\n";
 }
 
 }  // namespace
@@ -347,11 +296,12 @@ std::string FormatMaterialFile(const MaterialFile& m) {
       o << "    " << name << ": " << EstimateText(est) << "\n";
     }
     if (e.units) o << "    units: " << e.units->ToString() << "\n";
-    for (const auto& [name, v] : e.constants) o << "    " << name << ": " << Num(v) << "\n";
+    for (const auto& [name, v] : e.constants)
+      o << "    " << name << ": " << rio::FormatDouble(v) << "\n";
     if (!e.residual_space.empty()) o << "    residual_space: " << e.residual_space << "\n";
-    if (e.r2) o << "    r2: " << Num(*e.r2) << "\n";
-    if (e.r2_arithmetic) o << "    r2_arithmetic: " << Num(*e.r2_arithmetic) << "\n";
-    if (e.se_over_sy) o << "    se_over_sy: " << Num(*e.se_over_sy) << "\n";
+    if (e.r2) o << "    r2: " << rio::FormatDouble(*e.r2) << "\n";
+    if (e.r2_arithmetic) o << "    r2_arithmetic: " << rio::FormatDouble(*e.r2_arithmetic) << "\n";
+    if (e.se_over_sy) o << "    se_over_sy: " << rio::FormatDouble(*e.se_over_sy) << "\n";
     if (e.n_points) o << "    n_points: " << *e.n_points << "\n";
     o << "    warnings: " << StringList(e.warnings) << "\n";
     if (e.Info().resilient) {
@@ -379,7 +329,8 @@ std::string FormatMaterialFile(const MaterialFile& m) {
       o << "    covariance:\n";
       for (const auto& row : e.covariance) {
         o << "      - [";
-        for (std::size_t j = 0; j < row.size(); ++j) o << (j ? ", " : "") << Num(row[j]);
+        for (std::size_t j = 0; j < row.size(); ++j)
+          o << (j ? ", " : "") << rio::FormatDouble(row[j]);
         o << "]\n";
       }
     }
@@ -387,8 +338,8 @@ std::string FormatMaterialFile(const MaterialFile& m) {
   if (m.shakedown) {
     o << "shakedown:\n";
     o << "  range: " << m.shakedown->range << "\n";
-    o << "  eps_p_3000: " << Num(m.shakedown->eps_p_3000) << "\n";
-    o << "  eps_p_5000: " << Num(m.shakedown->eps_p_5000) << "\n";
+    o << "  eps_p_3000: " << rio::FormatDouble(m.shakedown->eps_p_3000) << "\n";
+    o << "  eps_p_5000: " << rio::FormatDouble(m.shakedown->eps_p_5000) << "\n";
     o << "  criterion: " << Q(m.shakedown->criterion) << "\n";
   }
   return o.str();

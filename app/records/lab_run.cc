@@ -4,17 +4,20 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <sstream>
 
+#include "app/formats/material_file.h"
 #include "app/io/atomic_file.h"
+#include "app/io/command_error.h"
 #include "app/io/csv.h"
 #include "app/io/plot.h"
-#include "app/formats/material_file.h"
 #include "calibration/resilient_fit.h"
 #include "models/catalog.h"
 #include "models/coefficients.h"
 #include "models/fit_statistics.h"
+#include "models/numbers.h"
 
 namespace labrec {
 
@@ -38,12 +41,6 @@ std::string Quote(const std::string& s) {
     out += c == '\n' ? ' ' : c;
   }
   return out + "\"";
-}
-
-std::string Short(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", x);
-  return buf;
 }
 
 int DeviationCount(const Reduction& r) {
@@ -144,7 +141,7 @@ FitOutcome Fit(const std::string& name,
     }
   }
   for (auto& [n, est] : e.coefficients) {
-    if (!std::isfinite(est.std_error)) est.std_error = std::numeric_limits<double>::quiet_NaN();
+    if (!std::isfinite(est.std_error)) est.std_error = models::kNaN;
   }
   out.entry = e;
   return out;
@@ -181,6 +178,109 @@ double ModelAt(const material::ModelEntry& e, double sigma3, double sigma_d) {
   return models::ResilientModulusAt(c, sigma3, sigma_d);
 }
 
+// M_R against theta, one series per confining stress (sigma3 rounded to 2 % of its value),
+// and the model of lowest AICc drawn at the same states: every model the lab fits depends on
+// sigma_d too, so it is drawn through its values at the measured (sigma3, sigma_d), not as one
+// curve in theta. Empty when no sequence is usable.
+rio::PlotSpec MrThetaPlot(const Reduction& red,
+                          const FitOutcome* best,
+                          const StressUnitShown& shown) {
+  const std::string unit(models::ToString(shown.unit));
+  rio::PlotSpec spec;
+  spec.title =
+      "Resilient modulus (AASHTO T 307, mean of the last 5 cycles)" +
+      (best ? "; lines: " + best->model + " at each sequence (lowest AICc)" : std::string());
+  spec.x_label = "bulk stress theta = sigma_d + 3 sigma_3 [" + unit + "]";
+  spec.y_label = "M_R [" + unit + "]";
+  spec.log_x = spec.log_y = true;
+  std::map<long, std::vector<const SequenceResult*>> by_s3;
+  for (const SequenceResult& s : red.sequences) {
+    if (s.usable) by_s3[std::lround(std::log(std::max(s.sigma3, 1e-12)) * 50.0)].push_back(&s);
+  }
+  for (auto& [k, seqs] : by_s3) {
+    std::sort(seqs.begin(), seqs.end(), [](const SequenceResult* x, const SequenceResult* y) {
+      return x->theta < y->theta;
+    });
+    const std::string s3 = models::FormatSignificant(seqs.front()->sigma3 * shown.factor, 4);
+    rio::PlotSeries data{"sigma_3 = " + s3 + " " + unit, {}, {}, "points", false};
+    rio::PlotSeries law{"", {}, {}, "lines", false};
+    law.title = best ? best->model + ", sigma_3 = " + s3 : "";
+    for (const SequenceResult* q : seqs) {
+      data.x.push_back(q->theta * shown.factor);
+      data.y.push_back(q->M_R * shown.factor);
+      if (best) {
+        law.x.push_back(q->theta * shown.factor);
+        law.y.push_back(ModelAt(*best->entry, q->sigma3, q->sigma_d) * shown.factor);
+      }
+    }
+    spec.series.push_back(data);
+    if (best) spec.series.push_back(law);
+  }
+  return spec;
+}
+
+// Predicted against measured M_R over the usable sequences, every accepted model, with the line
+// of equality. Empty when no model was accepted or the values do not span a range.
+rio::PlotSpec PredictedMeasuredPlot(const Reduction& red,
+                                    const std::vector<FitOutcome>& fits,
+                                    const StressUnitShown& shown) {
+  const std::string unit(models::ToString(shown.unit));
+  rio::PlotSpec pm;
+  pm.title = "Predicted against measured M_R (usable sequences)";
+  pm.x_label = "measured M_R [" + unit + "]";
+  pm.y_label = "predicted M_R [" + unit + "]";
+  double lo = 1e300, hi = 0.0;
+  for (const FitOutcome& f : fits) {
+    if (!f.entry) continue;
+    rio::PlotSeries series{
+        f.model + (f.entry->r2_arithmetic
+                       ? " (R2 = " + models::FormatSignificant(*f.entry->r2_arithmetic, 4) + ")"
+                       : ""),
+        {},
+        {},
+        "points",
+        false};
+    for (const SequenceResult& q : red.sequences) {
+      if (!q.usable) continue;
+      series.x.push_back(q.M_R * shown.factor);
+      series.y.push_back(ModelAt(*f.entry, q.sigma3, q.sigma_d) * shown.factor);
+      lo = std::min({lo, series.x.back(), series.y.back()});
+      hi = std::max({hi, series.x.back(), series.y.back()});
+    }
+    pm.series.push_back(series);
+  }
+  if (pm.series.empty() || !(hi > lo)) return {};
+  pm.series.push_back({"predicted = measured", {lo, hi}, {lo, hi}, "lines", false});
+  return pm;
+}
+
+// Permanent strain against the cumulative cycle number (DEM: gamma_p against the cycle).
+rio::PlotSpec PermanentStrainPlot(const LabRecords& rec) {
+  rio::PlotSpec spec;
+  spec.title = rec.kind == RecordKind::kDemCycles ? "Permanent deviatoric strain (DEM)"
+                                                  : "Permanent axial strain";
+  spec.x_label = "load cycles N (cumulative)";
+  spec.y_label = rec.kind == RecordKind::kDemCycles ? "gamma_p" : "eps_p";
+  rio::PlotSeries s;
+  s.title = spec.y_label;
+  s.style = "lines";
+  double n = 0.0;
+  for (const CycleRecord& c : rec.cycles) {
+    n = rec.kind == RecordKind::kDemCycles ? static_cast<double>(c.cycle) : n + 1.0;
+    s.x.push_back(n);
+    s.y.push_back(c.eps_p);
+  }
+  spec.series.push_back(s);
+  return spec;
+}
+
+void WritePlot(const rio::PlotSpec& spec, const std::string& png, LabOutcome* out) {
+  rio::WritePlot(spec, png);
+  out->written.push_back(png);
+}
+
+// DIR/mr_theta.png, DIR/predicted_measured.png, DIR/eps_p.png (lab_run.h) when they have data.
+// Axes in MPa for kPa records (moduli of 1e5 kPa read badly), else in the records' unit.
 void WritePlots(const LabRecords& rec,
                 const Reduction& red,
                 const std::vector<FitOutcome>& fits,
@@ -191,92 +291,301 @@ void WritePlots(const LabRecords& rec,
     notes->push_back("plots skipped: gnuplot not found on PATH");
     return;
   }
-  // Axes in MPa for kPa records (moduli of 1e5 kPa read badly), else in the records' unit.
   const StressUnitShown shown = Shown(rec.unit);
-  const std::string unit(models::ToString(shown.unit));
-  const FitOutcome* best = BestFit(fits);
   if (!red.sequences.empty()) {
-    rio::PlotSpec spec;
-    spec.title = "Resilient modulus (AASHTO T 307, mean of the last 5 cycles)" +
-                 (best ? "; lines: " + best->model + " at each sequence (lowest AICc)" : std::string());
-    spec.x_label = "bulk stress theta = sigma_d + 3 sigma_3 [" + unit + "]";
-    spec.y_label = "M_R [" + unit + "]";
-    spec.log_x = spec.log_y = true;
-    // One series per confining stress (sigma3 rounded to 2 % of its value), and the model drawn
-    // at the same states: every model the lab fits depends on sigma_d too, so it is drawn
-    // through its values at the measured (sigma3, sigma_d), not as one curve in theta.
-    std::map<long, std::vector<const SequenceResult*>> by_s3;
-    for (const SequenceResult& s : red.sequences) {
-      if (s.usable) by_s3[std::lround(std::log(std::max(s.sigma3, 1e-12)) * 50.0)].push_back(&s);
-    }
-    for (auto& [k, seqs] : by_s3) {
-      std::sort(seqs.begin(), seqs.end(),
-                [](const SequenceResult* x, const SequenceResult* y) { return x->theta < y->theta; });
-      rio::PlotSeries data{"sigma_3 = " + Short(seqs.front()->sigma3 * shown.factor) + " " + unit, {}, {},
-                           "points", false};
-      rio::PlotSeries law{"", {}, {}, "lines", false};
-      law.title = best ? best->model + ", sigma_3 = " + Short(seqs.front()->sigma3 * shown.factor) : "";
-      for (const SequenceResult* q : seqs) {
-        data.x.push_back(q->theta * shown.factor);
-        data.y.push_back(q->M_R * shown.factor);
-        if (best) {
-          law.x.push_back(q->theta * shown.factor);
-          law.y.push_back(ModelAt(*best->entry, q->sigma3, q->sigma_d) * shown.factor);
-        }
+    const rio::PlotSpec mr = MrThetaPlot(red, BestFit(fits), shown);
+    if (!mr.series.empty()) WritePlot(mr, dir + "/mr_theta.png", out);
+    const rio::PlotSpec pm = PredictedMeasuredPlot(red, fits, shown);
+    if (!pm.series.empty()) WritePlot(pm, dir + "/predicted_measured.png", out);
+  }
+  if (rec.has_eps_p) WritePlot(PermanentStrainPlot(rec), dir + "/eps_p.png", out);
+}
+
+// DIR/reduction.csv and DIR/mr_table.csv (lab_run.h); the usable sequences, and the count of
+// flagged ones in out->flagged_sequences.
+std::vector<const SequenceResult*> WriteReductionTables(const std::string& records_path,
+                                                        const LabOptions& o,
+                                                        const Protocol& protocol,
+                                                        const std::string& unit,
+                                                        const Reduction& red,
+                                                        LabOutcome* out) {
+  std::vector<const SequenceResult*> usable;
+  std::ostringstream t;
+  t << "# ratchet lab " << o.program_version << ": " << records_path << ", protocol "
+    << protocol.name << ", stresses and M_R in " << unit << "; M_R = mean of sigma_d/eps_r over "
+    << "the last " << protocol.last_cycles_averaged << " cycles\n";
+  t << rio::CsvLine({"sequence",
+                     "sigma3",
+                     "sigma_d",
+                     "theta",
+                     "tau_oct",
+                     "M_R",
+                     "M_R_sd",
+                     "cycles",
+                     "cycles_used",
+                     "usable",
+                     "protocol_sigma3",
+                     "protocol_sigma_d",
+                     "flags"})
+    << '\n';
+  for (const SequenceResult& s : red.sequences) {
+    t << rio::CsvLine({std::to_string(s.sequence),
+                       FormatDouble(s.sigma3),
+                       FormatDouble(s.sigma_d),
+                       FormatDouble(s.theta),
+                       FormatDouble(s.tau_oct),
+                       FormatDouble(s.M_R),
+                       FormatDouble(s.M_R_sd),
+                       std::to_string(s.cycles),
+                       std::to_string(s.cycles_used),
+                       s.usable ? "1" : "0",
+                       s.protocol ? FormatDouble(s.protocol->sigma3) : "",
+                       s.protocol ? FormatDouble(s.protocol->sigma_cyclic) : "",
+                       Join(s.flags, "; ")})
+      << '\n';
+    if (s.usable) usable.push_back(&s);
+    if (!s.flags.empty()) ++out->flagged_sequences;
+  }
+  rio::WriteFileAtomically(o.out_dir + "/reduction.csv", t.str());
+  out->written.push_back(o.out_dir + "/reduction.csv");
+  // The usable sequences only: the table `ratchet calibrate` takes.
+  std::ostringstream m;
+  m << "# ratchet lab " << o.program_version << ": usable sequences of " << records_path
+    << " (reduction.csv has all, with flags); stresses and M_R in " << unit << "\n";
+  m << rio::CsvLine({"sequence", "sigma3", "sigma_d", "theta", "tau_oct", "M_R"}) << '\n';
+  for (const SequenceResult* s : usable) {
+    m << rio::CsvLine({std::to_string(s->sequence),
+                       FormatDouble(s->sigma3),
+                       FormatDouble(s->sigma_d),
+                       FormatDouble(s->theta),
+                       FormatDouble(s->tau_oct),
+                       FormatDouble(s->M_R)})
+      << '\n';
+  }
+  rio::WriteFileAtomically(o.out_dir + "/mr_table.csv", m.str());
+  out->written.push_back(o.out_dir + "/mr_table.csv");
+  return usable;
+}
+
+// DIR/cycles.csv (lab_run.h).
+void WriteCyclesTable(const LabRecords& rec, const std::string& dir, LabOutcome* out) {
+  std::ostringstream c;
+  c << rio::CsvLine({"sequence", "cycle", "sigma3", "sigma_d", "eps_r", "eps_p", "M_R", "line"})
+    << '\n';
+  for (const CycleRecord& r : rec.cycles) {
+    c << rio::CsvLine({std::to_string(r.sequence),
+                       std::to_string(r.cycle),
+                       FormatDouble(r.sigma3),
+                       FormatDouble(r.sigma_d),
+                       FormatDouble(r.eps_r),
+                       FormatDouble(r.eps_p),
+                       FormatDouble(r.sigma_d / r.eps_r),
+                       std::to_string(r.line)})
+      << '\n';
+  }
+  rio::WriteFileAtomically(dir + "/cycles.csv", c.str());
+  out->written.push_back(dir + "/cycles.csv");
+}
+
+// Magnitude checks of the reduction (unit-like factors against the protocol, sigma_max given
+// as sigma_d) travel with every fitted model as a warning, so that an export stops on them;
+// the warning, or "" when there is none.
+std::string MagnitudeWarning(const Reduction& red) {
+  std::vector<std::string> magnitude;
+  for (const SequenceResult& s : red.sequences) {
+    for (const auto& f : s.flags) {
+      if (f.find("mixed up?") != std::string::npos ||
+          f.find("given as the cyclic") != std::string::npos) {
+        magnitude.push_back("sequence " + std::to_string(s.sequence) + ": " + f);
       }
-      spec.series.push_back(data);
-      if (best) spec.series.push_back(law);
-    }
-    if (!spec.series.empty()) {
-      const std::string png = dir + "/mr_theta.png";
-      rio::WritePlot(spec, png);
-      out->written.push_back(png);
-    }
-    // Predicted against measured, every accepted model, with the line of equality.
-    rio::PlotSpec pm;
-    pm.title = "Predicted against measured M_R (usable sequences)";
-    pm.x_label = "measured M_R [" + unit + "]";
-    pm.y_label = "predicted M_R [" + unit + "]";
-    double lo = 1e300, hi = 0.0;
-    for (const FitOutcome& f : fits) {
-      if (!f.entry) continue;
-      rio::PlotSeries series{f.model + (f.entry->r2_arithmetic ? " (R2 = " + Short(*f.entry->r2_arithmetic) + ")" : ""),
-                             {}, {}, "points", false};
-      for (const SequenceResult& q : red.sequences) {
-        if (!q.usable) continue;
-        series.x.push_back(q.M_R * shown.factor);
-        series.y.push_back(ModelAt(*f.entry, q.sigma3, q.sigma_d) * shown.factor);
-        lo = std::min({lo, series.x.back(), series.y.back()});
-        hi = std::max({hi, series.x.back(), series.y.back()});
-      }
-      pm.series.push_back(series);
-    }
-    if (!pm.series.empty() && hi > lo) {
-      pm.series.push_back({"predicted = measured", {lo, hi}, {lo, hi}, "lines", false});
-      const std::string png = dir + "/predicted_measured.png";
-      rio::WritePlot(pm, png);
-      out->written.push_back(png);
     }
   }
-  if (rec.has_eps_p) {
-    rio::PlotSpec spec;
-    spec.title = rec.kind == RecordKind::kDemCycles ? "Permanent deviatoric strain (DEM)"
-                                                    : "Permanent axial strain";
-    spec.x_label = "load cycles N (cumulative)";
-    spec.y_label = rec.kind == RecordKind::kDemCycles ? "gamma_p" : "eps_p";
-    rio::PlotSeries s;
-    s.title = spec.y_label;
-    s.style = "lines";
-    double n = 0.0;
-    for (const CycleRecord& c : rec.cycles) {
-      n = rec.kind == RecordKind::kDemCycles ? static_cast<double>(c.cycle) : n + 1.0;
-      s.x.push_back(n);
-      s.y.push_back(c.eps_p);
+  if (magnitude.empty()) return "";
+  return "magnitude check: " + std::to_string(magnitude.size()) +
+         " protocol deviation(s) by a unit-like factor or sigma_max given as sigma_d (first: " +
+         magnitude.front() +
+         "); the stresses may be in the wrong unit or column: check the "
+         "header units / --units and the deviator column (all in lab_summary.yaml)";
+}
+
+// DIR/material.yaml with the accepted fits and the shakedown range, when a fit was accepted.
+void WriteMaterial(const std::string& records_path,
+                   const LabOptions& o,
+                   const LabRecords& rec,
+                   const Reduction& red,
+                   const std::vector<FitOutcome>& fits,
+                   LabOutcome* out,
+                   std::vector<std::string>* notes) {
+  material::MaterialFile mf;
+  mf.name = o.material_name.empty() ? std::filesystem::path(records_path).stem().string() : o.material_name;
+  mf.source = records_path;
+  mf.provenance = material::Provenance{"ratchet", o.program_version, o.command_line, {records_path}, NowUtc()};
+  for (const FitOutcome& f : fits) {
+    if (f.entry) mf.models.push_back(*f.entry);
+  }
+  if (!red.shakedown.empty()) {
+    const ShakedownResult& s = red.shakedown.front();
+    mf.shakedown = material::Shakedown{std::string(models::ToString(s.range)), s.eps_p_first,
+                                       s.eps_p_last, s.criterion};
+  }
+  if (!mf.models.empty()) {
+    material::WriteMaterialFile(o.out_dir + "/material.yaml", mf);
+    out->written.push_back(o.out_dir + "/material.yaml");
+  } else if (rec.kind != RecordKind::kDemCycles) {
+    notes->push_back("no material.yaml: no fit was accepted");
+  }
+}
+
+const char* KindName(RecordKind k) {
+  return k == RecordKind::kPerCycle      ? "per-cycle"
+         : k == RecordKind::kTimeSeries  ? "time-series"
+         : k == RecordKind::kPerSequence ? "per-sequence"
+                                         : "dem-cycles";
+}
+
+// The records and protocol blocks of lab_summary.yaml.
+void SummaryInputs(const std::string& records_path,
+                   const LabOptions& o,
+                   const LabRecords& rec,
+                   const Reduction& red,
+                   const Protocol& protocol,
+                   std::ostream& y) {
+  y << "records:\n  file: " << Quote(records_path);
+  y << "\n  metadata:";
+  if (rec.metadata.empty()) y << " []";
+  for (const auto& l : rec.metadata) y << "\n    - " << Quote(l);
+  y << "\n  kind: " << KindName(rec.kind) << "\n  units: " << models::ToString(rec.unit)
+    << "\n  cycles: " << rec.cycles.size() << "\n  sequences: " << red.sequences.size() << "\n";
+  y << "protocol:\n  name: " << Quote(protocol.name) << "\n  standard: " << Quote(protocol.standard)
+    << "\n  chosen: " << (o.protocol == "auto" ? "auto (fewest deviations)" : Quote(o.protocol))
+    << "\n  note: \"tables from secondary sources: check against the standard's text\"\n";
+}
+
+// The fits block of lab_summary.yaml.
+void SummaryFits(const std::vector<FitOutcome>& fits, std::ostream& y) {
+  y << "fits:\n";
+  for (const FitOutcome& f : fits) {
+    y << "  " << f.model << ":\n    accepted: " << (f.accepted ? "true" : "false") << "\n";
+    if (!f.accepted) y << "    refusal: " << Quote(f.refusal) << "\n";
+    if (!f.entry) continue;
+    y << "    r2: " << FormatDouble(*f.entry->r2) << "\n    n_points: " << *f.entry->n_points
+      << "\n";
+    if (f.entry->r2_arithmetic)
+      y << "    r2_arithmetic: " << FormatDouble(*f.entry->r2_arithmetic) << "\n";
+    if (f.entry->se_over_sy) y << "    se_over_sy: " << FormatDouble(*f.entry->se_over_sy) << "\n";
+    if (const auto aicc = material::RelativeAicc(*f.entry))
+      y << "    aicc: " << FormatDouble(*aicc) << "\n";
+    for (std::size_t i = 0; i < f.entry->coefficients.size(); ++i) {
+      const auto& [n, e] = f.entry->coefficients[i];
+      y << "    " << n << ": {value: " << FormatDouble(e.value)
+        << ", stderr: " << FormatDouble(e.std_error);
+      if (const auto ci = f.entry->Confidence95(i)) {
+        y << ", ci95: [" << FormatDouble(ci->min) << ", " << FormatDouble(ci->max) << "]";
+      }
+      y << "}\n";
     }
-    spec.series.push_back(s);
-    const std::string png = dir + "/eps_p.png";
-    rio::WritePlot(spec, png);
-    out->written.push_back(png);
+  }
+}
+
+// DIR/lab_summary.yaml (lab_run.h): what was read, detected, flagged, skipped, fitted and
+// classified, and the files written before it.
+void WriteSummary(const std::string& records_path,
+                  const LabOptions& o,
+                  const LabRecords& rec,
+                  const Reduction& red,
+                  const Protocol& protocol,
+                  const std::vector<FitOutcome>& fits,
+                  const std::vector<std::string>& notes,
+                  LabOutcome* out) {
+  std::ostringstream y;
+  y << "# ratchet lab summary (app/records/lab_run.h)\n";
+  SummaryInputs(records_path, o, rec, red, protocol, y);
+  y << "notes:\n";
+  for (const auto& n : notes) y << "  - " << Quote(n) << "\n";
+  y << "skipped:\n";
+  for (const auto& s : rec.skipped) y << "  - " << Quote(s) << "\n";
+  y << "flags:\n";
+  for (const auto& f : red.flags) y << "  - " << Quote(f) << "\n";
+  for (const SequenceResult& s : red.sequences) {
+    for (const auto& f : s.flags) y << "  - " << Quote("sequence " + std::to_string(s.sequence) + ": " + f) << "\n";
+  }
+  SummaryFits(fits, y);
+  y << "shakedown:\n";
+  if (red.shakedown.empty()) {
+    y << "  range: null\n  note: " << Quote(red.shakedown_note) << "\n";
+  } else {
+    const ShakedownResult& s = red.shakedown.front();
+    y << "  range: " << models::ToString(s.range) << "\n  sequence: " << s.sequence
+      << "\n  eps_p_3000: " << FormatDouble(s.eps_p_first) << "\n  eps_p_5000: " << FormatDouble(s.eps_p_last)
+      << "\n  criterion: " << Quote(s.criterion) << "\n";
+  }
+  y << "outputs:\n";
+  for (const auto& w : out->written) y << "  - " << Quote(w) << "\n";
+  rio::WriteFileAtomically(o.out_dir + "/lab_summary.yaml", y.str());
+  out->written.push_back(o.out_dir + "/lab_summary.yaml");
+}
+
+// One report line of an accepted fit: coefficients with standard errors and intervals, and the
+// statistics.
+std::string FitLine(const FitOutcome& f) {
+  std::string c;
+  for (std::size_t i = 0; i < f.entry->coefficients.size(); ++i) {
+    const auto& [n, e] = f.entry->coefficients[i];
+    c += " " + n + " = " + models::FormatSignificant(e.value, 4) + " +- " +
+         models::FormatSignificant(e.std_error, 4);
+    if (const auto ci = f.entry->Confidence95(i))
+      c += " [95 % CI " + models::FormatSignificant(ci->min, 4) + ", " +
+           models::FormatSignificant(ci->max, 4) + "]";
+  }
+  std::string stats =
+      ", R2 = " + models::FormatSignificant(*f.entry->r2, 4) + " (" + f.entry->residual_space + ")";
+  if (f.entry->r2_arithmetic)
+    stats += ", arithmetic R2 = " + models::FormatSignificant(*f.entry->r2_arithmetic, 4);
+  if (f.entry->se_over_sy)
+    stats += ", Se/Sy = " + models::FormatSignificant(*f.entry->se_over_sy, 4);
+  if (const auto aicc = material::RelativeAicc(*f.entry))
+    stats += ", AICc = " + models::FormatSignificant(*aicc, 4);
+  return "  fit " + f.model + ":" + c + stats;
+}
+
+// The short report of LabOutcome::report; counts accepted fits into out->accepted_fits.
+void Report(const std::string& records_path,
+            const LabRecords& rec,
+            const Reduction& red,
+            const Protocol& protocol,
+            std::size_t usable,
+            const std::vector<FitOutcome>& fits,
+            const std::vector<std::string>& notes,
+            LabOutcome* out) {
+  out->report.push_back(records_path + ": " + std::to_string(rec.cycles.size()) + " cycles, " +
+                        std::to_string(red.sequences.size()) + " sequences (" +
+                        std::string(models::ToString(rec.unit)) + "), protocol " + protocol.name);
+  for (const auto& n : notes) out->report.push_back("  " + n);
+  if (!rec.skipped.empty())
+    out->report.push_back("  skipped " + std::to_string(rec.skipped.size()) +
+                          " row(s)/cycle(s): see lab_summary.yaml");
+  if (rec.kind != RecordKind::kDemCycles) {
+    out->report.push_back("  " + std::to_string(usable) + " sequences used for fits, " +
+                          std::to_string(out->flagged_sequences) + " flagged (see reduction.csv)");
+  }
+  for (const auto& f : red.flags) out->report.push_back("  flag: " + f);
+  for (const FitOutcome& f : fits) {
+    if (f.entry) {
+      out->report.push_back(FitLine(f));
+      ++out->accepted_fits;
+    } else {
+      out->report.push_back("  fit " + f.model + ": refused: " + f.refusal);
+    }
+  }
+  if (red.shakedown.empty()) {
+    out->report.push_back("  shakedown range: not available: " + red.shakedown_note);
+  } else {
+    const auto& s = red.shakedown.front();
+    out->report.push_back("  shakedown range " + std::string(models::ToString(s.range)) + " (" +
+                          std::string(models::Describe(s.range)) +
+                          "): eps_p(5000) - eps_p(3000) = " +
+                          models::FormatSignificant(s.eps_p_last - s.eps_p_first, 4) +
+                          "; thresholds to be checked against EN 13286-7");
   }
 }
 
@@ -316,207 +625,38 @@ LabOutcome RunLab(const std::string& records_path, const LabOptions& o) {
   std::filesystem::create_directories(o.out_dir);
   const std::string unit(models::ToString(rec.unit));
   std::vector<std::string> notes = rec.notes;
-
-  // Reduction table (also a `ratchet calibrate` table).
   std::vector<const SequenceResult*> usable;
   if (rec.kind != RecordKind::kDemCycles) {
-    std::ostringstream t;
-    t << "# ratchet lab " << o.program_version << ": " << records_path << ", protocol "
-      << protocol.name << ", stresses and M_R in " << unit << "; M_R = mean of sigma_d/eps_r over "
-      << "the last " << protocol.last_cycles_averaged << " cycles\n";
-    t << rio::CsvLine({"sequence", "sigma3", "sigma_d", "theta", "tau_oct", "M_R", "M_R_sd",
-                       "cycles", "cycles_used", "usable", "protocol_sigma3", "protocol_sigma_d",
-                       "flags"})
-      << '\n';
-    for (const SequenceResult& s : red.sequences) {
-      t << rio::CsvLine({std::to_string(s.sequence), FormatDouble(s.sigma3), FormatDouble(s.sigma_d),
-                         FormatDouble(s.theta), FormatDouble(s.tau_oct), FormatDouble(s.M_R),
-                         FormatDouble(s.M_R_sd), std::to_string(s.cycles),
-                         std::to_string(s.cycles_used), s.usable ? "1" : "0",
-                         s.protocol ? FormatDouble(s.protocol->sigma3) : "",
-                         s.protocol ? FormatDouble(s.protocol->sigma_cyclic) : "",
-                         Join(s.flags, "; ")})
-        << '\n';
-      if (s.usable) usable.push_back(&s);
-      if (!s.flags.empty()) ++out.flagged_sequences;
-    }
-    rio::WriteFileAtomically(o.out_dir + "/reduction.csv", t.str());
-    out.written.push_back(o.out_dir + "/reduction.csv");
-    // The usable sequences only: the table `ratchet calibrate` takes.
-    std::ostringstream m;
-    m << "# ratchet lab " << o.program_version << ": usable sequences of " << records_path
-      << " (reduction.csv has all, with flags); stresses and M_R in " << unit << "\n";
-    m << rio::CsvLine({"sequence", "sigma3", "sigma_d", "theta", "tau_oct", "M_R"}) << '\n';
-    for (const SequenceResult* s : usable) {
-      m << rio::CsvLine({std::to_string(s->sequence), FormatDouble(s->sigma3), FormatDouble(s->sigma_d),
-                         FormatDouble(s->theta), FormatDouble(s->tau_oct), FormatDouble(s->M_R)})
-        << '\n';
-    }
-    rio::WriteFileAtomically(o.out_dir + "/mr_table.csv", m.str());
-    out.written.push_back(o.out_dir + "/mr_table.csv");
+    usable = WriteReductionTables(records_path, o, protocol, unit, red, &out);
   }
-  {
-    std::ostringstream c;
-    c << rio::CsvLine({"sequence", "cycle", "sigma3", "sigma_d", "eps_r", "eps_p", "M_R", "line"}) << '\n';
-    for (const CycleRecord& r : rec.cycles) {
-      c << rio::CsvLine({std::to_string(r.sequence), std::to_string(r.cycle), FormatDouble(r.sigma3),
-                         FormatDouble(r.sigma_d), FormatDouble(r.eps_r), FormatDouble(r.eps_p),
-                         FormatDouble(r.sigma_d / r.eps_r), std::to_string(r.line)})
-        << '\n';
-    }
-    rio::WriteFileAtomically(o.out_dir + "/cycles.csv", c.str());
-    out.written.push_back(o.out_dir + "/cycles.csv");
-  }
-
-  // Fits.
+  WriteCyclesTable(rec, o.out_dir, &out);
   std::vector<FitOutcome> fits;
   if (rec.kind != RecordKind::kDemCycles) {
     for (const std::string& m : o.models) fits.push_back(Fit(m, usable, rec.unit, o.force));
     out.attempted_fits = static_cast<int>(fits.size());
   }
-  // Magnitude checks of the reduction (unit-like factors against the protocol, sigma_max given
-  // as sigma_d) travel with every fitted model as a warning, so that an export stops on them.
-  {
-    std::vector<std::string> magnitude;
-    for (const SequenceResult& s : red.sequences) {
-      for (const auto& f : s.flags) {
-        if (f.find("mixed up?") != std::string::npos || f.find("given as the cyclic") != std::string::npos) {
-          magnitude.push_back("sequence " + std::to_string(s.sequence) + ": " + f);
-        }
-      }
+  if (const std::string w = MagnitudeWarning(red); !w.empty()) {
+    for (FitOutcome& f : fits) {
+      if (f.entry) f.entry->warnings.push_back(w);
     }
-    if (!magnitude.empty()) {
-      const std::string w =
-          "magnitude check: " + std::to_string(magnitude.size()) +
-          " protocol deviation(s) by a unit-like factor or sigma_max given as sigma_d (first: " +
-          magnitude.front() + "); the stresses may be in the wrong unit or column: check the "
-          "header units / --units and the deviator column (all in lab_summary.yaml)";
-      for (FitOutcome& f : fits) {
-        if (f.entry) f.entry->warnings.push_back(w);
-      }
-      notes.push_back(w);
-    }
+    notes.push_back(w);
   }
-
-  // Material file.
-  material::MaterialFile mf;
-  mf.name = o.material_name.empty() ? std::filesystem::path(records_path).stem().string() : o.material_name;
-  mf.source = records_path;
-  mf.provenance = material::Provenance{"ratchet", o.program_version, o.command_line, {records_path}, NowUtc()};
-  for (const FitOutcome& f : fits) {
-    if (f.entry) mf.models.push_back(*f.entry);
-  }
-  if (!red.shakedown.empty()) {
-    const ShakedownResult& s = red.shakedown.front();
-    mf.shakedown = material::Shakedown{std::string(models::ToString(s.range)), s.eps_p_first,
-                                       s.eps_p_last, s.criterion};
-  }
-  if (!mf.models.empty()) {
-    material::WriteMaterialFile(o.out_dir + "/material.yaml", mf);
-    out.written.push_back(o.out_dir + "/material.yaml");
-  } else if (rec.kind != RecordKind::kDemCycles) {
-    notes.push_back("no material.yaml: no fit was accepted");
-  }
-
+  WriteMaterial(records_path, o, rec, red, fits, &out, &notes);
   if (o.plots) WritePlots(rec, red, fits, o.out_dir, &out, &notes);
-
-  // Summary.
-  std::ostringstream y;
-  y << "# ratchet lab summary (app/records/lab_run.h)\n";
-  y << "records:\n  file: " << Quote(records_path);
-  y << "\n  metadata:";
-  if (rec.metadata.empty()) y << " []";
-  for (const auto& l : rec.metadata) y << "\n    - " << Quote(l);
-  y << "\n  kind: "
-    << (rec.kind == RecordKind::kPerCycle      ? "per-cycle"
-        : rec.kind == RecordKind::kTimeSeries  ? "time-series"
-        : rec.kind == RecordKind::kPerSequence ? "per-sequence"
-                                               : "dem-cycles")
-    << "\n  units: " << unit << "\n  cycles: " << rec.cycles.size()
-    << "\n  sequences: " << red.sequences.size() << "\n";
-  y << "protocol:\n  name: " << Quote(protocol.name) << "\n  standard: " << Quote(protocol.standard)
-    << "\n  chosen: " << (o.protocol == "auto" ? "auto (fewest deviations)" : Quote(o.protocol))
-    << "\n  note: \"tables from secondary sources: check against the standard's text\"\n";
-  y << "notes:\n";
-  for (const auto& n : notes) y << "  - " << Quote(n) << "\n";
-  y << "skipped:\n";
-  for (const auto& s : rec.skipped) y << "  - " << Quote(s) << "\n";
-  y << "flags:\n";
-  for (const auto& f : red.flags) y << "  - " << Quote(f) << "\n";
-  for (const SequenceResult& s : red.sequences) {
-    for (const auto& f : s.flags) y << "  - " << Quote("sequence " + std::to_string(s.sequence) + ": " + f) << "\n";
-  }
-  y << "fits:\n";
-  for (const FitOutcome& f : fits) {
-    y << "  " << f.model << ":\n    accepted: " << (f.accepted ? "true" : "false") << "\n";
-    if (!f.accepted) y << "    refusal: " << Quote(f.refusal) << "\n";
-    if (f.entry) {
-      y << "    r2: " << FormatDouble(*f.entry->r2) << "\n    n_points: " << *f.entry->n_points << "\n";
-      if (f.entry->r2_arithmetic) y << "    r2_arithmetic: " << FormatDouble(*f.entry->r2_arithmetic) << "\n";
-      if (f.entry->se_over_sy) y << "    se_over_sy: " << FormatDouble(*f.entry->se_over_sy) << "\n";
-      if (const auto aicc = material::RelativeAicc(*f.entry)) y << "    aicc: " << FormatDouble(*aicc) << "\n";
-      for (std::size_t i = 0; i < f.entry->coefficients.size(); ++i) {
-        const auto& [n, e] = f.entry->coefficients[i];
-        y << "    " << n << ": {value: " << FormatDouble(e.value) << ", stderr: " << FormatDouble(e.std_error);
-        if (const auto ci = f.entry->Confidence95(i)) {
-          y << ", ci95: [" << FormatDouble(ci->min) << ", " << FormatDouble(ci->max) << "]";
-        }
-        y << "}\n";
-      }
-    }
-  }
-  y << "shakedown:\n";
-  if (red.shakedown.empty()) {
-    y << "  range: null\n  note: " << Quote(red.shakedown_note) << "\n";
-  } else {
-    const ShakedownResult& s = red.shakedown.front();
-    y << "  range: " << models::ToString(s.range) << "\n  sequence: " << s.sequence
-      << "\n  eps_p_3000: " << FormatDouble(s.eps_p_first) << "\n  eps_p_5000: " << FormatDouble(s.eps_p_last)
-      << "\n  criterion: " << Quote(s.criterion) << "\n";
-  }
-  y << "outputs:\n";
-  for (const auto& w : out.written) y << "  - " << Quote(w) << "\n";
-  rio::WriteFileAtomically(o.out_dir + "/lab_summary.yaml", y.str());
-  out.written.push_back(o.out_dir + "/lab_summary.yaml");
-
-  // Report.
-  out.report.push_back(records_path + ": " + std::to_string(rec.cycles.size()) + " cycles, " +
-                       std::to_string(red.sequences.size()) + " sequences (" + unit + "), protocol " +
-                       protocol.name);
-  for (const auto& n : notes) out.report.push_back("  " + n);
-  if (!rec.skipped.empty()) out.report.push_back("  skipped " + std::to_string(rec.skipped.size()) + " row(s)/cycle(s): see lab_summary.yaml");
-  if (rec.kind != RecordKind::kDemCycles) {
-    out.report.push_back("  " + std::to_string(usable.size()) + " sequences used for fits, " +
-                         std::to_string(out.flagged_sequences) + " flagged (see reduction.csv)");
-  }
-  for (const auto& f : red.flags) out.report.push_back("  flag: " + f);
-  for (const FitOutcome& f : fits) {
-    if (f.entry) {
-      std::string c;
-      for (std::size_t i = 0; i < f.entry->coefficients.size(); ++i) {
-        const auto& [n, e] = f.entry->coefficients[i];
-        c += " " + n + " = " + Short(e.value) + " +- " + Short(e.std_error);
-        if (const auto ci = f.entry->Confidence95(i)) c += " [95 % CI " + Short(ci->min) + ", " + Short(ci->max) + "]";
-      }
-      std::string stats = ", R2 = " + Short(*f.entry->r2) + " (" + f.entry->residual_space + ")";
-      if (f.entry->r2_arithmetic) stats += ", arithmetic R2 = " + Short(*f.entry->r2_arithmetic);
-      if (f.entry->se_over_sy) stats += ", Se/Sy = " + Short(*f.entry->se_over_sy);
-      if (const auto aicc = material::RelativeAicc(*f.entry)) stats += ", AICc = " + Short(*aicc);
-      out.report.push_back("  fit " + f.model + ":" + c + stats);
-      ++out.accepted_fits;
-    } else {
-      out.report.push_back("  fit " + f.model + ": refused: " + f.refusal);
-    }
-  }
-  if (red.shakedown.empty()) {
-    out.report.push_back("  shakedown range: not available: " + red.shakedown_note);
-  } else {
-    const auto& s = red.shakedown.front();
-    out.report.push_back("  shakedown range " + std::string(models::ToString(s.range)) + " (" +
-                         std::string(models::Describe(s.range)) + "): eps_p(5000) - eps_p(3000) = " +
-                         Short(s.eps_p_last - s.eps_p_first) + "; thresholds to be checked against EN 13286-7");
-  }
+  WriteSummary(records_path, o, rec, red, protocol, fits, notes, &out);
+  Report(records_path, rec, red, protocol, usable.size(), fits, notes, &out);
   return out;
+}
+
+void RunLabCommand(const std::string& records_path, const LabOptions& o) {
+  const LabOutcome r = RunLab(records_path, o);
+  for (const auto& line : r.report) std::cout << line << '\n';
+  std::cout << "wrote " << o.out_dir << " (" << r.written.size() << " files)\n";
+  if (r.attempted_fits > 0 && r.accepted_fits == 0) {
+    throw app::CommandError("every fit was refused (reasons above and in " + o.out_dir +
+                                "/lab_summary.yaml): no material.yaml was written",
+                            "--force keeps fits the identifiability guard refuses, with a warning");
+  }
 }
 
 }  // namespace labrec

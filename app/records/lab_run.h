@@ -46,6 +46,10 @@ struct LabOutcome {
 // Throws rio::InputError for bad records, std::runtime_error when an output cannot be written.
 LabOutcome RunLab(const std::string& records_path, const LabOptions& options);
 
+// The job of `ratchet lab`: RunLab, its report and "wrote DIR (N files)" on stdout; when every
+// fit attempted was refused, app::CommandError (the outputs are written, no material.yaml).
+void RunLabCommand(const std::string& records_path, const LabOptions& options);
+
 // The protocol the reduction of `records` deviates least from (t307-base or t307-subgrade);
 // detected sequences of `records` are aligned with it (AlignSequences).
 Protocol BestMatchingProtocol(LabRecords* records);

@@ -1,5 +1,4 @@
 #include "app/records/records.h"
-#include "app/formats/lab_table.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +7,10 @@
 #include <numeric>
 #include <set>
 
+#include "app/formats/lab_table.h"
 #include "app/io/csv.h"
 #include "app/io/diagnostics.h"
+#include "models/numbers.h"
 #include "models/resilient.h"
 
 namespace labrec {
@@ -17,12 +18,6 @@ namespace labrec {
 namespace {
 
 using models::StressUnit;
-
-std::string Num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", x);
-  return buf;
-}
 
 // The table with canonical column names and the units by column name (app/formats/lab_table.h).
 using Columns = LabTable;
@@ -200,23 +195,32 @@ double AreaToSquareMetre(const std::string& u, bool* ok) {
   return 1.0;
 }
 
-LabRecords TimeSeries(const Columns& c, const RecordOptions& o) {
-  const rio::CsvTable& t = c.table;
-  LabRecords rec;
-  rec.file = t.file;
-  rec.kind = RecordKind::kTimeSeries;
-  rec.has_eps_p = true;
-  rio::DiagnosticList d;
-  const bool by_load = !t.HasColumn("axial_stress");
-  const bool by_deformation = !t.HasColumn("axial_strain");
+// Which columns a time series gives its stress and strain by (docs/models.md).
+struct SeriesLayout {
+  bool by_load = false;         // axial stress from load / area (no axial_stress column)
+  bool by_deformation = false;  // axial strain from deformation / length (no axial_strain)
   // Two LVDTs (deformation_1, deformation_2) are averaged; their resilient deformations are
   // compared per cycle (flag above 10 % apart, docs/models.md).
-  const bool two_lvdt = by_deformation && !t.HasColumn("deformation") &&
-                        t.HasColumn("deformation_1") && t.HasColumn("deformation_2");
+  bool two_lvdt = false;
+  bool has_seq = false;  // a sequence column (else sequences are detected)
+};
+
+SeriesLayout LayoutOf(const rio::CsvTable& t) {
+  SeriesLayout l;
+  l.by_load = !t.HasColumn("axial_stress");
+  l.by_deformation = !t.HasColumn("axial_strain");
+  l.two_lvdt = l.by_deformation && !t.HasColumn("deformation") && t.HasColumn("deformation_1") &&
+               t.HasColumn("deformation_2");
+  l.has_seq = t.HasColumn("sequence");
+  return l;
+}
+
+void RequireSeriesColumns(const rio::CsvTable& t, const SeriesLayout& l) {
+  rio::DiagnosticList d;
   std::vector<std::string> need = {"time", "confining_pressure"};
-  if (by_load) need.insert(need.end(), {"load", "area"});
-  if (by_deformation) {
-    if (two_lvdt) {
+  if (l.by_load) need.insert(need.end(), {"load", "area"});
+  if (l.by_deformation) {
+    if (l.two_lvdt) {
       need.insert(need.end(), {"deformation_1", "deformation_2", "length"});
     } else {
       need.insert(need.end(), {"deformation", "length"});
@@ -224,11 +228,24 @@ LabRecords TimeSeries(const Columns& c, const RecordOptions& o) {
   }
   rio::RequireColumns(t, need, &d);
   d.ThrowIfAny();
+}
+
+// The factors that turn the recorded columns into the file's stress unit and a dimensionless
+// strain: load / area * load_to_unit is a stress in `unit`; strain_factor * axial_strain.
+struct SeriesUnits {
+  StressUnit unit = StressUnit::kKPa;
+  double load_to_unit = 1.0;
+  double strain_factor = 1.0;
+};
+
+SeriesUnits ResolveSeriesUnits(const Columns& c, const SeriesLayout& l, const RecordOptions& o) {
+  const rio::CsvTable& t = c.table;
+  rio::DiagnosticList d;
+  SeriesUnits u;
   std::vector<std::string> stress_cols = {"confining_pressure"};
-  if (!by_load) stress_cols.push_back("axial_stress");
-  rec.unit = ResolveStressUnit(c, stress_cols, o, &d);
-  double load_to_unit = 1.0;  // load / area * this = stress in rec.unit
-  if (by_load) {
+  if (!l.by_load) stress_cols.push_back("axial_stress");
+  u.unit = ResolveStressUnit(c, stress_cols, o, &d);
+  if (l.by_load) {
     bool ok1 = false, ok2 = false;
     const double fl = LoadToNewton(c.unit.at("load"), &ok1);
     const double fa = AreaToSquareMetre(c.unit.at("area"), &ok2);
@@ -240,10 +257,9 @@ LabRecords TimeSeries(const Columns& c, const RecordOptions& o) {
       d.Add(t.file, t.header_line, 0, "column 'area'",
             "needs its unit in the header: area [mm2], area [m2] or area [in2]");
     }
-    load_to_unit = fl / fa / 1000.0 / models::KPaPer(rec.unit);  // N/m^2 -> kPa -> unit
+    u.load_to_unit = fl / fa / 1000.0 / models::KPaPer(u.unit);  // N/m^2 -> kPa -> unit
   }
-  double strain_factor = 1.0;
-  if (by_deformation) {
+  if (l.by_deformation) {
     for (const char* col : {"deformation", "deformation_1", "deformation_2"}) {
       if (!t.HasColumn(col)) continue;
       if (c.unit.at(col) != c.unit.at("length")) {
@@ -253,179 +269,293 @@ LabRecords TimeSeries(const Columns& c, const RecordOptions& o) {
       }
     }
   } else {
-    strain_factor = StrainFactor(c, "axial_strain", &d);
+    u.strain_factor = StrainFactor(c, "axial_strain", &d);
   }
   d.ThrowIfAny();
-  const bool has_seq = t.HasColumn("sequence");
+  return u;
+}
 
+// The samples of a time series, in time order: time [s], axial (deviator) stress q and
+// confining stress s3 in the file's unit, axial strain eps (dimensionless; eps1, eps2 the two
+// LVDTs' strains, 0 with one), sequence number (0 without the column), CSV line.
+struct Samples {
   std::vector<double> time, q, eps, s3, eps1, eps2;
   std::vector<int> seq, line;
+  std::size_t size() const { return time.size(); }
+};
+
+Samples ReadSamples(const rio::CsvTable& t,
+                    const SeriesLayout& l,
+                    const SeriesUnits& u,
+                    const RecordOptions& o,
+                    LabRecords* rec) {
+  rio::DiagnosticList d;
+  Samples s;
   RowReader rr(t, o.skip_bad_rows);
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const double ti = rr.Get(r, "time");
     const double conf = rr.Get(r, "confining_pressure", rio::Range::AtLeast(0.0));
-    const double qi = by_load ? rr.Get(r, "load") * load_to_unit / rr.Get(r, "area", rio::Range::Positive())
-                              : rr.Get(r, "axial_stress");
+    const double qi =
+        l.by_load ? rr.Get(r, "load") * u.load_to_unit / rr.Get(r, "area", rio::Range::Positive())
+                  : rr.Get(r, "axial_stress");
     double e1 = 0.0, e2 = 0.0;
-    if (two_lvdt) {
+    if (l.two_lvdt) {
       const double len = rr.Get(r, "length", rio::Range::Positive());
       e1 = rr.Get(r, "deformation_1") / len;
       e2 = rr.Get(r, "deformation_2") / len;
     }
-    const double ei = two_lvdt ? 0.5 * (e1 + e2)
-                      : by_deformation
+    const double ei = l.two_lvdt ? 0.5 * (e1 + e2)
+                      : l.by_deformation
                           ? rr.Get(r, "deformation") / rr.Get(r, "length", rio::Range::Positive())
-                          : strain_factor * rr.Get(r, "axial_strain");
-    const double si = has_seq ? rr.Get(r, "sequence", kWhole) : 0.0;
-    if (!rr.EndRow(&rec.skipped)) continue;
-    if (!time.empty() && ti <= time.back()) {
-      d.Add(t.file, t.lines[r], 0, "column 'time'",
-            "must increase, got " + Num(ti) + " after " + Num(time.back()));
+                          : u.strain_factor * rr.Get(r, "axial_strain");
+    const double si = l.has_seq ? rr.Get(r, "sequence", kWhole) : 0.0;
+    if (!rr.EndRow(&rec->skipped)) continue;
+    if (!s.time.empty() && ti <= s.time.back()) {
+      d.Add(t.file,
+            t.lines[r],
+            0,
+            "column 'time'",
+            "must increase, got " + models::FormatSignificant(ti, 4) + " after " +
+                models::FormatSignificant(s.time.back(), 4));
       continue;
     }
-    time.push_back(ti);
-    q.push_back(qi);
-    eps.push_back(ei);
-    eps1.push_back(e1);
-    eps2.push_back(e2);
-    s3.push_back(conf);
-    seq.push_back(static_cast<int>(si));
-    line.push_back(t.lines[r]);
+    s.time.push_back(ti);
+    s.q.push_back(qi);
+    s.eps.push_back(ei);
+    s.eps1.push_back(e1);
+    s.eps2.push_back(e2);
+    s.s3.push_back(conf);
+    s.seq.push_back(static_cast<int>(si));
+    s.line.push_back(t.lines[r]);
   }
   rr.ThrowIfErrors();
   d.ThrowIfAny();
-  const std::size_t n = time.size();
-  if (n < 10) throw rio::InputError(t.file, "too few samples to detect load cycles");
+  return s;
+}
 
-  // Pulses: samples above rest + threshold (peak - rest) over a moving window. A first pass with
-  // window_s finds the cycle period P; the second uses a window of 1.1 P, which holds one rest
-  // and one peak but never the neighbouring pulse, so that a step in amplitude between sequences
-  // cannot hide the last pulse of the smaller one.
-  // Noise floor: pulses smaller than 20 x the median sample-to-sample change (the rest noise,
-  // as pulses cover a small part of each cycle) or 0.1 % of the largest stress are noise.
+// The median of `v` (the upper one for an even count); reorders v.
+double UpperMedian(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+// The first sample of each load pulse: a pulse is a run of samples above
+// rest + threshold (peak - rest), rest and peak the extremes of q over a window of `window`
+// seconds centred on the sample, and only where peak - rest exceeds the noise floor.
+std::vector<std::size_t> PulseStarts(const Samples& s,
+                                     double window,
+                                     double threshold,
+                                     double floor_q) {
+  const std::size_t n = s.size();
+  const std::vector<double>& q = s.q;
+  std::vector<char> high(n, 0);
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (s.time[lo] < s.time[i] - 0.5 * window) ++lo;
+    while (hi + 1 < n && s.time[hi + 1] <= s.time[i] + 0.5 * window) ++hi;
+    double mn = q[lo], mx = q[lo];
+    for (std::size_t j = lo; j <= hi; ++j) {
+      mn = std::min(mn, q[j]);
+      mx = std::max(mx, q[j]);
+    }
+    high[i] = (mx - mn) > floor_q && q[i] > mn + threshold * (mx - mn);
+  }
+  std::vector<std::size_t> st;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (high[i] && (i == 0 || !high[i - 1])) st.push_back(i);
+  }
+  return st;
+}
+
+// The median time between successive pulse starts (at least two starts).
+double MedianPeriod(const Samples& s, const std::vector<std::size_t>& st) {
+  std::vector<double> periods;
+  for (std::size_t k = 0; k + 1 < st.size(); ++k)
+    periods.push_back(s.time[st[k + 1]] - s.time[st[k]]);
+  return UpperMedian(periods);
+}
+
+// Load pulses and the cycle period. A first pass with window_s finds the cycle period P; the
+// second uses a window of 1.1 P, which holds one rest and one peak but never the neighbouring
+// pulse, so that a step in amplitude between sequences cannot hide the last pulse of the
+// smaller one. Noise floor: pulses smaller than 20 x the median sample-to-sample change (the
+// rest noise, as pulses cover a small part of each cycle) or 0.1 % of the largest stress are
+// noise. Fewer than two pulses throw rio::InputError.
+struct Pulses {
+  std::vector<std::size_t> starts;  // first sample above the threshold, per pulse
+  std::vector<std::size_t> onset;   // where each cycle begins (see CycleOnsets)
+  double period = 0.0;              // median cycle period [s]
+};
+
+Pulses DetectPulses(const Samples& s, const RecordOptions& o, const std::string& file) {
+  const std::size_t n = s.size();
   double qmax = 0.0;
-  for (double x : q) qmax = std::max(qmax, std::fabs(x));
+  for (double x : s.q) qmax = std::max(qmax, std::fabs(x));
   std::vector<double> steps;
-  for (std::size_t i = 1; i < n; ++i) steps.push_back(std::fabs(q[i] - q[i - 1]));
-  std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
-  const double floor_q = std::max(1e-3 * qmax, 20.0 * steps[steps.size() / 2]);
-  const auto detect = [&](double window) {
-    std::vector<char> high(n, 0);
-    std::size_t lo = 0, hi = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      while (time[lo] < time[i] - 0.5 * window) ++lo;
-      while (hi + 1 < n && time[hi + 1] <= time[i] + 0.5 * window) ++hi;
-      double mn = q[lo], mx = q[lo];
-      for (std::size_t j = lo; j <= hi; ++j) {
-        mn = std::min(mn, q[j]);
-        mx = std::max(mx, q[j]);
-      }
-      high[i] = (mx - mn) > floor_q && q[i] > mn + o.pulse_threshold * (mx - mn);
-    }
-    std::vector<std::size_t> st;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (high[i] && (i == 0 || !high[i - 1])) st.push_back(i);
-    }
-    return st;
-  };
-  const auto median_period = [&](const std::vector<std::size_t>& st) {
-    std::vector<double> periods;
-    for (std::size_t k = 0; k + 1 < st.size(); ++k) periods.push_back(time[st[k + 1]] - time[st[k]]);
-    std::nth_element(periods.begin(), periods.begin() + static_cast<long>(periods.size() / 2), periods.end());
-    return periods[periods.size() / 2];
-  };
-  std::vector<std::size_t> starts = detect(o.window_s);
-  if (starts.size() >= 2) starts = detect(1.1 * median_period(starts));
-  if (starts.size() < 2) {
-    throw rio::InputError(t.file, "found " + std::to_string(starts.size()) +
-                                      " load pulse(s) in the time series: cannot detect cycles");
+  for (std::size_t i = 1; i < n; ++i) steps.push_back(std::fabs(s.q[i] - s.q[i - 1]));
+  const double floor_q = std::max(1e-3 * qmax, 20.0 * UpperMedian(steps));
+  Pulses p;
+  p.starts = PulseStarts(s, o.window_s, o.pulse_threshold, floor_q);
+  if (p.starts.size() >= 2) {
+    p.starts = PulseStarts(s, 1.1 * MedianPeriod(s, p.starts), o.pulse_threshold, floor_q);
   }
-  const double median = median_period(starts);
+  if (p.starts.size() < 2) {
+    throw rio::InputError(file,
+                          "found " + std::to_string(p.starts.size()) +
+                              " load pulse(s) in the time series: cannot detect cycles");
+  }
+  p.period = MedianPeriod(s, p.starts);
   // A cycle runs from the onset of its pulse (walking back from the first sample above the
-  // threshold while the stress falls, i.e. to the rest level) to the sample before the next onset.
-  std::vector<std::size_t> onset(starts.size());
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    std::size_t j = starts[k];
-    const std::size_t limit = k > 0 ? starts[k - 1] + 1 : 0;
-    while (j > limit && q[j - 1] < q[j]) --j;
-    onset[k] = j;
+  // threshold while the stress falls, i.e. to the rest level) to the sample before the next
+  // onset.
+  p.onset.resize(p.starts.size());
+  for (std::size_t k = 0; k < p.starts.size(); ++k) {
+    std::size_t j = p.starts[k];
+    const std::size_t limit = k > 0 ? p.starts[k - 1] + 1 : 0;
+    while (j > limit && s.q[j - 1] < s.q[j]) --j;
+    p.onset[k] = j;
   }
-  const double eps0 = eps[0];
-  int lvdt_disagree = 0, lvdt_first = -1;
-  int current_seq = -1;
-  double sum3 = 0.0, sumd = 0.0;
-  int in_seq = 0;
-  long cycle_no = 0;
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    const std::size_t a = onset[k];
-    const std::size_t b = k + 1 < starts.size() ? onset[k + 1] - 1 : n - 1;  // inclusive
-    if (k + 1 == starts.size() && time[b] - time[a] < 0.8 * median) {
-      rec.skipped.push_back(t.file + ":" + std::to_string(line[a]) +
-                            ": last load cycle incomplete (" + Num(time[b] - time[a]) + " s of " +
-                            Num(median) + " s recorded) (cycle excluded)");
+  return p;
+}
+
+// The cycle of samples [a, b] (inclusive), its peak at `peak`. Rest after unloading: the last
+// 10 % of the cycle. Its mean stress is the contact stress (sigma_d = peak - contact, the
+// cyclic stress of T 307) and its mean strain the strain after recovery (eps_r = peak strain -
+// that, eps_p = that - the first sample's strain). sigma3 is the mean over the cycle.
+CycleRecord ReduceCycle(const Samples& s, std::size_t a, std::size_t b, std::size_t peak) {
+  const std::size_t tail = std::max<std::size_t>(1, (b - a + 1) / 10);
+  double eps_end = 0.0, q_rest = 0.0, conf = 0.0;
+  for (std::size_t j = b + 1 - tail; j <= b; ++j) {
+    eps_end += s.eps[j];
+    q_rest += s.q[j];
+  }
+  eps_end /= static_cast<double>(tail);
+  q_rest /= static_cast<double>(tail);
+  for (std::size_t j = a; j <= b; ++j) conf += s.s3[j];
+  conf /= static_cast<double>(b - a + 1);
+  CycleRecord cy;
+  cy.sigma3 = conf;
+  cy.sigma_d = s.q[peak] - q_rest;
+  cy.eps_r = s.eps[peak] - eps_end;
+  cy.eps_p = eps_end - s.eps[0];
+  cy.line = s.line[a];
+  return cy;
+}
+
+// Two LVDTs: true when their resilient deformations over cycle [a, b] (peak at `peak`) differ
+// by more than 10 % of their mean.
+bool LvdtsDisagree(const Samples& s, std::size_t a, std::size_t b, std::size_t peak) {
+  const std::size_t tail = std::max<std::size_t>(1, (b - a + 1) / 10);
+  double end1 = 0.0, end2 = 0.0;
+  for (std::size_t j = b + 1 - tail; j <= b; ++j) {
+    end1 += s.eps1[j];
+    end2 += s.eps2[j];
+  }
+  const double r1 = s.eps1[peak] - end1 / static_cast<double>(tail);
+  const double r2 = s.eps2[peak] - end2 / static_cast<double>(tail);
+  const double mean = 0.5 * (r1 + r2);
+  return mean > 0.0 && std::fabs(r1 - r2) > 0.1 * mean;
+}
+
+// Numbers cycles within sequences. With a sequence column a cycle's sequence is the column's
+// value at its peak; without, a new sequence starts when sigma3 or sigma_d of a cycle differs
+// from the running mean of the current sequence by more than `change` (a fraction).
+class SequenceCounter {
+ public:
+  SequenceCounter(bool has_seq, double change) : has_seq_(has_seq), change_(change) {}
+
+  // Sets cy->sequence and cy->cycle; `column` is the sequence column's value at the peak.
+  void Assign(int column, CycleRecord* cy) {
+    int s = column;
+    if (!has_seq_) {
+      const bool change =
+          in_seq_ > 0 &&
+          (std::fabs(cy->sigma3 - sum3_ / in_seq_) > change_ * std::max(sum3_ / in_seq_, 1e-12) ||
+           std::fabs(cy->sigma_d - sumd_ / in_seq_) > change_ * (sumd_ / in_seq_));
+      s = current_ < 0 ? 0 : (change ? current_ + 1 : current_);
+    }
+    if (s != current_) {
+      current_ = s;
+      sum3_ = sumd_ = 0.0;
+      in_seq_ = 0;
+      cycle_no_ = 0;
+    }
+    sum3_ += cy->sigma3;
+    sumd_ += cy->sigma_d;
+    ++in_seq_;
+    cy->sequence = s;
+    cy->cycle = ++cycle_no_;
+  }
+
+ private:
+  bool has_seq_;
+  double change_;
+  int current_ = -1;
+  double sum3_ = 0.0, sumd_ = 0.0;
+  int in_seq_ = 0;
+  long cycle_no_ = 0;
+};
+
+// The cycles of the detected pulses into rec->cycles; an incomplete last cycle and cycles
+// with eps_r <= 0 are excluded and listed in rec->skipped. Returns the count of cycles whose
+// two LVDTs disagree and, in *first, the line of the first (-1 when none).
+int CollectCycles(const Samples& s,
+                  const Pulses& p,
+                  const SeriesLayout& l,
+                  const RecordOptions& o,
+                  const std::string& file,
+                  LabRecords* rec,
+                  int* first) {
+  const std::size_t n = s.size();
+  int disagree = 0;
+  *first = -1;
+  SequenceCounter counter(l.has_seq, o.sequence_change);
+  for (std::size_t k = 0; k < p.starts.size(); ++k) {
+    const std::size_t a = p.onset[k];
+    const std::size_t b = k + 1 < p.starts.size() ? p.onset[k + 1] - 1 : n - 1;  // inclusive
+    if (k + 1 == p.starts.size() && s.time[b] - s.time[a] < 0.8 * p.period) {
+      rec->skipped.push_back(
+          file + ":" + std::to_string(s.line[a]) + ": last load cycle incomplete (" +
+          models::FormatSignificant(s.time[b] - s.time[a], 4) + " s of " +
+          models::FormatSignificant(p.period, 4) + " s recorded) (cycle excluded)");
       break;
     }
     std::size_t peak = a;
     for (std::size_t j = a; j <= b; ++j) {
-      if (q[j] > q[peak]) peak = j;
+      if (s.q[j] > s.q[peak]) peak = j;
     }
-    // Rest after unloading: the last 10 % of the cycle. Its mean stress is the contact stress
-    // (sigma_d = peak - contact, the cyclic stress of T 307) and its mean strain the strain after
-    // recovery (eps_r = peak strain - that, eps_p = that - the first sample's strain).
-    const std::size_t tail = std::max<std::size_t>(1, (b - a + 1) / 10);
-    double eps_end = 0.0, q_rest = 0.0, conf = 0.0;
-    for (std::size_t j = b + 1 - tail; j <= b; ++j) {
-      eps_end += eps[j];
-      q_rest += q[j];
+    CycleRecord cy = ReduceCycle(s, a, b, peak);
+    if (l.two_lvdt && LvdtsDisagree(s, a, b, peak)) {
+      if (disagree++ == 0) *first = s.line[a];
     }
-    eps_end /= static_cast<double>(tail);
-    q_rest /= static_cast<double>(tail);
-    for (std::size_t j = a; j <= b; ++j) conf += s3[j];
-    conf /= static_cast<double>(b - a + 1);
-    CycleRecord cy;
-    cy.sigma3 = conf;
-    cy.sigma_d = q[peak] - q_rest;
-    cy.eps_r = eps[peak] - eps_end;
-    cy.eps_p = eps_end - eps0;
-    cy.line = line[a];
-    if (two_lvdt) {
-      double end1 = 0.0, end2 = 0.0;
-      for (std::size_t j = b + 1 - tail; j <= b; ++j) {
-        end1 += eps1[j];
-        end2 += eps2[j];
-      }
-      const double r1 = eps1[peak] - end1 / static_cast<double>(tail);
-      const double r2 = eps2[peak] - end2 / static_cast<double>(tail);
-      const double mean = 0.5 * (r1 + r2);
-      if (mean > 0.0 && std::fabs(r1 - r2) > 0.1 * mean) ++lvdt_disagree;
-      if (mean > 0.0 && std::fabs(r1 - r2) > 0.1 * mean && lvdt_first < 0) lvdt_first = line[a];
-    }
-    int s = seq[peak];
-    if (!has_seq) {
-      const bool change = in_seq > 0 &&
-                          (std::fabs(cy.sigma3 - sum3 / in_seq) > o.sequence_change * std::max(sum3 / in_seq, 1e-12) ||
-                           std::fabs(cy.sigma_d - sumd / in_seq) > o.sequence_change * (sumd / in_seq));
-      s = current_seq < 0 ? 0 : (change ? current_seq + 1 : current_seq);
-    }
-    if (s != current_seq) {
-      current_seq = s;
-      sum3 = sumd = 0.0;
-      in_seq = 0;
-      cycle_no = 0;
-    }
-    sum3 += cy.sigma3;
-    sumd += cy.sigma_d;
-    ++in_seq;
-    cy.sequence = s;
-    cy.cycle = ++cycle_no;
+    counter.Assign(s.seq[peak], &cy);
     if (!(cy.eps_r > 0.0)) {
-      rec.skipped.push_back(t.file + ":" + std::to_string(cy.line) + ": detected cycle with resilient strain " +
-                            Num(cy.eps_r) + " <= 0 (cycle excluded)");
+      rec->skipped.push_back(file + ":" + std::to_string(cy.line) +
+                             ": detected cycle with resilient strain " +
+                             models::FormatSignificant(cy.eps_r, 4) + " <= 0 (cycle excluded)");
       continue;
     }
-    rec.cycles.push_back(cy);
+    rec->cycles.push_back(cy);
   }
-  if (two_lvdt) {
+  return disagree;
+}
+
+LabRecords TimeSeries(const Columns& c, const RecordOptions& o) {
+  const rio::CsvTable& t = c.table;
+  LabRecords rec;
+  rec.file = t.file;
+  rec.kind = RecordKind::kTimeSeries;
+  rec.has_eps_p = true;
+  const SeriesLayout l = LayoutOf(t);
+  RequireSeriesColumns(t, l);
+  const SeriesUnits u = ResolveSeriesUnits(c, l, o);
+  rec.unit = u.unit;
+  const Samples s = ReadSamples(t, l, u, o, &rec);
+  if (s.size() < 10) throw rio::InputError(t.file, "too few samples to detect load cycles");
+  const Pulses p = DetectPulses(s, o, t.file);
+  int lvdt_first = -1;
+  const int lvdt_disagree = CollectCycles(s, p, l, o, t.file, &rec, &lvdt_first);
+  if (l.two_lvdt) {
     rec.notes.push_back("two LVDTs (deformation_1, deformation_2) averaged");
     if (lvdt_disagree > 0) {
       rec.flags.push_back("LVDTs disagree: the resilient deformations of deformation_1 and "
@@ -434,13 +564,14 @@ LabRecords TimeSeries(const Columns& c, const RecordOptions& o) {
                           std::to_string(lvdt_first) + " (a tilted specimen or a slipping clamp?)");
     }
   }
-  rec.sequences_detected = !has_seq;
+  rec.sequences_detected = !l.has_seq;
   std::set<int> seqs;
   for (const auto& cy : rec.cycles) seqs.insert(cy.sequence);
-  rec.notes.push_back("time series: detected " + std::to_string(rec.cycles.size()) + " load cycles in " +
-                      std::to_string(seqs.size()) + " sequences (" +
-                      (has_seq ? "from the sequence column" : "numbered from 0 in order of appearance") +
-                      "); cycle period " + Num(median) + " s");
+  rec.notes.push_back(
+      "time series: detected " + std::to_string(rec.cycles.size()) + " load cycles in " +
+      std::to_string(seqs.size()) + " sequences (" +
+      (l.has_seq ? "from the sequence column" : "numbered from 0 in order of appearance") +
+      "); cycle period " + models::FormatSignificant(p.period, 4) + " s");
   return rec;
 }
 
@@ -561,8 +692,11 @@ int AlignSequences(LabRecords* records, const Protocol& protocol) {
 
 std::string DescribeCriteria(const models::ShakedownCriteria& c) {
   return "Werkmeister et al. 2001 / EN 13286-7 (thresholds from secondary sources, to be checked "
-         "against the standard): eps_p(" + Num(c.last_cycle) + ") - eps_p(" + Num(c.first_cycle) +
-         ") < " + Num(c.a_b_limit) + " range A, <= " + Num(c.b_c_limit) + " range B, above range C";
+         "against the standard): eps_p(" +
+         models::FormatSignificant(c.last_cycle, 4) + ") - eps_p(" +
+         models::FormatSignificant(c.first_cycle, 4) + ") < " +
+         models::FormatSignificant(c.a_b_limit, 4) +
+         " range A, <= " + models::FormatSignificant(c.b_c_limit, 4) + " range B, above range C";
 }
 
 namespace {
@@ -584,14 +718,18 @@ std::optional<ShakedownResult> ShakedownFromSeries(const std::vector<double>& cy
   if (cycles.empty() || cycles.back() < criteria.last_cycle) {
     if (why) {
       *why = "the permanent strain is recorded up to cycle " +
-             (cycles.empty() ? std::string("0") : Num(cycles.back())) + "; the shakedown range needs cycle " +
-             Num(criteria.last_cycle) + " (a single-stage test of at least " + Num(criteria.last_cycle) +
-             " cycles)";
+             (cycles.empty() ? std::string("0") : models::FormatSignificant(cycles.back(), 4)) +
+             "; the shakedown range needs cycle " +
+             models::FormatSignificant(criteria.last_cycle, 4) +
+             " (a single-stage test of at least " +
+             models::FormatSignificant(criteria.last_cycle, 4) + " cycles)";
     }
     return std::nullopt;
   }
   if (cycles.front() > criteria.first_cycle) {
-    if (why) *why = "the permanent strain is not recorded at cycle " + Num(criteria.first_cycle);
+    if (why)
+      *why = "the permanent strain is not recorded at cycle " +
+             models::FormatSignificant(criteria.first_cycle, 4);
     return std::nullopt;
   }
   for (std::size_t i = 1; i < cycles.size(); ++i) {
@@ -612,13 +750,15 @@ namespace {
 
 // "off by" text with the psi/kPa and MPa/kPa factors recognised.
 std::string Deviation(const std::string& what, double got, double want, const std::string& unit) {
-  std::string s = what + " " + Num(got) + " " + unit + " vs protocol " + Num(want) + " " + unit +
-                  " (" + (got >= want ? "+" : "") + Num(100.0 * (got / want - 1.0)) + " %)";
+  std::string s = what + " " + models::FormatSignificant(got, 4) + " " + unit + " vs protocol " +
+                  models::FormatSignificant(want, 4) + " " + unit + " (" +
+                  (got >= want ? "+" : "") +
+                  models::FormatSignificant(100.0 * (got / want - 1.0), 4) + " %)";
   const double ratio = got / want;
   for (double f : {models::kKPaPerPsi, 1000.0}) {
     if (std::fabs(ratio / f - 1.0) < 0.05 || std::fabs(ratio * f - 1.0) < 0.05) {
-      s += ": a factor of " + Num(f) + " - " + (f == 1000.0 ? "MPa and kPa" : "psi and kPa") +
-           " mixed up?";
+      s += ": a factor of " + models::FormatSignificant(f, 4) + " - " +
+           (f == 1000.0 ? "MPa and kPa" : "psi and kPa") + " mixed up?";
     }
   }
   return s;
@@ -665,7 +805,8 @@ void CompareWithProtocol(SequenceResult* r, const Protocol& protocol, double f, 
       // T 307: sigma_cyclic = 0.9 sigma_max (contact stress 0.1 sigma_max). A deviator at the
       // protocol's sigma_max is the maximum axial stress given in place of the cyclic one.
       if (pu.sigma_max > 0.0 && std::fabs(r->sigma_d - pu.sigma_max) <= tol(pu.sigma_max)) {
-        dev += ": sigma_d equals the protocol's sigma_max = " + Num(pu.sigma_max) + " " + unit +
+        dev += ": sigma_d equals the protocol's sigma_max = " +
+               models::FormatSignificant(pu.sigma_max, 4) + " " + unit +
                " - the maximum axial stress given as the cyclic deviator? (sigma_cyclic = 0.9 "
                "sigma_max)";
       }
@@ -678,149 +819,203 @@ void CompareWithProtocol(SequenceResult* r, const Protocol& protocol, double f, 
 
 }  // namespace
 
-Reduction Reduce(const LabRecords& records, const Protocol& protocol) {
-  Reduction red;
-  const models::ShakedownCriteria criteria;
-  // Group rows by sequence, in order of first appearance; note separated blocks.
+namespace {
+
+// The cycle records grouped by sequence, in order of first appearance.
+struct Groups {
   std::vector<int> order;
   std::map<int, std::vector<const CycleRecord*>> by_seq;
+};
+
+// Groups the cycles; a sequence that appears again after other sequences is flagged in *flags.
+Groups GroupBySequence(const std::vector<CycleRecord>& cycles, std::vector<std::string>* flags) {
+  Groups g;
   int previous = -1;
   std::set<int> closed;
-  for (const CycleRecord& c : records.cycles) {
+  for (const CycleRecord& c : cycles) {
     if (c.sequence != previous) {
       if (closed.count(c.sequence)) {
-        red.flags.push_back("sequence " + std::to_string(c.sequence) + " appears again at line " +
-                            std::to_string(c.line) + " after other sequences");
+        flags->push_back("sequence " + std::to_string(c.sequence) + " appears again at line " +
+                         std::to_string(c.line) + " after other sequences");
       }
       if (previous >= 0) closed.insert(previous);
       previous = c.sequence;
     }
-    if (!by_seq.count(c.sequence)) order.push_back(c.sequence);
-    by_seq[c.sequence].push_back(&c);
+    if (!g.by_seq.count(c.sequence)) g.order.push_back(c.sequence);
+    g.by_seq[c.sequence].push_back(&c);
   }
+  return g;
+}
 
-  if (records.kind == RecordKind::kDemCycles) {
+// A DEM cycles table: one permanent-strain series, the shakedown range only.
+void ReduceDemCycles(const LabRecords& records,
+                     const models::ShakedownCriteria& criteria,
+                     Reduction* red) {
+  std::vector<double> n, e;
+  for (const auto& c : records.cycles) {
+    n.push_back(static_cast<double>(c.cycle));
+    e.push_back(c.eps_p);
+  }
+  std::string why;
+  if (auto s = ShakedownFromSeries(n, e, criteria, &why)) {
+    red->shakedown.push_back(*s);
+  } else {
+    red->shakedown_note = why;
+  }
+}
+
+// A per-sequence summary: the rows are the reduction, M_R as given, standing for the
+// protocol's last cycles. `f` and `unit` as for CompareWithProtocol.
+void ReducePerSequence(const LabRecords& records,
+                       const Protocol& protocol,
+                       double f,
+                       const std::string& unit,
+                       Reduction* red) {
+  for (const SequenceSummary& q : records.summaries) {
+    SequenceResult r;
+    r.sequence = q.sequence;
+    const ProtocolSequence* p = protocol.Find(q.sequence);
+    r.cycles = q.cycles > 0 ? q.cycles : (p ? p->cycles : 0);
+    r.cycles_used = protocol.last_cycles_averaged;
+    r.sigma3 = q.sigma3;
+    r.sigma_d = q.sigma_d;
+    r.theta = models::BulkStressTriaxial(r.sigma3, r.sigma_d);
+    r.tau_oct = models::OctahedralShearTriaxial(r.sigma_d);
+    r.M_R = q.M_R;
+    r.M_R_sd = std::isnan(q.M_R_sd) ? 0.0 : q.M_R_sd;
+    CompareWithProtocol(&r, protocol, f, unit);
+    red->sequences.push_back(std::move(r));
+  }
+  std::string missing;
+  for (const ProtocolSequence& p : protocol.sequences) {
+    bool have = false;
+    for (const auto& q : records.summaries) have = have || q.sequence == p.sequence;
+    if (!have && !p.conditioning())
+      missing += (missing.empty() ? "" : ", ") + std::to_string(p.sequence);
+  }
+  if (!missing.empty())
+    red->flags.push_back("protocol sequences missing from the records: " + missing);
+  red->shakedown_note = "a per-sequence summary has no permanent strain per cycle";
+}
+
+// Duplicate cycle numbers and gaps in the numbering of one sequence's rows, as flags.
+void FlagCycleNumbering(const std::vector<const CycleRecord*>& rows, SequenceResult* r) {
+  std::set<long> seen;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (!seen.insert(rows[i]->cycle).second) {
+      r->flags.push_back("duplicate cycle " + std::to_string(rows[i]->cycle) + " (line " +
+                         std::to_string(rows[i]->line) + ")");
+    } else if (i > 0 && rows[i]->cycle != rows[i - 1]->cycle + 1) {
+      r->flags.push_back("cycle " + std::to_string(rows[i]->cycle) + " follows cycle " +
+                         std::to_string(rows[i - 1]->cycle) + " (line " +
+                         std::to_string(rows[i]->line) + ")");
+    }
+  }
+}
+
+// One sequence of per-cycle records (AASHTO T 307): M_R the mean of sigma_d / eps_r over the
+// last `last_n` cycles, its sample standard deviation, the mean stresses over those cycles;
+// a sequence with fewer cycles is flagged and not usable.
+SequenceResult ReduceSequence(int sequence,
+                              const std::vector<const CycleRecord*>& rows,
+                              int last_n) {
+  SequenceResult r;
+  r.sequence = sequence;
+  r.cycles = static_cast<long>(rows.size());
+  FlagCycleNumbering(rows, &r);
+  r.cycles_used = static_cast<int>(std::min<long>(last_n, r.cycles));
+  std::vector<double> mr;
+  double s3 = 0.0, sd = 0.0;
+  for (std::size_t i = rows.size() - static_cast<std::size_t>(r.cycles_used); i < rows.size();
+       ++i) {
+    mr.push_back(rows[i]->sigma_d / rows[i]->eps_r);
+    s3 += rows[i]->sigma3;
+    sd += rows[i]->sigma_d;
+  }
+  const double k = static_cast<double>(r.cycles_used);
+  r.sigma3 = s3 / k;
+  r.sigma_d = sd / k;
+  r.theta = models::BulkStressTriaxial(r.sigma3, r.sigma_d);
+  r.tau_oct = models::OctahedralShearTriaxial(r.sigma_d);
+  r.M_R = std::accumulate(mr.begin(), mr.end(), 0.0) / k;
+  double ss = 0.0;
+  for (double x : mr) ss += (x - r.M_R) * (x - r.M_R);
+  r.M_R_sd = mr.size() > 1 ? std::sqrt(ss / (k - 1.0)) : 0.0;
+  r.eps_p_end = rows.back()->eps_p;
+  if (r.cycles_used < last_n) {
+    r.usable = false;
+    r.flags.push_back("only " + std::to_string(r.cycles) + " cycle(s): M_R needs the last " +
+                      std::to_string(last_n) + " (excluded from fits)");
+  }
+  return r;
+}
+
+// The shakedown range of each sequence long enough (permanent strain recorded), or the note
+// why there is none; `longest` is the longest sequence's cycle count.
+void ShakedownOfSequences(const LabRecords& records,
+                          const Groups& g,
+                          long longest,
+                          const models::ShakedownCriteria& criteria,
+                          Reduction* red) {
+  if (!records.has_eps_p) {
+    red->shakedown_note = "no permanent strain (eps_p) in the records";
+    return;
+  }
+  std::string why;
+  for (int s : g.order) {
     std::vector<double> n, e;
-    for (const auto& c : records.cycles) {
-      n.push_back(static_cast<double>(c.cycle));
-      e.push_back(c.eps_p);
+    for (const CycleRecord* c : g.by_seq.at(s)) {
+      n.push_back(static_cast<double>(c->cycle));
+      e.push_back(c->eps_p);
     }
-    std::string why;
-    if (auto s = ShakedownFromSeries(n, e, criteria, &why)) {
-      red.shakedown.push_back(*s);
-    } else {
-      red.shakedown_note = why;
+    if (auto sh = ShakedownFromSeries(n, e, criteria, &why)) {
+      sh->sequence = s;
+      red->shakedown.push_back(*sh);
     }
+  }
+  if (red->shakedown.empty()) {
+    red->shakedown_note = "no sequence reaches cycle " +
+                          models::FormatSignificant(criteria.last_cycle, 4) +
+                          " (longest: " + std::to_string(longest) +
+                          " cycles); the shakedown range needs a single-stage test of at least " +
+                          models::FormatSignificant(criteria.last_cycle, 4) + " cycles";
+  }
+}
+
+}  // namespace
+
+Reduction Reduce(const LabRecords& records, const Protocol& protocol) {
+  Reduction red;
+  const models::ShakedownCriteria criteria;
+  const Groups g = GroupBySequence(records.cycles, &red.flags);
+  if (records.kind == RecordKind::kDemCycles) {
+    ReduceDemCycles(records, criteria, &red);
     return red;
   }
-
   const double f = models::StressFactor(protocol.unit, records.unit);
   const std::string unit(models::ToString(records.unit));
-  const int last_n = protocol.last_cycles_averaged;
   if (records.kind == RecordKind::kPerSequence) {
-    // The rows are the reduction: M_R as given, standing for the protocol's last cycles.
-    for (const SequenceSummary& q : records.summaries) {
-      SequenceResult r;
-      r.sequence = q.sequence;
-      const ProtocolSequence* p = protocol.Find(q.sequence);
-      r.cycles = q.cycles > 0 ? q.cycles : (p ? p->cycles : 0);
-      r.cycles_used = last_n;
-      r.sigma3 = q.sigma3;
-      r.sigma_d = q.sigma_d;
-      r.theta = models::BulkStressTriaxial(r.sigma3, r.sigma_d);
-      r.tau_oct = models::OctahedralShearTriaxial(r.sigma_d);
-      r.M_R = q.M_R;
-      r.M_R_sd = std::isnan(q.M_R_sd) ? 0.0 : q.M_R_sd;
-      CompareWithProtocol(&r, protocol, f, unit);
-      red.sequences.push_back(std::move(r));
-    }
-    std::string missing;
-    for (const ProtocolSequence& p : protocol.sequences) {
-      bool have = false;
-      for (const auto& q : records.summaries) have = have || q.sequence == p.sequence;
-      if (!have && !p.conditioning()) missing += (missing.empty() ? "" : ", ") + std::to_string(p.sequence);
-    }
-    if (!missing.empty()) red.flags.push_back("protocol sequences missing from the records: " + missing);
-    red.shakedown_note = "a per-sequence summary has no permanent strain per cycle";
+    ReducePerSequence(records, protocol, f, unit, &red);
     return red;
   }
   long longest = 0;
-  for (int s : order) {
-    const auto& rows = by_seq[s];
-    SequenceResult r;
-    r.sequence = s;
-    r.cycles = static_cast<long>(rows.size());
+  for (int s : g.order) {
+    SequenceResult r = ReduceSequence(s, g.by_seq.at(s), protocol.last_cycles_averaged);
     longest = std::max(longest, r.cycles);
-    // Cycle numbering: duplicates and gaps.
-    std::set<long> seen;
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (!seen.insert(rows[i]->cycle).second) {
-        r.flags.push_back("duplicate cycle " + std::to_string(rows[i]->cycle) + " (line " +
-                          std::to_string(rows[i]->line) + ")");
-      } else if (i > 0 && rows[i]->cycle != rows[i - 1]->cycle + 1) {
-        r.flags.push_back("cycle " + std::to_string(rows[i]->cycle) + " follows cycle " +
-                          std::to_string(rows[i - 1]->cycle) + " (line " +
-                          std::to_string(rows[i]->line) + ")");
-      }
-    }
-    r.cycles_used = static_cast<int>(std::min<long>(last_n, r.cycles));
-    std::vector<double> mr;
-    double s3 = 0.0, sd = 0.0;
-    for (std::size_t i = rows.size() - static_cast<std::size_t>(r.cycles_used); i < rows.size(); ++i) {
-      mr.push_back(rows[i]->sigma_d / rows[i]->eps_r);
-      s3 += rows[i]->sigma3;
-      sd += rows[i]->sigma_d;
-    }
-    const double k = static_cast<double>(r.cycles_used);
-    r.sigma3 = s3 / k;
-    r.sigma_d = sd / k;
-    r.theta = models::BulkStressTriaxial(r.sigma3, r.sigma_d);
-    r.tau_oct = models::OctahedralShearTriaxial(r.sigma_d);
-    r.M_R = std::accumulate(mr.begin(), mr.end(), 0.0) / k;
-    double ss = 0.0;
-    for (double x : mr) ss += (x - r.M_R) * (x - r.M_R);
-    r.M_R_sd = mr.size() > 1 ? std::sqrt(ss / (k - 1.0)) : 0.0;
-    r.eps_p_end = rows.back()->eps_p;
-    if (r.cycles_used < last_n) {
-      r.usable = false;
-      r.flags.push_back("only " + std::to_string(r.cycles) + " cycle(s): M_R needs the last " +
-                        std::to_string(last_n) + " (excluded from fits)");
-    }
     CompareWithProtocol(&r, protocol, f, unit);
     red.sequences.push_back(std::move(r));
   }
   // Protocol sequences absent from the records.
   std::string missing;
   for (const ProtocolSequence& p : protocol.sequences) {
-    if (by_seq.count(p.sequence)) continue;
+    if (g.by_seq.count(p.sequence)) continue;
     if (!missing.empty()) missing += ", ";
     missing += std::to_string(p.sequence);
   }
   if (!missing.empty()) {
     red.flags.push_back("protocol sequences missing from the records: " + missing);
   }
-  // Shakedown: sequences long enough.
-  if (records.has_eps_p) {
-    std::string why;
-    for (int s : order) {
-      std::vector<double> n, e;
-      for (const CycleRecord* c : by_seq[s]) {
-        n.push_back(static_cast<double>(c->cycle));
-        e.push_back(c->eps_p);
-      }
-      if (auto sh = ShakedownFromSeries(n, e, criteria, &why)) {
-        sh->sequence = s;
-        red.shakedown.push_back(*sh);
-      }
-    }
-    if (red.shakedown.empty()) {
-      red.shakedown_note = "no sequence reaches cycle " + Num(criteria.last_cycle) + " (longest: " +
-                           std::to_string(longest) + " cycles); the shakedown range needs a "
-                           "single-stage test of at least " + Num(criteria.last_cycle) + " cycles";
-    }
-  } else {
-    red.shakedown_note = "no permanent strain (eps_p) in the records";
-  }
+  ShakedownOfSequences(records, g, longest, criteria, &red);
   return red;
 }
 

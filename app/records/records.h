@@ -26,19 +26,19 @@
 // deviates from the protocol, is truncated or has too few cycles is flagged in its result.
 #pragma once
 
-#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "app/formats/lab_table.h"
 #include "app/formats/protocol.h"
+#include "models/numbers.h"
 #include "models/permanent.h"
 #include "models/units.h"
 
 namespace labrec {
 
-inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using models::kNaN;  // "not recorded" (models/numbers.h)
 
 struct CycleRecord {
   int sequence = 0;

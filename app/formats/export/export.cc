@@ -64,8 +64,6 @@ namespace {
 using models::ModelCoefficients;
 using models::StressUnit;
 
-std::string Num(double x) { return rio::FormatDouble(x); }
-
 // For messages: 6 significant digits.
 std::string Short(double x) {
   char buf[32];
@@ -223,8 +221,9 @@ std::optional<std::pair<double, double>> State(const ExportOptions& o, StressUni
   const StressUnit from = o.state_units.value_or(unit);
   const double f = models::StressFactor(from, unit);
   if (!(*o.sigma3 >= 0.0) || !(*o.sigma_d > 0.0)) {
-    Bad(o, "the stress state needs sigma3 >= 0 and sigma_d > 0, got sigma3 = " + Num(*o.sigma3) +
-               ", sigma_d = " + Num(*o.sigma_d));
+    Bad(o,
+        "the stress state needs sigma3 >= 0 and sigma_d > 0, got sigma3 = " +
+            rio::FormatDouble(*o.sigma3) + ", sigma_d = " + rio::FormatDouble(*o.sigma_d));
   }
   return std::make_pair(*o.sigma3 * f, *o.sigma_d * f);
 }
@@ -380,8 +379,9 @@ void CheckPlausible(const ModelCoefficients& card, const material::ModelEntry& s
   const models::FormInfo& info = card.Info();
   for (std::size_t i = 0; i < card.values.size(); ++i) {
     if (!std::isfinite(card.values[i])) {
-      Bad(o, std::string(info.coefficients[i].name) + " = " + Num(card.values[i]) +
-                 " is not a finite number: nothing can be exported");
+      Bad(o,
+          std::string(info.coefficients[i].name) + " = " + rio::FormatDouble(card.values[i]) +
+              " is not a finite number: nothing can be exported");
     }
   }
   if (!(card.values[0] > 0.0)) {
@@ -428,7 +428,7 @@ std::optional<double> Poisson(const material::MaterialFile& m,
                               StressUnit unit,
                               std::vector<std::string>* notes) {
   if (o.poisson_ratio) {
-    notes->push_back("Poisson ratio " + Num(*o.poisson_ratio) + " from --poisson");
+    notes->push_back("Poisson ratio " + rio::FormatDouble(*o.poisson_ratio) + " from --poisson");
     return o.poisson_ratio;
   }
   if (m.poisson_ratio) return m.poisson_ratio->value;
@@ -437,8 +437,9 @@ std::optional<double> Poisson(const material::MaterialFile& m,
     if (auto st = State(o, unit)) {
       const ModelCoefficients c = models::ConvertUnits(ToCoefficients(*p), unit);
       const double nu = models::PolynomialAt(c, st->second);
-      notes->push_back("Poisson ratio " + Num(nu) + " from poisson-poly at sigma_d = " +
-                       Num(st->second) + " " + std::string(models::ToString(unit)));
+      notes->push_back("Poisson ratio " + rio::FormatDouble(nu) +
+                       " from poisson-poly at sigma_d = " + rio::FormatDouble(st->second) + " " +
+                       std::string(models::ToString(unit)));
       return nu;
     }
   }
@@ -454,7 +455,8 @@ double RequirePoisson(const material::MaterialFile& m,
     Bad(o, "no Poisson ratio: the material file has no material.poisson_ratio (nor a physical "
            "poisson-poly model with a stress state); give --poisson");
   }
-  if (!(*nu > -1.0 && *nu < 0.5)) Bad(o, "Poisson ratio must be in (-1, 0.5), got " + Num(*nu));
+  if (!(*nu > -1.0 && *nu < 0.5))
+    Bad(o, "Poisson ratio must be in (-1, 0.5), got " + rio::FormatDouble(*nu));
   return *nu;
 }
 
@@ -466,7 +468,7 @@ class KeyValueWriter {
     for (std::string line; std::getline(lines, line);) out_ << "# " << line << '\n';
   }
   void Put(const std::string& key, const std::string& value) { out_ << key << " = " << value << '\n'; }
-  void Put(const std::string& key, double value) { Put(key, Num(value)); }
+  void Put(const std::string& key, double value) { Put(key, rio::FormatDouble(value)); }
   void Text(const std::string& key, const std::string& value) {
     std::string q = "\"";
     for (char c : value) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
@@ -577,8 +579,8 @@ ExportResult GtPave(const material::MaterialFile& m, const ExportOptions& o) {
   w.Put("K2", k2);
   w.Put("K3", k3);
   w.Put("poisson_ratio", nu);
-  w.Raw("NLCARD " + std::to_string(kt ? kGtPaveKTheta : kGtPaveUzan) + " " + Num(k1) + " " +
-        Num(k2) + " " + Num(k3) + " " + Num(nu));
+  w.Raw("NLCARD " + std::to_string(kt ? kGtPaveKTheta : kGtPaveUzan) + " " + rio::FormatDouble(k1) +
+        " " + rio::FormatDouble(k2) + " " + rio::FormatDouble(k3) + " " + rio::FormatDouble(nu));
   res.text = w.str();
   return res;
 }
@@ -635,12 +637,12 @@ ExportResult DesignModulus(const material::MaterialFile& m, const ExportOptions&
   CheckPlausible(c, *e, unit, o, &res.notes);
   const double mr = models::ResilientModulusAt(c, state->first, state->second);
   if (!(std::isfinite(mr) && mr > 0.0)) {
-    Bad(o, "M_R = " + Num(mr) + " at the design state: not a usable modulus");
+    Bad(o, "M_R = " + rio::FormatDouble(mr) + " at the design state: not a usable modulus");
   }
   const double nu = RequirePoisson(m, o, unit, &res.notes);
-  res.notes.push_back("M_R = " + Num(mr) + " " + std::string(models::ToString(unit)) + " from " +
-                      e->model + " at sigma3 = " + Num(state->first) + ", sigma_d = " +
-                      Num(state->second));
+  res.notes.push_back("M_R = " + rio::FormatDouble(mr) + " " + std::string(models::ToString(unit)) +
+                      " from " + e->model + " at sigma3 = " + rio::FormatDouble(state->first) +
+                      ", sigma_d = " + rio::FormatDouble(state->second));
   const auto& rng = e->stress_range;
   if (rng.sigma3 && rng.sigma_d && e->units) {
     const double f = models::StressFactor(e->units->unit, unit);
@@ -891,7 +893,7 @@ ExportResult Csv(const material::MaterialFile& m, const ExportOptions& o) {
     for (const auto& [k, v] : e.constants) {
       if (!ref_name.empty()) ref_name += ';', ref_value += ';';
       ref_name += k;
-      ref_value += Num(v);
+      ref_value += rio::FormatDouble(v);
     }
     std::string warnings;
     for (const auto& w : e.warnings) {
@@ -899,15 +901,24 @@ ExportResult Csv(const material::MaterialFile& m, const ExportOptions& o) {
       warnings += w;
     }
     for (std::size_t i = 0; i < e.coefficients.size(); ++i) {
-      out << rio::CsvLine({m.name, e.model, e.form, e.coefficients[i].first,
-                           Num(e.coefficients[i].second.value),
-                           Num(e.coefficients[i].second.std_error), models::CoefficientUnit(c, i),
-                           e.units ? e.units->ToString() : "", ref_name, ref_value,
-                           e.residual_space, e.r2 ? Num(*e.r2) : "",
-                           e.n_points ? std::to_string(*e.n_points) : "", warnings,
+      out << rio::CsvLine({m.name,
+                           e.model,
+                           e.form,
+                           e.coefficients[i].first,
+                           rio::FormatDouble(e.coefficients[i].second.value),
+                           rio::FormatDouble(e.coefficients[i].second.std_error),
+                           models::CoefficientUnit(c, i),
+                           e.units ? e.units->ToString() : "",
+                           ref_name,
+                           ref_value,
+                           e.residual_space,
+                           e.r2 ? rio::FormatDouble(*e.r2) : "",
+                           e.n_points ? std::to_string(*e.n_points) : "",
+                           warnings,
                            e.Info().resilient ? std::string(models::ToString(e.stress_basis)) : "",
-                           e.stress_mapping, e.Confidence95(i) ? Num(e.Confidence95(i)->min) : "",
-                           e.Confidence95(i) ? Num(e.Confidence95(i)->max) : ""})
+                           e.stress_mapping,
+                           e.Confidence95(i) ? rio::FormatDouble(e.Confidence95(i)->min) : "",
+                           e.Confidence95(i) ? rio::FormatDouble(e.Confidence95(i)->max) : ""})
           << '\n';
     }
   }

@@ -4,9 +4,11 @@
 #include <sstream>
 
 #include "app/formats/export/export.h"
+#include "app/formats/material_blocks.h"
 #include "app/io/csv.h"
 #include "app/io/diagnostics.h"
 #include "app/io/yaml_reader.h"
+#include "models/numbers.h"
 
 namespace exporter {
 
@@ -142,30 +144,12 @@ models::ModelCoefficients ReadMepdgCard(const std::string& text, const std::stri
 
 namespace {
 
-material::Estimate ReadEstimate(const rio::YamlNode& n) {
-  material::Estimate e;
-  e.value = n.RequiredDouble("value");
-  rio::YamlNode s = n.Child("stderr");
-  if (s.IsDefined()) e.std_error = s.AsDouble();
-  return e;
-}
-
-std::optional<material::Interval> Interval(const rio::YamlNode& r, const std::string& key) {
-  if (!r.Has(key)) return std::nullopt;
-  const std::vector<double> v = r.Child(key).AsDoubleList();
-  if (v.size() != 2) {
-    r.Child(key).Error("expected [min, max]");
-    return std::nullopt;
-  }
-  return material::Interval{v[0], v[1]};
-}
-
 }  // namespace
 
-material::MaterialFile ReadCard(const std::string& text, const std::string& name) {
-  rio::YamlFile file = rio::YamlFile::FromString(text, name);
-  rio::YamlNode root = file.Root();
-  material::MaterialFile m;
+namespace {
+
+// The card header and the material block.
+void ReadCardHead(const rio::YamlNode& root, material::MaterialFile* m) {
   rio::YamlNode card = root.Required("card");
   if (card.IsDefined()) {
     if (card.RequiredString("format") != "ratchet-material-card") card.Error("not a ratchet card");
@@ -176,94 +160,93 @@ material::MaterialFile ReadCard(const std::string& text, const std::string& name
     card.Finish();
   }
   rio::YamlNode mat = root.Required("material");
-  m.name = mat.RequiredString("name");
-  m.source = mat.String("source", "");
-  if (mat.Has("poisson_ratio")) m.poisson_ratio = ReadEstimate(mat.Child("poisson_ratio"));
+  m->name = mat.RequiredString("name");
+  m->source = mat.String("source", "");
+  if (mat.Has("poisson_ratio"))
+    m->poisson_ratio = material::ReadEstimate(mat.Child("poisson_ratio"));
   mat.Finish();
   if (rio::YamlNode p = root.Child("provenance"); p.IsDefined() && !p.Keys().empty()) {
-    material::Provenance pv;
-    pv.program = p.String("program", "");
-    pv.version = p.String("version", "");
-    pv.command = p.String("command", "");
-    for (const auto& i : p.Child("inputs").Items()) pv.inputs.push_back(i.AsString());
-    pv.created = p.String("created", "");
-    p.Finish();
-    m.provenance = pv;
+    m->provenance = material::ReadProvenance(p);
   }
+}
+
+// The coefficients list of a card model: names in the catalogue's order.
+void ReadCardCoefficients(const rio::YamlNode& n,
+                          const models::FormInfo& info,
+                          material::ModelEntry* e) {
+  const auto coeffs = n.Required("coefficients").Items();
+  if (coeffs.size() != info.coefficients.size()) n.Error("wrong number of coefficients");
+  for (std::size_t i = 0; i < coeffs.size() && i < info.coefficients.size(); ++i) {
+    const rio::YamlNode& c = coeffs[i];
+    const std::string cname = c.RequiredString("name");
+    if (cname != info.coefficients[i].name)
+      c.Error("expected coefficient " + std::string(info.coefficients[i].name));
+    if (c.Has("ci95")) c.Child("ci95").AsDoubleList();
+    c.String("unit", "");
+    c.String("meaning", "");
+    e->coefficients.emplace_back(cname, material::ReadEstimate(c));  // value, stderr; Finish
+  }
+}
+
+// stress_definitions, fit, stress_range, covariance and warnings of a card model.
+void ReadCardFitBlocks(const rio::YamlNode& n, material::ModelEntry* e) {
+  if (rio::YamlNode d = n.Child("stress_definitions"); d.IsDefined()) {
+    material::ReadStressDefinitions(d, e);
+  }
+  rio::YamlNode fit = n.Required("fit");
+  e->residual_space = fit.String("residual_space", "");
+  if (fit.Child("r2").IsDefined()) e->r2 = fit.Double("r2", 0.0);
+  if (fit.Child("r2_arithmetic").IsDefined()) e->r2_arithmetic = fit.Double("r2_arithmetic", 0.0);
+  if (fit.Child("se_over_sy").IsDefined()) e->se_over_sy = fit.Double("se_over_sy", 0.0);
+  if (fit.Child("n_points").IsDefined()) e->n_points = fit.Int("n_points", 0);
+  fit.Finish();
+  if (rio::YamlNode r = n.Child("stress_range"); r.IsDefined()) {
+    e->stress_range = material::ReadStressRange(r);
+  }
+  for (const auto& row : n.Child("covariance").Items()) e->covariance.push_back(row.AsDoubleList());
+  e->warnings = material::ReadStringList(n.Child("warnings"));
+}
+
+// One model of the card's models list; nullopt (with the error on n) for a non-catalogue form.
+std::optional<material::ModelEntry> ReadCardModel(const rio::YamlNode& n) {
+  material::ModelEntry e;
+  e.model = n.RequiredString("model");
+  e.form = n.RequiredString("form");
+  const models::FormInfo* info = models::FindForm(e.model, e.form);
+  if (info == nullptr) {
+    n.Error("unknown model/form " + e.model + "/" + e.form);
+    return std::nullopt;
+  }
+  if (n.RequiredString("equation") != info->equation)
+    n.Child("equation").Error("equation differs from the catalogue");
+  n.String("reference", "");
+  n.String("valid", "");
+  if (rio::YamlNode u = n.Child("units"); u.IsDefined()) {
+    auto units = material::Units::Parse(u.AsString());
+    if (!units) u.Error("unknown unit");
+    e.units = units;
+  }
+  rio::YamlNode consts = n.Required("constants");
+  for (const std::string& k : consts.Keys()) e.constants[k] = consts.Double(k, 0.0);
+  consts.Finish();
+  ReadCardCoefficients(n, *info, &e);
+  ReadCardFitBlocks(n, &e);
+  n.Finish();
+  return e;
+}
+
+}  // namespace
+
+material::MaterialFile ReadCard(const std::string& text, const std::string& name) {
+  rio::YamlFile file = rio::YamlFile::FromString(text, name);
+  rio::YamlNode root = file.Root();
+  material::MaterialFile m;
+  ReadCardHead(root, &m);
   for (const rio::YamlNode& n : root.Required("models").Items()) {
-    material::ModelEntry e;
-    e.model = n.RequiredString("model");
-    e.form = n.RequiredString("form");
-    const models::FormInfo* info = models::FindForm(e.model, e.form);
-    if (info == nullptr) {
-      n.Error("unknown model/form " + e.model + "/" + e.form);
-      continue;
-    }
-    if (n.RequiredString("equation") != info->equation) n.Child("equation").Error("equation differs from the catalogue");
-    n.String("reference", "");
-    n.String("valid", "");
-    if (rio::YamlNode u = n.Child("units"); u.IsDefined()) {
-      auto units = material::Units::Parse(u.AsString());
-      if (!units) u.Error("unknown unit");
-      e.units = units;
-    }
-    rio::YamlNode consts = n.Required("constants");
-    for (const std::string& k : consts.Keys()) e.constants[k] = consts.Double(k, 0.0);
-    consts.Finish();
-    const auto coeffs = n.Required("coefficients").Items();
-    if (coeffs.size() != info->coefficients.size()) n.Error("wrong number of coefficients");
-    for (std::size_t i = 0; i < coeffs.size() && i < info->coefficients.size(); ++i) {
-      const rio::YamlNode& c = coeffs[i];
-      const std::string cname = c.RequiredString("name");
-      if (cname != info->coefficients[i].name) c.Error("expected coefficient " + std::string(info->coefficients[i].name));
-      material::Estimate est = ReadEstimate(c);
-      e.coefficients.emplace_back(cname, est);
-      if (c.Has("ci95")) c.Child("ci95").AsDoubleList();
-      c.String("unit", "");
-      c.String("meaning", "");
-      c.Finish();
-    }
-    if (rio::YamlNode d = n.Child("stress_definitions"); d.IsDefined()) {
-      e.theta_definition = d.String("theta", "");
-      e.shear_definition = d.String("shear", "");
-      e.stress_mapping = d.String("mapping", "");
-      const std::string basis = d.String("basis", "triaxial");
-      if (auto b = models::ParseStressBasis(basis)) {
-        e.stress_basis = *b;
-      } else {
-        d.Child("basis").Error("expected triaxial or biaxial-2d, got '" + basis + "'");
-      }
-      d.Finish();
-    }
-    rio::YamlNode fit = n.Required("fit");
-    e.residual_space = fit.String("residual_space", "");
-    if (fit.Child("r2").IsDefined()) e.r2 = fit.Double("r2", 0.0);
-    if (fit.Child("r2_arithmetic").IsDefined()) e.r2_arithmetic = fit.Double("r2_arithmetic", 0.0);
-    if (fit.Child("se_over_sy").IsDefined()) e.se_over_sy = fit.Double("se_over_sy", 0.0);
-    if (fit.Child("n_points").IsDefined()) e.n_points = fit.Int("n_points", 0);
-    fit.Finish();
-    if (rio::YamlNode r = n.Child("stress_range"); r.IsDefined()) {
-      e.stress_range.sigma3 = Interval(r, "sigma3");
-      e.stress_range.sigma_d = Interval(r, "sigma_d");
-      e.stress_range.theta = Interval(r, "theta");
-      e.stress_range.tau_oct = Interval(r, "tau_oct");
-      e.stress_range.dsigma = Interval(r, "dsigma");
-      r.Finish();
-    }
-    for (const auto& row : n.Child("covariance").Items()) e.covariance.push_back(row.AsDoubleList());
-    for (const auto& w : n.Child("warnings").Items()) e.warnings.push_back(w.AsString());
-    n.Finish();
-    m.models.push_back(std::move(e));
+    if (auto e = ReadCardModel(n)) m.models.push_back(std::move(*e));
   }
-  if (rio::YamlNode s = root.Child("shakedown"); s.IsDefined()) {
-    material::Shakedown sd;
-    sd.range = s.RequiredString("range");
-    sd.eps_p_3000 = s.RequiredDouble("eps_p_3000");
-    sd.eps_p_5000 = s.RequiredDouble("eps_p_5000");
-    sd.criterion = s.String("criterion", "");
-    s.Finish();
-    m.shakedown = sd;
-  }
+  if (rio::YamlNode s = root.Child("shakedown"); s.IsDefined())
+    m.shakedown = material::ReadShakedown(s);
   root.Finish();
   file.ThrowIfErrors();
   return m;
@@ -282,7 +265,7 @@ std::vector<CsvModel> ReadCsvExport(const std::string& text, const std::string& 
   const std::vector<double> values = rio::NumericColumn(t, "value", &d);
   std::vector<double> errors;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    double x = std::numeric_limits<double>::quiet_NaN();
+    double x = models::kNaN;
     const std::string& s = t.rows[r][static_cast<std::size_t>(t.ColumnIndex("stderr"))];
     if (s != "nan") ParseNumber(s, &x);
     errors.push_back(x);
