@@ -8,6 +8,7 @@
 
 #include "app/io/diagnostics.h"
 #include "app/run/summary.h"
+#include "models/numbers.h"
 
 namespace app {
 
@@ -65,12 +66,6 @@ std::optional<double> Number(const YAML::Node& root, const Entry& e, double* std
   } catch (const YAML::Exception&) {
     return std::nullopt;
   }
-}
-
-std::string Num(double x) {
-  std::ostringstream o;
-  o << x;
-  return o.str();
 }
 
 }  // namespace
@@ -142,17 +137,20 @@ RunLawFit FitRunLaw(const std::vector<std::string>& run_dirs,
       continue;
     }
     if (!x || !std::isfinite(*x) || !(*x > 0)) {
-      leave(FactorKey(factor) + " is " + (x ? Num(*x) : std::string("absent")) +
+      leave(FactorKey(factor) + " is " +
+            (x ? models::FormatSignificant(*x) : std::string("absent")) +
             " (a power law needs a factor > 0)");
       continue;
     }
     if (*x < options.factor_min || *x > options.factor_max) {
-      leave(ToString(factor) + " = " + Num(*x) + " is outside the law's range [" +
-            Num(options.factor_min) + ", " + Num(options.factor_max) + "]");
+      leave(ToString(factor) + " = " + models::FormatSignificant(*x) +
+            " is outside the law's range [" + models::FormatSignificant(options.factor_min) + ", " +
+            models::FormatSignificant(options.factor_max) + "]");
       continue;
     }
     if (!y || !std::isfinite(*y) || !(*y > 0)) {
-      leave(ResultKey(result) + " is " + (y ? Num(*y) : std::string("absent")) +
+      leave(ResultKey(result) + " is " +
+            (y ? models::FormatSignificant(*y) : std::string("absent")) +
             " (a power law needs a result > 0)");
       continue;
     }

@@ -23,6 +23,8 @@ ratchet_add_program_test(NAME records_test SOURCES records/records_test.cc LIBS 
 # app/calibrate
 ratchet_add_test(NAME run_laws_test SOURCES calibrate/run_laws_test.cc LIBS ratchet_calibrate
                  LABELS unit)
+ratchet_add_test(NAME calibrate_test SOURCES calibrate/calibrate_test.cc LIBS ratchet_calibrate
+                 LABELS unit)
 # app/sweep
 ratchet_add_program_test(NAME sweep_test SOURCES sweep/sweep_test.cc LIBS ratchet_app
                          LABELS verification)

@@ -1,0 +1,217 @@
+#include "app/calibrate/calibrate.h"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "app/calibrate/fitted.h"
+#include "app/calibrate/polynomial.h"
+#include "app/calibrate/resilient.h"
+#include "app/calibrate/run_law_model.h"
+#include "app/calibrate/strain_rate.h"
+#include "app/io/command_error.h"
+#include "app/io/csv.h"
+#include "app/io/diagnostics.h"
+#include "app/io/output_path.h"
+#include "app/io/version.h"
+#include "app/run/run_lock.h"
+#include "calibration/resilient_fit.h"
+
+namespace app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string UtcNow() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+// A sweep directory (DIR/index.csv + DIR/members/) stands for its finished members, in index
+// order; failed or pending members are left out with a note on stderr.
+std::vector<std::string> ExpandSweeps(const std::vector<std::string>& inputs) {
+  std::vector<std::string> out;
+  for (const std::string& in : inputs) {
+    const fs::path index = fs::path(in) / "index.csv";
+    if (!fs::is_directory(in) || !fs::exists(index) ||
+        !fs::is_directory(fs::path(in) / "members")) {
+      out.push_back(in);
+      continue;
+    }
+    const rio::CsvTable t = rio::ReadCsv(index.string());
+    rio::DiagnosticList d;
+    rio::RequireColumns(t, {"id", "status"}, &d);
+    d.ThrowIfAny();
+    const auto id = static_cast<std::size_t>(t.ColumnIndex("id"));
+    const auto status = static_cast<std::size_t>(t.ColumnIndex("status"));
+    for (const auto& row : t.rows) {
+      if (row[status] == "done") {
+        out.push_back((fs::path(in) / "members" / row[id]).string());
+      } else {
+        std::cerr << "ratchet calibrate: " << in << ": member " << row[id] << " left out ("
+                  << row[status] << ")\n";
+      }
+    }
+  }
+  return out;
+}
+
+// Refuses missing inputs, an input given twice (its points would count twice) and a mix of
+// tables and run directories; true when the inputs are run directories.
+bool CheckInputs(const std::vector<std::string>& inputs) {
+  if (inputs.empty()) throw CommandError("no finished runs to calibrate");
+  int dirs = 0;
+  for (const std::string& in : inputs) {
+    if (!fs::exists(in)) throw rio::InputError(in, "no such file or directory");
+    dirs += fs::is_directory(in) ? 1 : 0;
+  }
+  std::map<std::string, std::string> seen;
+  for (const std::string& in : inputs) {
+    std::error_code ec;
+    const std::string key = fs::weakly_canonical(in, ec).string();
+    auto [it, fresh] = seen.emplace(ec ? in : key, in);
+    if (!fresh) {
+      throw CommandError("input " + in + " is given twice" +
+                         (it->second != in ? " (also as " + it->second + ")" : std::string()) +
+                         ": each file or run counts once; give it once");
+    }
+  }
+  if (dirs != 0 && dirs != static_cast<int>(inputs.size())) {
+    throw CommandError("inputs mix table CSVs and run directories; calibrate one kind at a time",
+                       "their stress states are defined differently (docs/calibration.md)");
+  }
+  return dirs > 0;
+}
+
+// The fit of --model; a refused fit throws CommandError with the reason.
+Fitted Fit(const CalibrateOptions& a, bool runs) {
+  Fitted f;
+  if (calib::ResilientModelFromString(a.model)) {
+    f = FitResilient(a, runs);
+  } else if (a.model == "poisson-poly" || a.model == "mr-poly") {
+    f = FitPolynomial(a, runs);
+  } else if (a.model == "run-law") {
+    f = FitRunLawModel(a, runs);
+  } else {
+    f = FitStrainRate(a, runs);
+  }
+  if (!f.fit.accepted) {
+    throw CommandError(a.model + " fit refused: " + WithOrigin(f.fit.refusal, f.origins),
+                       a.force ? std::string()
+                               : "--force writes a fit the identifiability guard refuses, with "
+                                 "the reason in warnings (invalid data and too few points cannot "
+                                 "be forced)");
+  }
+  return f;
+}
+
+material::Provenance ProvenanceOf(const CalibrateOptions& a) {
+  material::Provenance prov;
+  prov.version = Version();
+  prov.command = "ratchet calibrate";
+  for (const std::string& in : a.inputs) prov.command += " " + in;
+  prov.command += " --model " + a.model;
+  if (!a.space.empty()) prov.command += " --space " + a.space;
+  if (!a.units.empty()) prov.command += " --units " + a.units;
+  if (a.force) prov.command += " --force";
+  prov.command += " --out " + a.out;
+  prov.inputs = a.inputs;
+  prov.created = UtcNow();
+  return prov;
+}
+
+// --out with the entry of `f` added, or replacing the entry of the same model (the others are
+// kept); returns the entry.
+material::ModelEntry WriteEntry(const CalibrateOptions& a, const Fitted& f) {
+  material::MaterialFile m;
+  if (fs::exists(a.out)) {
+    m = material::ReadMaterialFile(a.out);
+  } else {
+    m.name = a.name.empty() ? fs::path(a.inputs.front()).stem().string() : a.name;
+    std::string source;
+    for (const std::string& in : a.inputs) source += (source.empty() ? "" : ", ") + in;
+    m.source = source;
+  }
+  if (!a.name.empty()) m.name = a.name;
+  m.provenance = ProvenanceOf(a);
+  const material::ModelEntry entry = MaterialEntry(f);
+  bool replaced = false;
+  for (material::ModelEntry& e : m.models) {
+    if (e.model == entry.model) {
+      e = entry;
+      replaced = true;
+    }
+  }
+  if (!replaced) m.models.push_back(entry);
+  material::WriteMaterialFile(a.out, m);
+  return entry;
+}
+
+// The data and the fitted law, beside the material file: MATERIAL_<model>.png, and for the
+// resilient models MATERIAL_<model>_predicted.png. The files written, ", "-separated.
+std::string WritePlots(const CalibrateOptions& a, const Fitted& f) {
+  std::string png;
+  for (const auto& [spec, suffix] :
+       {std::pair{&f.plot, ""}, std::pair{&f.predicted, "_predicted"}}) {
+    if (spec->series.empty()) continue;
+    const fs::path out(a.out);
+    const std::string file =
+        (out.parent_path() / (out.stem().string() + "_" + a.model + suffix + ".png")).string();
+    if (!rio::GnuplotAvailable()) {
+      std::cerr << "ratchet: warning: gnuplot not found; no plot written\n";
+      break;
+    }
+    try {
+      rio::WritePlot(*spec, file);
+      png += (png.empty() ? "" : ", ") + file;
+    } catch (const std::exception& e) {
+      std::cerr << "ratchet: warning: plot not written: " << e.what() << '\n';
+    }
+  }
+  return png;
+}
+
+void Report(const CalibrateOptions& a,
+            const Fitted& f,
+            const material::ModelEntry& entry,
+            const std::string& png) {
+  std::cout << entry.model << " (" << entry.form << "), " << f.fit.num_residuals
+            << " points, r2 = " << f.fit.r2 << ", " << entry.residual_space << " space";
+  if (entry.r2_arithmetic) std::cout << "; arithmetic R2 = " << *entry.r2_arithmetic;
+  if (entry.se_over_sy) std::cout << ", Se/Sy = " << *entry.se_over_sy;
+  std::cout << '\n';
+  for (std::size_t i = 0; i < entry.coefficients.size(); ++i) {
+    const auto& [name, est] = entry.coefficients[i];
+    std::cout << "  " << name << " = " << est.value << " +- " << est.std_error;
+    if (const auto ci = entry.Confidence95(i)) {
+      std::cout << "  (95 % CI " << ci->min << " to " << ci->max << ")";
+    }
+    std::cout << '\n';
+  }
+  for (const std::string& w : entry.warnings) std::cout << "warning: " << w << '\n';
+  std::cout << "wrote " << a.out << (png.empty() ? "" : ", " + png) << '\n';
+}
+
+}  // namespace
+
+void Calibrate(const CalibrateOptions& given) {
+  rio::RefuseOutputOverInput(given.out, given.inputs, "--out");
+  // The material file is read, given this model and written back: one calibrate at a time.
+  const DirLock lock = DirLock::ForFile(given.out);
+  CalibrateOptions a = given;
+  a.inputs = ExpandSweeps(given.inputs);
+  const bool runs = CheckInputs(a.inputs);
+  const Fitted f = Fit(a, runs);
+  const material::ModelEntry entry = WriteEntry(a, f);
+  const std::string png = WritePlots(a, f);
+  if (!a.quiet) Report(a, f, entry, png);
+}
+
+}  // namespace app

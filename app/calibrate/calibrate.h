@@ -1,0 +1,20 @@
+// The job of `ratchet calibrate` (docs/design.md §9; docs/calibration.md): fit one model to table
+// CSVs or to run directories (a sweep directory stands for its finished members) and write it
+// into a material file through app/formats/material_file.h, so that `ratchet export` reads
+// exactly what is written. Beside the material file: MATERIAL_<model>.png (the data and the
+// fitted law) and, for the resilient models, MATERIAL_<model>_predicted.png.
+//
+// A fit the data cannot support is refused (CommandError with the reason and, when a point is
+// to blame, its file and line), unless `force`, which writes it with the reason in `warnings`.
+// Bad input throws rio::InputError naming file, line and key.
+#pragma once
+
+#include "app/calibrate/options.h"
+
+namespace app {
+
+// Runs the job: refuses --out over an input, holds the material file's lock while it reads,
+// adds or replaces this model and writes it back, writes the plots, reports on stdout.
+void Calibrate(const CalibrateOptions& options);
+
+}  // namespace app
