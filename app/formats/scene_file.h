@@ -20,6 +20,10 @@ lab::BiaxialDef ParseScene(const std::string& text, const std::string& name);
 // BiaxialDef, plus `program: {name: ratchet, version: ...}` (scene.resolved.yaml, DESIGN §8).
 std::string ResolvedSceneYaml(const lab::BiaxialDef& def);
 
+// A scene argument of the command line: the word `default` for the built-in scene (reported
+// as "default scene"), else a scene file (ReadScene).
+lab::BiaxialDef ReadSceneOrDefault(const std::string& path_or_default);
+
 // The built-in default scene (data/scenes/default.yaml carries the same text).
 const char* DefaultSceneYaml();
 

@@ -3,9 +3,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
+#include <type_traits>
 
+#include "app/formats/scene_schema.h"
 #include "app/io/diagnostics.h"
 
 namespace app {
@@ -103,6 +110,153 @@ TEST(SceneYaml, PhysicsChecksPointAtTheKey) {
   EXPECT_THAT(s, HasSubstr("loading.stages[1].dt: must be below the gear5 stability limit"));
   EXPECT_THAT(ErrorOf("loading:\n  stages:\n    - {type: compression, dt: -1}\n"),
               HasSubstr("scene.yaml:3:31: loading.stages[0].dt: must be >= 0, got -1"));
+}
+
+// --- the schema (app/formats/scene_schema.h): reader, writer and docs against one list ---
+
+// A scene that has every optional part: a particle file, a compression that searches a solid
+// fraction, one with a given preparation friction, a cyclic stage and a hold with its own dt.
+lab::BiaxialDef EveryPart() {
+  lab::BiaxialDef d = lab::DefaultBiaxial();
+  d.sample.particle_file = "/tmp/particles.csv";
+  d.stages[0].preparation.solid_fraction = 0.8;
+  lab::StageDef given = d.stages[0];
+  given.preparation = lab::PreparationDef{};
+  given.preparation.friction = 0.3;
+  d.stages.insert(d.stages.begin() + 1, given);
+  lab::StageDef hold;
+  hold.kind = lab::StageKind::kHold;
+  hold.name = "rest";
+  hold.dt = 0.025;
+  d.stages.push_back(hold);
+  return d;
+}
+
+// The key paths of the scalars in a YAML tree, "[]" for any list index.
+void LeafPaths(const YAML::Node& n, const std::string& path, std::set<std::string>* out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      LeafPaths(kv.second, path.empty() ? kv.first.Scalar() : path + "." + kv.first.Scalar(), out);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& item : n) LeafPaths(item, path + "[]", out);
+  } else {
+    out->insert(path);
+  }
+}
+
+// Every key of the schema: the tables' and the hand-written ones, without the containers.
+std::set<std::string> SchemaLeaves() {
+  std::set<std::string> all;
+  for (const std::string& k : scene_schema::TableKeyPaths()) EXPECT_TRUE(all.insert(k).second) << k;
+  for (const std::string& k : scene_schema::HandWrittenKeys()) EXPECT_TRUE(all.insert(k).second) << k;
+  std::set<std::string> leaves;
+  for (const std::string& k : all) {
+    const bool container = std::any_of(all.begin(), all.end(), [&](const std::string& o) {
+      return o.size() > k.size() && o.compare(0, k.size(), k) == 0 &&
+             (o[k.size()] == '.' || o[k.size()] == '[');
+    });
+    if (!container) leaves.insert(k);
+  }
+  return leaves;
+}
+
+TEST(SceneSchema, TheWriterWritesExactlyTheSchemasKeys) {
+  std::set<std::string> written;
+  LeafPaths(YAML::Load(ResolvedSceneYaml(EveryPart())), "", &written);
+  EXPECT_EQ(written, SchemaLeaves());
+  // The default scene writes a subset (no particle file, no preparation).
+  std::set<std::string> plain;
+  LeafPaths(YAML::Load(ResolvedSceneYaml(lab::DefaultBiaxial())), "", &plain);
+  for (const std::string& k : plain) EXPECT_EQ(SchemaLeaves().count(k), 1u) << k;
+  EXPECT_EQ(plain.count("sample.file"), 0u);
+  EXPECT_EQ(plain.count("loading.stages[].preparation.solid_fraction"), 0u);
+}
+
+// Each table key, changed alone in a scene (a bool flipped, an int + 1, a double to the next
+// representable number), comes back from the writer through the reader into its own field.
+template <typename S, typename Section>
+void ExpectEachKeyRoundTrips(const std::vector<scene_schema::Key<S>>& keys, Section section,
+                             const char* where) {
+  for (const scene_schema::Key<S>& k : keys) {
+    lab::BiaxialDef d = EveryPart();
+    if (std::string(where) == "preparation" && std::string(k.name) == "friction") {
+      d.stages[0].preparation = lab::PreparationDef{};
+      d.stages[0].preparation.friction = 0.25;
+    }
+    lab::BiaxialDef before = d;
+    std::visit(
+        [&](auto field) {
+          auto& v = section(d).*field;
+          using T = std::remove_reference_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, bool>) {
+            v = !v;
+          } else if constexpr (std::is_same_v<T, int>) {
+            v = v + 1;
+          } else {
+            v = std::nextafter(v, HUGE_VAL);
+          }
+          lab::BiaxialDef back;
+          ASSERT_NO_THROW(back = ParseScene(ResolvedSceneYaml(d), "changed")) << where << "." << k.name;
+          EXPECT_EQ(section(back).*field, v) << where << "." << k.name;
+          EXPECT_NE(section(back).*field, section(before).*field)
+              << where << "." << k.name;
+        },
+        k.field);
+  }
+}
+
+TEST(SceneSchema, EveryTableKeyIsReadIntoItsOwnField) {
+  namespace s = scene_schema;
+  ExpectEachKeyRoundTrips(s::SampleKeys(), [](lab::BiaxialDef& d) -> auto& { return d.sample; },
+                          "sample");
+  ExpectEachKeyRoundTrips(s::MaterialKeys(), [](lab::BiaxialDef& d) -> auto& { return d.material; },
+                          "material");
+  ExpectEachKeyRoundTrips(s::NumericsKeys(), [](lab::BiaxialDef& d) -> auto& { return d.numerics; },
+                          "numerics");
+  ExpectEachKeyRoundTrips(s::WallsKeys(), [](lab::BiaxialDef& d) -> auto& { return d.walls; },
+                          "walls");
+  ExpectEachKeyRoundTrips(s::LoadingKeys(), [](lab::BiaxialDef& d) -> auto& { return d; },
+                          "loading");
+  ExpectEachKeyRoundTrips(
+      s::UntilKeys(), [](lab::BiaxialDef& d) -> auto& { return d.stages[0].until; }, "until");
+  ExpectEachKeyRoundTrips(
+      s::PreparationKeys(), [](lab::BiaxialDef& d) -> auto& { return d.stages[0].preparation; },
+      "preparation");
+  ExpectEachKeyRoundTrips(s::CyclicKeys(), [](lab::BiaxialDef& d) -> auto& { return d.stages[2]; },
+                          "cyclic");
+  ExpectEachKeyRoundTrips(s::HoldKeys(), [](lab::BiaxialDef& d) -> auto& { return d.stages[3]; },
+                          "hold");
+  ExpectEachKeyRoundTrips(s::OutputKeys(), [](lab::BiaxialDef& d) -> auto& { return d.output; },
+                          "output");
+  ExpectEachKeyRoundTrips(s::AnalysisKeys(), [](lab::BiaxialDef& d) -> auto& { return d.analysis; },
+                          "analysis");
+}
+
+TEST(SceneSchema, TheTablesRangesAreChecked) {
+  // One key per type: a value outside the table's range is refused with the table's words.
+  EXPECT_THAT(ErrorOf("sample: {particles: 1}\n"),
+              HasSubstr("sample.particles: must be in [2, 10000000], got 1"));
+  EXPECT_THAT(ErrorOf("walls: {mass: 0}\n"), HasSubstr("walls.mass: must be > 0, got 0"));
+  EXPECT_THAT(ErrorOf("output: {plots: 3}\n"), HasSubstr("output.plots: expected true or false"));
+  EXPECT_THAT(ErrorOf("loading:\n  stages:\n    - {type: cyclic, dsigma: 0.1, period: 10}\n"),
+              HasSubstr("loading.stages[0]: missing required key 'cycles'"));
+}
+
+TEST(SceneSchema, DocsScenesMdNamesEveryKey) {
+  std::ifstream f(std::string(RATCHET_SOURCE_DIR) + "/docs/scenes.md");
+  std::stringstream text;
+  text << f.rdbuf();
+  const std::string doc = text.str();
+  for (const std::string& k : SchemaLeaves()) {
+    if (k.rfind("program.", 0) == 0) continue;  // written by the program, not a user's key
+    const std::size_t stage = k.find("[].");
+    if (stage == std::string::npos) {
+      EXPECT_THAT(doc, HasSubstr("`" + k + "`"));
+    } else {  // a stage's keys are in the table of stage types, by their own name
+      EXPECT_THAT(doc, HasSubstr(k.substr(k.rfind('.') + 1))) << k;
+    }
+  }
 }
 
 }  // namespace
