@@ -139,302 +139,350 @@ std::string Pad(std::size_t i, std::size_t count) {
   return "m" + std::string(width > digits.size() ? width - digits.size() : 0, '0') + digits;
 }
 
-SweepDef FromYaml(rio::YamlFile& file, const std::string& base_dir, const std::string& stem) {
-  file.RefuseNullValues();
-  SweepDef d;
-  d.source = file.name();
-  YamlNode root = file.Root();
-  if (!root.IsMap()) {
-    root.Error("a sweep is a map of keys (name, base, overrides, mode, axes, replicas, seeds)");
-    file.ThrowIfErrors();
-  }
-  d.name = root.String("name", stem);
+// Reads one sweep file into a SweepDef: the sweep's own keys first (every problem with them is
+// reported together), then the members, each the base tree with its axis values read back by
+// ParseScene. A member's scene problem is attributed to the axis or override that wrote the key.
+class SweepReader {
+ public:
+  SweepReader(rio::YamlFile& file, const std::string& base_dir) : file_(file), base_dir_(base_dir) {}
 
-  // --- base scene ---
-  const YamlNode base = root.Required("base");
-  std::optional<lab::BiaxialDef> base_def;
-  if (base.IsDefined()) {
+  SweepDef Read(const std::string& stem) {
+    file_.RefuseNullValues();
+    d_.source = file_.name();
+    YamlNode root = file_.Root();
+    if (!root.IsMap()) {
+      root.Error("a sweep is a map of keys (name, base, overrides, mode, axes, replicas, seeds)");
+      file_.ThrowIfErrors();
+    }
+    d_.name = root.String("name", stem);
+    const std::optional<lab::BiaxialDef> base_def = ReadBase(root.Required("base"));
+    ReadOverrides(root.Child("overrides"));
+    d_.mode =
+        root.Enum("mode", "grid", {"grid", "zip"}) == "zip" ? SweepMode::kZip : SweepMode::kGrid;
+    const YamlNode axes = root.Child("axes");
+    for (const YamlNode& item : axes.Items()) ReadAxis(item);
+    ReadReplicas(root);
+    root.Finish();
+    file_.ThrowIfErrors();
+
+    // The base tree: the base scene resolved (every key present), then the overrides.
+    YAML::Node tree0 = YAML::Load(ResolvedSceneYaml(*base_def));
+    tree0.remove("program");
+    for (std::size_t i = 0; i < override_edits_.size(); ++i) {
+      YAML::Node v;
+      MaybeAbsolute(override_edits_[i].key, override_values_[i], base_dir_, &v);
+      const std::string why = SetPath(tree0, override_edits_[i].steps, v);
+      if (!why.empty()) Report(override_edits_[i], why);
+    }
+    d_.base_scene_yaml = Emit(tree0);
+    std::uint64_t base_seed = base_def->seed;
+    try {
+      base_seed = std::stoull(tree0["seed"].Scalar());
+    } catch (...) {
+    }
+
+    // Members, first axis slowest, replica fastest.
+    const std::vector<std::vector<std::size_t>> combos = Combinations();
+    const std::size_t count = combos.size() * static_cast<std::size_t>(d_.replicas);
+    for (const auto& combo : combos) {
+      for (int r = 0; r < d_.replicas; ++r) AddMember(tree0, combo, r, base_seed, count);
+    }
+    SettleOverrideProblems();
+    for (SweepMember& m : d_.members) {
+      if (!m.def && m.error.empty()) m.error = "the scene was refused";
+    }
+    file_.ThrowIfErrors();
+    return d_;
+  }
+
+ private:
+  // `base:`: "default" or the path of a scene file (relative to the sweep file's directory).
+  // Empty when it could not be read (the problem is reported).
+  std::optional<lab::BiaxialDef> ReadBase(const YamlNode& base) {
+    if (!base.IsDefined()) return std::nullopt;
     const std::string b = base.AsString();
     if (b == "default") {
-      d.base = "default";
-      base_def = ParseScene(DefaultSceneYaml(), "default scene");
-    } else if (b.empty()) {
-      if (base.IsScalar()) base.Error("expected 'default' or the path of a scene file");
-    } else {
-      const fs::path p = fs::path(b).is_relative() ? fs::path(base_dir) / b : fs::path(b);
-      d.base = p.lexically_normal().string();
-      if (!fs::is_regular_file(p)) {
-        base.Error("cannot open the base scene '" + d.base + "' ('default' is the built-in)");
-      } else {
-        try {
-          base_def = ReadScene(d.base);
-        } catch (const rio::InputError& e) {
-          // The base scene's own problems, under its own name and lines.
-          for (const rio::Diagnostic& diag : e.diagnostics()) file.diagnostics().Add(diag);
-        }
-      }
+      d_.base = "default";
+      return ParseScene(DefaultSceneYaml(), "default scene");
     }
+    if (b.empty()) {
+      if (base.IsScalar()) base.Error("expected 'default' or the path of a scene file");
+      return std::nullopt;
+    }
+    const fs::path p = fs::path(b).is_relative() ? fs::path(base_dir_) / b : fs::path(b);
+    d_.base = p.lexically_normal().string();
+    if (!fs::is_regular_file(p)) {
+      base.Error("cannot open the base scene '" + d_.base + "' ('default' is the built-in)");
+      return std::nullopt;
+    }
+    try {
+      return ReadScene(d_.base);
+    } catch (const rio::InputError& e) {
+      // The base scene's own problems, under its own name and lines.
+      for (const rio::Diagnostic& diag : e.diagnostics()) file_.diagnostics().Add(diag);
+    }
+    return std::nullopt;
   }
 
-  // --- overrides: {key.path: value} ---
-  std::vector<Edit> override_edits;
-  std::vector<YAML::Node> override_values;
-  const YamlNode ov = root.Child("overrides");
-  if (ov.IsDefined()) {
+  // `overrides: {key.path: value}`.
+  void ReadOverrides(const YamlNode& ov) {
+    if (!ov.IsDefined()) return;
     if (!ov.IsMap()) {
       ov.Error("expected a map of scene key paths to values ({material.friction: 0.2}), got " +
                std::string(ov.IsSequence() ? "a list" : "'" + ov.raw().Scalar() + "'"));
-    } else {
-      std::set<std::string> seen;
-      for (const auto& kv : ov.raw()) {
-        Edit e;
-        e.key = kv.first.Scalar();
-        e.where = "overrides." + e.key;
-        e.line = kv.first.Mark().line + 1;
-        e.column = kv.first.Mark().column + 1;
-        if (!seen.insert(e.key).second) {
-          file.diagnostics().Add(
-              d.source, e.line, e.column, "overrides", "duplicate key '" + e.key + "'");
-          continue;
-        }
-        if (!ParsePath(e.key, &e.steps)) {
-          file.diagnostics().Add(d.source,
-                                 e.line,
-                                 e.column,
-                                 "overrides",
-                                 "'" + e.key +
-                                     "' is not a scene key path (like material.friction "
-                                     "or loading.stages[1].dsigma)");
-          continue;
-        }
-        d.overrides.emplace_back(e.key, ValueText(kv.second));
-        override_edits.push_back(std::move(e));
-        override_values.push_back(kv.second);
+      return;
+    }
+    std::set<std::string> seen;
+    for (const auto& kv : ov.raw()) {
+      Edit e;
+      e.key = kv.first.Scalar();
+      e.where = "overrides." + e.key;
+      e.line = kv.first.Mark().line + 1;
+      e.column = kv.first.Mark().column + 1;
+      if (!seen.insert(e.key).second) {
+        file_.diagnostics().Add(d_.source, e.line, e.column, "overrides",
+                                "duplicate key '" + e.key + "'");
+        continue;
       }
+      if (!ParsePath(e.key, &e.steps)) {
+        file_.diagnostics().Add(d_.source, e.line, e.column, "overrides",
+                                "'" + e.key +
+                                    "' is not a scene key path (like material.friction "
+                                    "or loading.stages[1].dsigma)");
+        continue;
+      }
+      d_.overrides.emplace_back(e.key, ValueText(kv.second));
+      override_edits_.push_back(std::move(e));
+      override_values_.push_back(kv.second);
     }
   }
 
-  d.mode = root.Enum("mode", "grid", {"grid", "zip"}) == "zip" ? SweepMode::kZip : SweepMode::kGrid;
-
-  // --- axes ---
-  std::vector<Edit> axis_edits;
-  std::vector<std::vector<YAML::Node>> axis_values;
-  const YamlNode axes = root.Child("axes");
-  std::set<std::string> axis_keys;
-  for (const YamlNode& item : axes.Items()) {
-    if (!item.IsMap()) {
-      item.Error("an axis is a map {key: scene.key.path, values: [...]}");
-      continue;
-    }
-    Edit e;
+  // The key path of an axis {key, values}, checked; false when it is not usable.
+  bool ReadAxisKey(const YamlNode& item, Edit* e) {
     const YamlNode key = item.Required("key");
-    if (key.IsDefined()) e.key = key.AsString();
-    e.where = item.path() + ".key";
-    e.line = key.IsDefined() ? key.line() : item.line();
-    e.column = key.IsDefined() ? key.column() : item.column();
-    bool ok = !e.key.empty();
-    if (key.IsDefined() && e.key.empty()) {
+    if (key.IsDefined()) e->key = key.AsString();
+    e->where = item.path() + ".key";
+    e->line = key.IsDefined() ? key.line() : item.line();
+    e->column = key.IsDefined() ? key.column() : item.column();
+    bool ok = !e->key.empty();
+    if (key.IsDefined() && e->key.empty()) {
       key.Error("an empty key path; name a scene key (like material.friction)");
     }
-    if (ok && !ParsePath(e.key, &e.steps)) {
-      key.Error("'" + e.key +
+    if (ok && !ParsePath(e->key, &e->steps)) {
+      key.Error("'" + e->key +
                 "' is not a scene key path (like material.friction or loading.stages[1].dsigma)");
       ok = false;
     }
-    if (ok && !axis_keys.insert(e.key).second) {
-      key.Error("'" + e.key + "' is an axis already");
+    if (ok && !axis_keys_.insert(e->key).second) {
+      key.Error("'" + e->key + "' is an axis already");
       ok = false;
     }
+    return ok;
+  }
+
+  // The values of an axis, checked; false when they are not usable.
+  static bool ReadAxisValues(const YamlNode& vals, std::vector<YAML::Node>* values) {
+    if (!vals.IsDefined()) return true;
+    if (!vals.IsSequence()) {
+      vals.Error("expected a list of values [a, b, ...], got " +
+                 std::string(vals.IsMap() ? "a map" : "'" + vals.raw().Scalar() + "'"));
+      return false;
+    }
+    if (vals.raw().size() == 0) {
+      vals.Error("an axis needs at least one value");
+      return false;
+    }
+    for (std::size_t i = 0; i < vals.raw().size(); ++i) values->push_back(vals.raw()[i]);
+    return true;
+  }
+
+  // One item of `axes:`.
+  void ReadAxis(const YamlNode& item) {
+    if (!item.IsMap()) {
+      item.Error("an axis is a map {key: scene.key.path, values: [...]}");
+      return;
+    }
+    Edit e;
+    bool ok = ReadAxisKey(item, &e);
     std::vector<YAML::Node> values;
     const YamlNode vals = item.Required("values");
-    if (vals.IsDefined()) {
-      if (!vals.IsSequence()) {
-        vals.Error("expected a list of values [a, b, ...], got " +
-                   std::string(vals.IsMap() ? "a map" : "'" + vals.raw().Scalar() + "'"));
-        ok = false;
-      } else if (vals.raw().size() == 0) {
-        vals.Error("an axis needs at least one value");
-        ok = false;
-      } else {
-        for (std::size_t i = 0; i < vals.raw().size(); ++i) values.push_back(vals.raw()[i]);
-      }
-    }
+    ok = ReadAxisValues(vals, &values) && ok;
     item.Finish();
-    if (!ok) continue;
-    if (d.mode == SweepMode::kZip && !axis_values.empty() &&
-        values.size() != axis_values.front().size()) {
+    if (!ok) return;
+    if (d_.mode == SweepMode::kZip && !axis_values_.empty() &&
+        values.size() != axis_values_.front().size()) {
       vals.Error("mode zip: every axis needs as many values as the first (" +
-                 std::to_string(axis_values.front().size()) + "), got " +
+                 std::to_string(axis_values_.front().size()) + "), got " +
                  std::to_string(values.size()));
-      continue;
+      return;
     }
     SweepAxis axis;
     axis.key = e.key;
     axis.line = e.line;
     for (const YAML::Node& v : values) axis.values.push_back(ValueText(v));
-    d.axes.push_back(std::move(axis));
-    axis_edits.push_back(std::move(e));
-    axis_values.push_back(std::move(values));
+    d_.axes.push_back(std::move(axis));
+    axis_edits_.push_back(std::move(e));
+    axis_values_.push_back(std::move(values));
   }
 
-  // --- replicas by seed ---
-  const bool has_replicas = root.Has("replicas");
-  d.replicas = static_cast<int>(root.Int("replicas", 1, Range::Between(1, 1e6)));
-  const YamlNode seeds = root.Child("seeds");
-  if (seeds.IsDefined()) {
-    if (has_replicas) seeds.Error("give either 'replicas' or 'seeds', not both");
-    for (const YamlNode& s : seeds.Items()) {
-      d.seeds.push_back(static_cast<std::uint64_t>(s.AsInt64(Range::Between(0, 4294967295.0))));
+  // Replicas by seed: `replicas: K` or `seeds: [...]`.
+  void ReadReplicas(const YamlNode& root) {
+    const bool has_replicas = root.Has("replicas");
+    d_.replicas = static_cast<int>(root.Int("replicas", 1, Range::Between(1, 1e6)));
+    const YamlNode seeds = root.Child("seeds");
+    if (seeds.IsDefined()) {
+      if (has_replicas) seeds.Error("give either 'replicas' or 'seeds', not both");
+      for (const YamlNode& s : seeds.Items()) {
+        d_.seeds.push_back(static_cast<std::uint64_t>(s.AsInt64(Range::Between(0, 4294967295.0))));
+      }
+      if (seeds.IsSequence() && d_.seeds.empty()) seeds.Error("at least one seed is needed");
+      if (!d_.seeds.empty()) d_.replicas = static_cast<int>(d_.seeds.size());
     }
-    if (seeds.IsSequence() && d.seeds.empty()) seeds.Error("at least one seed is needed");
-    if (!d.seeds.empty()) d.replicas = static_cast<int>(d.seeds.size());
-  }
-  if (axis_keys.count("seed") && (d.replicas > 1 || !d.seeds.empty())) {
-    (seeds.IsDefined() ? seeds : root.Child("replicas"))
-        .Error("'seed' is an axis: replicas by seed would overwrite it");
-  }
-  root.Finish();
-  file.ThrowIfErrors();
-
-  // --- the base tree: the base scene resolved (every key present), then the overrides ---
-  YAML::Node tree0 = YAML::Load(ResolvedSceneYaml(*base_def));
-  tree0.remove("program");
-  std::set<std::string> reported;  // one diagnostic per edit and problem
-  auto report = [&](const Edit& e, const std::string& message) {
-    if (!reported.insert(e.where + "\n" + message).second) return;
-    file.diagnostics().Add(d.source, e.line, e.column, e.where, message);
-  };
-  for (std::size_t i = 0; i < override_edits.size(); ++i) {
-    YAML::Node v;
-    MaybeAbsolute(override_edits[i].key, override_values[i], base_dir, &v);
-    const std::string why = SetPath(tree0, override_edits[i].steps, v);
-    if (!why.empty()) report(override_edits[i], why);
-  }
-  d.base_scene_yaml = Emit(tree0);
-  std::uint64_t base_seed = base_def->seed;
-  try {
-    base_seed = std::stoull(tree0["seed"].Scalar());
-  } catch (...) {
-  }
-
-  // --- members, first axis slowest, replica fastest ---
-  std::vector<std::vector<std::size_t>> combos;
-  if (axis_edits.empty()) {
-    combos.emplace_back();
-  } else if (d.mode == SweepMode::kZip) {
-    for (std::size_t i = 0; i < axis_values.front().size(); ++i) {
-      combos.emplace_back(axis_edits.size(), i);
+    if (axis_keys_.count("seed") && (d_.replicas > 1 || !d_.seeds.empty())) {
+      (seeds.IsDefined() ? seeds : root.Child("replicas"))
+          .Error("'seed' is an axis: replicas by seed would overwrite it");
     }
-  } else {
-    std::vector<std::size_t> c(axis_edits.size(), 0);
-    while (true) {
-      combos.push_back(c);
-      std::size_t a = c.size();
-      while (a > 0) {
-        --a;
-        if (++c[a] < axis_values[a].size()) break;
-        c[a] = 0;
-        if (a == 0) {
-          a = c.size() + 1;  // wrapped around: done
-          break;
+  }
+
+  // The value index of every axis for each combination: the grid (first axis slowest) or the
+  // zipped axes; one empty combination without axes.
+  std::vector<std::vector<std::size_t>> Combinations() const {
+    std::vector<std::vector<std::size_t>> combos;
+    if (axis_edits_.empty()) {
+      combos.emplace_back();
+    } else if (d_.mode == SweepMode::kZip) {
+      for (std::size_t i = 0; i < axis_values_.front().size(); ++i) {
+        combos.emplace_back(axis_edits_.size(), i);
+      }
+    } else {
+      std::vector<std::size_t> c(axis_edits_.size(), 0);
+      while (true) {
+        combos.push_back(c);
+        std::size_t a = c.size();
+        while (a > 0) {
+          --a;
+          if (++c[a] < axis_values_[a].size()) break;
+          c[a] = 0;
+          if (a == 0) {
+            a = c.size() + 1;  // wrapped around: done
+            break;
+          }
         }
+        if (a == c.size() + 1) break;
       }
-      if (a == c.size() + 1) break;
     }
+    return combos;
   }
-  const bool seed_axis = axis_keys.count("seed") > 0;
-  const std::size_t count = combos.size() * static_cast<std::size_t>(d.replicas);
-  // (override, problem) -> the members that have it
-  std::map<std::pair<std::size_t, std::string>, std::vector<std::size_t>> override_problems;
-  for (const auto& combo : combos) {
-    for (int r = 0; r < d.replicas; ++r) {
-      SweepMember m;
-      m.id = Pad(d.members.size(), count);
-      m.replica = r;
-      YAML::Node tree = YAML::Clone(tree0);
-      for (std::size_t a = 0; a < axis_edits.size(); ++a) {
-        const YAML::Node& raw = axis_values[a][combo[a]];
-        m.values.push_back(d.axes[a].values[combo[a]]);
-        YAML::Node v;
-        MaybeAbsolute(axis_edits[a].key, raw, base_dir, &v);
-        const std::string why = SetPath(tree, axis_edits[a].steps, v);
-        if (!why.empty()) report(axis_edits[a], why);
-      }
-      if (!seed_axis) {
-        m.seed = d.seeds.empty() ? base_seed + static_cast<std::uint64_t>(r)
-                                 : d.seeds[static_cast<std::size_t>(r)];
-        tree["seed"] = m.seed;
-      } else {
-        try {
-          m.seed = std::stoull(tree["seed"].Scalar());
-        } catch (...) {
-        }
-      }
-      m.scene_yaml = Emit(tree);
+
+  // Member `replica` of one combination: the base tree with the axis values and the seed.
+  void AddMember(const YAML::Node& tree0, const std::vector<std::size_t>& combo, int replica,
+                 std::uint64_t base_seed, std::size_t count) {
+    SweepMember m;
+    m.id = Pad(d_.members.size(), count);
+    m.replica = replica;
+    YAML::Node tree = YAML::Clone(tree0);
+    for (std::size_t a = 0; a < axis_edits_.size(); ++a) {
+      const YAML::Node& raw = axis_values_[a][combo[a]];
+      m.values.push_back(d_.axes[a].values[combo[a]]);
+      YAML::Node v;
+      MaybeAbsolute(axis_edits_[a].key, raw, base_dir_, &v);
+      const std::string why = SetPath(tree, axis_edits_[a].steps, v);
+      if (!why.empty()) Report(axis_edits_[a], why);
+    }
+    if (axis_keys_.count("seed") == 0) {
+      m.seed = d_.seeds.empty() ? base_seed + static_cast<std::uint64_t>(replica)
+                                : d_.seeds[static_cast<std::size_t>(replica)];
+      tree["seed"] = m.seed;
+    } else {
       try {
-        m.def = ParseScene(m.scene_yaml, d.source + " member " + m.id);
-      } catch (const rio::InputError& err) {
-        std::string why;
-        for (const rio::Diagnostic& diag : err.diagnostics()) {
-          const std::string where = diag.where == "(top level)" ? "" : diag.where;
-          // A key the scene does not know: the axis or override that wrote it is at fault.
-          if (diag.message.rfind("unknown key '", 0) == 0) {
-            const std::size_t q = diag.message.find('\'', 13);
-            const std::string key = diag.message.substr(13, q - 13);
-            const std::string full = where.empty() ? key : where + "." + key;
-            bool found = false;
-            for (const auto* edits : {&axis_edits, &override_edits}) {
-              for (const Edit& e : *edits) {
-                if (IsPrefixPath(full, e.key)) {
-                  report(e,
-                         "'" + e.key + "' is not a scene key (docs/scenes.md): " +
-                             (where.empty() ? "" : where + ": ") + diag.message);
-                  found = true;
-                }
-              }
-            }
-            if (found) continue;
-          }
-          // A problem with a key an override wrote (and no axis touches) is the override's
-          // when every member has it: see below.
-          const std::string text = (where.empty() ? "" : where + ": ") + diag.message;
-          const bool by_axis =
-              std::any_of(axis_edits.begin(), axis_edits.end(), [&](const Edit& e) {
-                return IsPrefixPath(where, e.key) || IsPrefixPath(e.key, where);
-              });
-          bool by_override = false;
-          for (std::size_t o = 0; o < override_edits.size() && !by_axis; ++o) {
-            const Edit& e = override_edits[o];
-            if (IsPrefixPath(e.key, where) || IsPrefixPath(where, e.key)) {
-              override_problems[{o, text}].push_back(d.members.size());
-              by_override = true;
-            }
-          }
-          if (!by_override) why += (why.empty() ? "" : "; ") + text;
-        }
-        m.error = why;
+        m.seed = std::stoull(tree["seed"].Scalar());
+      } catch (...) {
       }
-      d.members.push_back(std::move(m));
     }
+    m.scene_yaml = Emit(tree);
+    try {
+      m.def = ParseScene(m.scene_yaml, d_.source + " member " + m.id);
+    } catch (const rio::InputError& err) {
+      std::string why;
+      for (const rio::Diagnostic& diag : err.diagnostics()) {
+        const std::string text = Attribute(diag);
+        if (!text.empty()) why += (why.empty() ? "" : "; ") + text;
+      }
+      m.error = why;
+    }
+    d_.members.push_back(std::move(m));
   }
+
+  // One problem of the member being added with its scene: an unknown key is the fault of the
+  // axis or override that wrote it (reported against the sweep file); a problem with a key an
+  // override wrote (and no axis touches) is the override's when every member has it (kept for
+  // SettleOverrideProblems). Returns the text the member's error keeps, or "".
+  std::string Attribute(const rio::Diagnostic& diag) {
+    const std::string where = diag.where == "(top level)" ? "" : diag.where;
+    if (diag.message.rfind("unknown key '", 0) == 0) {
+      const std::size_t q = diag.message.find('\'', 13);
+      const std::string key = diag.message.substr(13, q - 13);
+      const std::string full = where.empty() ? key : where + "." + key;
+      bool found = false;
+      for (const auto* edits : {&axis_edits_, &override_edits_}) {
+        for (const Edit& e : *edits) {
+          if (IsPrefixPath(full, e.key)) {
+            Report(e, "'" + e.key + "' is not a scene key (docs/scenes.md): " +
+                          (where.empty() ? "" : where + ": ") + diag.message);
+            found = true;
+          }
+        }
+      }
+      if (found) return "";
+    }
+    const std::string text = (where.empty() ? "" : where + ": ") + diag.message;
+    const bool by_axis = std::any_of(axis_edits_.begin(), axis_edits_.end(), [&](const Edit& e) {
+      return IsPrefixPath(where, e.key) || IsPrefixPath(e.key, where);
+    });
+    bool by_override = false;
+    for (std::size_t o = 0; o < override_edits_.size() && !by_axis; ++o) {
+      const Edit& e = override_edits_[o];
+      if (IsPrefixPath(e.key, where) || IsPrefixPath(where, e.key)) {
+        override_problems_[{o, text}].push_back(d_.members.size());
+        by_override = true;
+      }
+    }
+    return by_override ? "" : text;
+  }
+
   // An override's value that the scene refuses in every member is a problem of the sweep file;
   // otherwise (it depends on an axis value) it fails only the members that have it.
-  for (const auto& [problem, members] : override_problems) {
-    if (members.size() == d.members.size()) {
-      report(override_edits[problem.first], problem.second);
-      continue;
-    }
-    for (std::size_t i : members) {
-      std::string& why = d.members[i].error;
-      why += (why.empty() ? "" : "; ") + problem.second;
+  void SettleOverrideProblems() {
+    for (const auto& [problem, members] : override_problems_) {
+      if (members.size() == d_.members.size()) {
+        Report(override_edits_[problem.first], problem.second);
+        continue;
+      }
+      for (std::size_t i : members) {
+        std::string& why = d_.members[i].error;
+        why += (why.empty() ? "" : "; ") + problem.second;
+      }
     }
   }
-  for (SweepMember& m : d.members) {
-    if (!m.def && m.error.empty()) m.error = "the scene was refused";
+
+  // One diagnostic per edit and problem.
+  void Report(const Edit& e, const std::string& message) {
+    if (!reported_.insert(e.where + "\n" + message).second) return;
+    file_.diagnostics().Add(d_.source, e.line, e.column, e.where, message);
   }
-  file.ThrowIfErrors();
-  return d;
-}
+
+  rio::YamlFile& file_;
+  const std::string base_dir_;
+  SweepDef d_;
+  std::vector<Edit> override_edits_;
+  std::vector<YAML::Node> override_values_;
+  std::vector<Edit> axis_edits_;
+  std::vector<std::vector<YAML::Node>> axis_values_;
+  std::set<std::string> axis_keys_;
+  std::set<std::string> reported_;
+  // (override, problem) -> the members that have it
+  std::map<std::pair<std::size_t, std::string>, std::vector<std::size_t>> override_problems_;
+};
 
 }  // namespace
 
@@ -442,13 +490,13 @@ std::string_view ToString(SweepMode mode) { return mode == SweepMode::kZip ? "zi
 
 SweepDef ParseSweep(const std::string& text, const std::string& name, const std::string& base_dir) {
   rio::YamlFile file = rio::YamlFile::FromString(text, name);
-  return FromYaml(file, base_dir, fs::path(name).stem().string());
+  return SweepReader(file, base_dir).Read(fs::path(name).stem().string());
 }
 
 SweepDef ReadSweep(const std::string& path) {
   rio::YamlFile file = rio::YamlFile::Load(path);
   const std::string dir = fs::path(path).parent_path().string();
-  return FromYaml(file, dir.empty() ? "." : dir, fs::path(path).stem().string());
+  return SweepReader(file, dir.empty() ? "." : dir).Read(fs::path(path).stem().string());
 }
 
 std::string ResolvedSweepYaml(const SweepDef& d) {

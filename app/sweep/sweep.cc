@@ -3,12 +3,14 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <iostream>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -167,118 +169,40 @@ std::string CheckOutDir(const fs::path& dir,
   return "";
 }
 
-}  // namespace
-
-bool SweepMpiEnabled() { return internal::SweepClusterHasMpi(); }
-
-SweepResult RunSweep(const SweepDef& def, const SweepOptions& opt) {
-  const fs::path dir(opt.out_dir);
-  const std::size_t n = def.members.size();
-  std::unique_ptr<internal::SweepCluster> cluster = internal::MakeSweepCluster();
-  const int rank = cluster->rank();
-  const int ranks = cluster->size();
-  const bool root = rank == 0;
-
-  SweepResult result;
-  result.index_path = (dir / "index.csv").string();
-  result.is_root = root;
-  result.ranks = ranks;
-  for (const SweepMember& m : def.members) {
-    result.members.push_back({m.id, (dir / "members" / m.id).string(), "pending"});
-  }
-
-  // Rank 0 checks DIR and writes the definition; the others wait for its verdict.
-  const std::string resolved = ResolvedSweepYaml(def);
-  std::vector<SweepRow> rows(n, StatusRow("pending"));
-  std::string refusal, details;
-  std::optional<DirLock> dir_lock;  // rank 0 holds the sweep directory for the whole sweep
-  if (root) {
-    try {
-      fs::create_directories(dir);
-      dir_lock.emplace(opt.out_dir);
-      refusal = CheckOutDir(dir, resolved, opt.resume, &details);
-      if (refusal.empty()) {
-        fs::create_directories(dir / "members");
-        rio::WriteFileAtomically((dir / "sweep.resolved.yaml").string(), resolved);
-        rio::WriteFileAtomically(result.index_path, IndexCsv(def, rows));
-      }
-    } catch (const CommandError& e) {
-      refusal = e.what();
-      details = e.details();
-    } catch (const std::exception& e) {
-      refusal = e.what();
-    }
-  }
-  if (cluster->Broadcast(refusal.empty() ? 1 : 0) == 0) {
-    if (root) throw CommandError(refusal, details);
-    return result;
-  }
-
-  // This process's members (round-robin over the ranks), run by a pool of threads in order.
+// This process's members by index: round-robin over the ranks.
+std::vector<std::size_t> MembersOfRank(std::size_t n, int rank, int ranks) {
   std::vector<std::size_t> mine;
   for (std::size_t i = static_cast<std::size_t>(rank); i < n;
        i += static_cast<std::size_t>(ranks)) {
     mine.push_back(i);
   }
-  int jobs = opt.jobs;
+  return mine;
+}
+
+// Threads of this process: `jobs`, or 0 for the cores shared among the ranks of this machine;
+// never more than its members (and at least one).
+int ThreadCount(int jobs, int local_size, std::size_t members) {
   if (jobs <= 0) {
     const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    jobs = std::max(1, hw / std::max(1, cluster->local_size()));
+    jobs = std::max(1, hw / std::max(1, local_size));
   }
-  jobs = static_cast<int>(
-      std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(1, mine.size())));
+  return static_cast<int>(
+      std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(1, members)));
+}
 
-  std::mutex mu;
-  std::condition_variable cv;
-  struct Event {
-    std::size_t member;
-    SweepRow row;
-    bool skipped;
-  };
-  std::deque<Event> events;  // rows for the main thread to publish
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> workers_left{0};
-  auto worker = [&] {
-    struct Leave {
-      std::atomic<int>& n;
-      std::condition_variable& cv;
-      ~Leave() {
-        --n;
-        cv.notify_one();
-      }
-    } leave{workers_left, cv};
-    while (true) {
-      if (opt.handle_signals && StopRequested() != 0) return;  // no new member after a signal
-      const std::size_t k = next.fetch_add(1);
-      if (k >= mine.size()) return;
-      const std::size_t i = mine[k];
-      {
-        std::lock_guard<std::mutex> lock(mu);
-        events.push_back({i, StatusRow("running"), false});
-      }
-      cv.notify_one();
-      bool skipped = false;
-      SweepRow row = RunMember(def.members[i], result.members[i].dir, opt.resume,
-                               opt.handle_signals, &skipped);
-      {
-        std::lock_guard<std::mutex> lock(mu);
-        events.push_back({i, std::move(row), skipped});
-      }
-      cv.notify_one();
-    }
-  };
+// The one-line progress display on a terminal (rank 0, not --quiet), redrawn at most twice a
+// second unless forced.
+class ProgressLine {
+ public:
+  ProgressLine(bool on, const std::string& name)
+      : on_(on), name_(name), start_(Clock::now()), last_draw_(start_ - std::chrono::seconds(1)) {}
 
-  const bool progress = root && !opt.quiet && ::isatty(STDERR_FILENO);
-  const auto start = std::chrono::steady_clock::now();
-  std::size_t final_rows = 0;        // rows that are done or failed (all ranks, on rank 0)
-  std::size_t finished_here = 0;     // of this process's members
-  std::size_t ran_this_session = 0;  // finished members that were not complete before
-  auto last_draw = start - std::chrono::seconds(1);
-  auto draw = [&](bool force) {
-    if (!progress) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (!force && now - last_draw < std::chrono::milliseconds(500)) return;
-    last_draw = now;
+  // `ran_this_session`: finished members that were not complete before (for the ETA).
+  void Draw(const std::vector<SweepRow>& rows, std::size_t ran_this_session, bool force) {
+    if (!on_) return;
+    const auto now = Clock::now();
+    if (!force && now - last_draw_ < std::chrono::milliseconds(500)) return;
+    last_draw_ = now;
     std::size_t done = 0, failed = 0, running = 0;
     for (const SweepRow& r : rows) {
       if (r[0] == "done")
@@ -288,88 +212,262 @@ SweepResult RunSweep(const SweepDef& def, const SweepOptions& opt) {
       else if (r[0].rfind("failed", 0) == 0)
         ++failed;
     }
-    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const std::size_t n = rows.size();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
     const std::size_t left = n - done - failed;
     std::string eta = "ETA --";
     if (ran_this_session > 0 && left > 0) {
       eta = "ETA " +
             Duration(elapsed / static_cast<double>(ran_this_session) * static_cast<double>(left));
     }
-    std::fprintf(stderr,
-                 "\r\033[Ksweep %s: %zu/%zu done, %zu running, %zu failed, %s",
-                 def.name.c_str(),
-                 done,
-                 n,
-                 running,
-                 failed,
-                 left == 0 ? "finished" : eta.c_str());
+    std::fprintf(stderr, "\r\033[Ksweep %s: %zu/%zu done, %zu running, %zu failed, %s",
+                 name_.c_str(), done, n, running, failed, left == 0 ? "finished" : eta.c_str());
     std::fflush(stderr);
+  }
+
+  void Finish() const {
+    if (on_) std::fputs("\n", stderr);  // keep the last progress line
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool on_;
+  std::string name_;
+  Clock::time_point start_, last_draw_;
+};
+
+// One process's part of a sweep: rank 0 checks DIR, writes the definition and the index; every
+// rank runs its members on a pool of threads, whose rows the main thread publishes (rank 0
+// into index.csv, the others to rank 0).
+class SweepRun {
+ public:
+  SweepRun(const SweepDef& def, const SweepOptions& opt)
+      : def_(def),
+        opt_(opt),
+        dir_(opt.out_dir),
+        n_(def.members.size()),
+        cluster_(internal::MakeSweepCluster()),
+        rank_(cluster_->rank()),
+        ranks_(cluster_->size()),
+        root_(rank_ == 0),
+        rows_(n_, StatusRow("pending")) {
+    result_.index_path = (dir_ / "index.csv").string();
+    result_.is_root = root_;
+    result_.ranks = ranks_;
+    for (const SweepMember& m : def.members) {
+      result_.members.push_back({m.id, (dir_ / "members" / m.id).string(), "pending"});
+    }
+  }
+
+  SweepResult Run() {
+    if (!MayRun()) return result_;
+    mine_ = MembersOfRank(n_, rank_, ranks_);
+    const int jobs = ThreadCount(opt_.jobs, cluster_->local_size(), mine_.size());
+    ProgressLine progress(root_ && !opt_.quiet && ::isatty(STDERR_FILENO), def_.name);
+    try {
+      workers_left_ = mine_.empty() ? 0 : jobs;
+      for (int t = 0; t < jobs && !mine_.empty(); ++t) pool_.emplace_back([this] { Work(); });
+      PublishUntilDone(&progress);
+      for (std::thread& t : pool_) t.join();
+    } catch (...) {
+      next_ = mine_.size();
+      for (std::thread& t : pool_) {
+        if (t.joinable()) t.join();
+      }
+      if (ranks_ > 1) cluster_->Abort();
+      throw;
+    }
+    progress.Finish();
+    if (opt_.handle_signals) result_.signal = StopRequested();
+    for (std::size_t i = 0; i < n_; ++i) {
+      if (!root_ && rows_[i][0] == "pending") continue;
+      result_.members[i].status = rows_[i][0];
+      if (result_.members[i].failed()) result_.failed.push_back(def_.members[i].id);
+    }
+    return result_;
+  }
+
+ private:
+  // A member's row, from a worker to the main thread.
+  struct Event {
+    std::size_t member;
+    SweepRow row;
+    bool skipped;
   };
 
-  std::vector<std::thread> pool;
-  try {
-    workers_left = mine.empty() ? 0 : jobs;
-    for (int t = 0; t < jobs && !mine.empty(); ++t) pool.emplace_back(worker);
-    const std::size_t wait_for = root ? n : mine.size();
-    bool stopped = false;  // a signal stopped this process's workers, all rows published
-    while ((root ? final_rows : finished_here) < wait_for && !stopped) {
-      if (opt.handle_signals && StopRequested() != 0 && workers_left == 0) {
-        std::lock_guard<std::mutex> lock(mu);
-        stopped = events.empty();  // publish what the workers left, then stop
+  // Rank 0 checks DIR and writes the definition; the others wait for its verdict. Throws the
+  // refusal on rank 0; false on the other ranks when refused.
+  bool MayRun() {
+    const std::string resolved = ResolvedSweepYaml(def_);
+    std::string refusal, details;
+    if (root_) {
+      try {
+        fs::create_directories(dir_);
+        dir_lock_.emplace(opt_.out_dir);  // held for the whole sweep
+        refusal = CheckOutDir(dir_, resolved, opt_.resume, &details);
+        if (refusal.empty()) {
+          fs::create_directories(dir_ / "members");
+          rio::WriteFileAtomically((dir_ / "sweep.resolved.yaml").string(), resolved);
+          rio::WriteFileAtomically(result_.index_path, IndexCsv(def_, rows_));
+        }
+      } catch (const CommandError& e) {
+        refusal = e.what();
+        details = e.details();
+      } catch (const std::exception& e) {
+        refusal = e.what();
+      }
+    }
+    if (cluster_->Broadcast(refusal.empty() ? 1 : 0) == 0) {
+      if (root_) throw CommandError(refusal, details);
+      return false;
+    }
+    return true;
+  }
+
+  // A worker thread: takes this process's members in order until none is left (or a signal).
+  void Work() {
+    struct Leave {
+      std::atomic<int>& n;
+      std::condition_variable& cv;
+      ~Leave() {
+        --n;
+        cv.notify_one();
+      }
+    } leave{workers_left_, cv_};
+    while (true) {
+      if (opt_.handle_signals && StopRequested() != 0) return;  // no new member after a signal
+      const std::size_t k = next_.fetch_add(1);
+      if (k >= mine_.size()) return;
+      const std::size_t i = mine_[k];
+      Post({i, StatusRow("running"), false});
+      bool skipped = false;
+      SweepRow row = RunMember(def_.members[i], result_.members[i].dir, opt_.resume,
+                               opt_.handle_signals, &skipped);
+      Post({i, std::move(row), skipped});
+    }
+  }
+
+  void Post(Event ev) {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      events_.push_back(std::move(ev));
+    }
+    cv_.notify_one();
+  }
+
+  // The main thread: publishes rows until every member (rank 0: of every rank) is final, or a
+  // signal stopped the workers and all they left is published.
+  void PublishUntilDone(ProgressLine* progress) {
+    const std::size_t wait_for = root_ ? n_ : mine_.size();
+    bool stopped = false;
+    while ((root_ ? final_rows_ : finished_here_) < wait_for && !stopped) {
+      if (opt_.handle_signals && StopRequested() != 0 && workers_left_ == 0) {
+        std::lock_guard<std::mutex> lock(mu_);
+        stopped = events_.empty();  // publish what the workers left, then stop
       }
       std::deque<Event> batch;
       {
-        std::unique_lock<std::mutex> lock(mu);
-        cv.wait_for(
-            lock, std::chrono::milliseconds(ranks > 1 ? 20 : 250), [&] { return !events.empty(); });
-        batch.swap(events);
+        std::unique_lock<std::mutex> lock(mu_);
+        cv_.wait_for(lock, std::chrono::milliseconds(ranks_ > 1 ? 20 : 250),
+                     [&] { return !events_.empty(); });
+        batch.swap(events_);
       }
-      bool changed = false;
-      for (Event& ev : batch) {
-        const std::size_t i = ev.member;
-        if (IsFinal(ev.row)) {
-          ++finished_here;
-          if (!ev.skipped) ++ran_this_session;
-          if (!IsFinal(rows[i])) ++final_rows;
-        }
-        if (!root) cluster->Send(i, ev.row);
-        rows[i] = std::move(ev.row);
-        changed = true;
+      bool changed = TakeLocal(&batch);
+      if (root_) {
+        changed = TakeRemote() || changed;
+        if (changed) rio::WriteFileAtomically(result_.index_path, IndexCsv(def_, rows_));
       }
-      if (root) {
-        std::size_t i = 0;
-        SweepRow row;
-        while (cluster->Poll(&i, &row)) {
-          if (i >= n || row.size() != kFigures + 1) continue;
-          if (IsFinal(row) && !IsFinal(rows[i])) {
-            ++final_rows;
-            ++ran_this_session;
-          }
-          rows[i] = std::move(row);
-          changed = true;
-        }
-        if (changed) rio::WriteFileAtomically(result.index_path, IndexCsv(def, rows));
-      }
-      draw(changed);
+      progress->Draw(rows_, ran_this_session_, changed);
     }
-    for (std::thread& t : pool) t.join();
-  } catch (...) {
-    next = mine.size();
-    for (std::thread& t : pool) {
-      if (t.joinable()) t.join();
-    }
-    if (ranks > 1) cluster->Abort();
-    throw;
   }
-  if (progress) std::fputs("\n", stderr);  // keep the last progress line
-  if (opt.handle_signals) result.signal = StopRequested();
 
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!root && rows[i][0] == "pending") continue;
-    result.members[i].status = rows[i][0];
-    if (result.members[i].failed()) result.failed.push_back(def.members[i].id);
+  // Rows of this process's workers; a rank > 0 sends each to rank 0. Whether any came.
+  bool TakeLocal(std::deque<Event>* batch) {
+    for (Event& ev : *batch) {
+      const std::size_t i = ev.member;
+      if (IsFinal(ev.row)) {
+        ++finished_here_;
+        if (!ev.skipped) ++ran_this_session_;
+        if (!IsFinal(rows_[i])) ++final_rows_;
+      }
+      if (!root_) cluster_->Send(i, ev.row);
+      rows_[i] = std::move(ev.row);
+    }
+    return !batch->empty();
   }
-  return result;
+
+  // Rank 0: rows the other ranks sent. Whether any came.
+  bool TakeRemote() {
+    bool changed = false;
+    std::size_t i = 0;
+    SweepRow row;
+    while (cluster_->Poll(&i, &row)) {
+      if (i >= n_ || row.size() != kFigures + 1) continue;
+      if (IsFinal(row) && !IsFinal(rows_[i])) {
+        ++final_rows_;
+        ++ran_this_session_;
+      }
+      rows_[i] = std::move(row);
+      changed = true;
+    }
+    return changed;
+  }
+
+  const SweepDef& def_;
+  const SweepOptions& opt_;
+  const fs::path dir_;
+  const std::size_t n_;
+  std::unique_ptr<internal::SweepCluster> cluster_;  // first made, last gone (MPI finalize)
+  const int rank_, ranks_;
+  const bool root_;
+  SweepResult result_;
+  std::vector<SweepRow> rows_;       // every member's row as this process knows it
+  std::optional<DirLock> dir_lock_;  // rank 0 holds the sweep directory for the whole sweep
+  std::vector<std::size_t> mine_;    // this process's members
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::deque<Event> events_;  // rows for the main thread to publish
+  std::atomic<std::size_t> next_{0};
+  std::atomic<int> workers_left_{0};
+  std::vector<std::thread> pool_;
+  std::size_t final_rows_ = 0;        // rows that are done or failed (all ranks, on rank 0)
+  std::size_t finished_here_ = 0;     // of this process's members
+  std::size_t ran_this_session_ = 0;  // finished members that were not complete before
+};
+
+}  // namespace
+
+bool SweepMpiEnabled() { return internal::SweepClusterHasMpi(); }
+
+SweepResult RunSweep(const SweepDef& def, const SweepOptions& opt) { return SweepRun(def, opt).Run(); }
+
+void RunSweepFile(const std::string& sweep_file, const SweepOptions& opt) {
+  const SweepDef def = ReadSweep(sweep_file);
+  const SweepResult r = RunSweep(def, opt);
+  if (!r.is_root) return;  // rank 0 reports for the whole sweep
+  if (r.signal != 0) {
+    throw CommandError(opt.out_dir + ": sweep interrupted by " + std::string(SignalName(r.signal)) +
+                           "; the running members wrote checkpoints (" + r.index_path + ")",
+                       "resume with: ratchet sweep " + sweep_file + " --out " + opt.out_dir +
+                           " --resume",
+                       128 + r.signal);
+  }
+  if (!r.failed.empty()) {
+    std::string details;
+    for (const SweepMemberResult& m : r.members) {
+      if (m.failed()) details += (details.empty() ? "" : "\n") + m.id + ": " + m.status;
+    }
+    std::string ids;
+    for (const std::string& id : r.failed) ids += (ids.empty() ? "" : ", ") + id;
+    throw CommandError(std::to_string(r.failed.size()) + " of " +
+                           std::to_string(r.members.size()) + " sweep members failed (" + ids +
+                           "); see " + r.index_path,
+                       details);
+  }
+  if (!opt.quiet) {
+    std::cout << "wrote " << opt.out_dir << ": " << r.members.size()
+              << " members done (index: " << r.index_path << ")\n";
+  }
 }
 
 }  // namespace app

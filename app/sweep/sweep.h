@@ -63,6 +63,12 @@ struct SweepResult {
 // sweep without `resume`) and on I/O failures; member failures are reported in the result.
 SweepResult RunSweep(const SweepDef& def, const SweepOptions& options);
 
+// `ratchet sweep SWEEP_FILE`: reads the sweep, runs it (RunSweep) and reports as the command
+// does. Throws CommandError when a signal stopped it (exit status 128 + the signal; the message
+// says how to resume) or when a member failed (one line per failed member in the details);
+// prints "wrote DIR: ..." on rank 0 unless opt.quiet. StopSignals are the caller's.
+void RunSweepFile(const std::string& sweep_file, const SweepOptions& opt);
+
 // Whether this build can spread a sweep over MPI ranks.
 bool SweepMpiEnabled();
 
