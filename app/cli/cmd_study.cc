@@ -1,11 +1,9 @@
 // ratchet study stability [--out DIR] [--quick]                      (DESIGN §9; docs/numerics.md)
 // ratchet study convergence SCENE.yaml --out DIR [--tolerance T] [--quick] [--jobs K] [--resume]
-#include <filesystem>
 #include <iostream>
 
 #include "app/cli/commands.h"
 #include "app/cli/flag_number.h"
-#include "app/io/atomic_file.h"
 #include "app/formats/scene_file.h"
 #include "app/run/stop_signals.h"
 #include "app/study/convergence.h"
@@ -28,19 +26,7 @@ void RegisterStability(CLI::App* study) {
       "refused: <reason> or failed: <diagnosis>); exit 1 if any failed");
   stab->add_option("--out", args->out, "directory for stability.csv (default: study)");
   stab->add_flag("--quick", args->quick, "leave out the slow cases (N = 20000)");
-  stab->callback([args]() {
-    std::cout << "ratchet study stability" << (args->quick ? " --quick" : "") << "\n";
-    const std::vector<StabilityRow> rows = RunStabilitySuite(args->quick, &std::cout);
-    std::cout << "\n" << StabilityTable(rows);
-    std::filesystem::create_directories(args->out);
-    const std::string csv = (std::filesystem::path(args->out) / "stability.csv").string();
-    rio::WriteFileAtomically(csv, StabilityCsv(rows));
-    std::cout << "wrote " << csv << "\n";
-    if (AnyFailed(rows)) {
-      throw CommandError("study stability: a case that should have passed did not",
-                         "see the rows marked failed in " + csv);
-    }
-  });
+  stab->callback([args]() { RunStabilityStudy(args->quick, args->out, std::cout); });
 }
 
 void RegisterConvergence(CLI::App* study) {
@@ -100,9 +86,7 @@ void RegisterConvergence(CLI::App* study) {
                   "strain_rate)")
       ->delimiter(',');
   cmd->callback([args, replicas, seeds]() {
-    const lab::BiaxialDef scene = args->scene == "default"
-                                      ? ParseScene(DefaultSceneYaml(), "default scene")
-                                      : ReadScene(args->scene);
+    const lab::BiaxialDef scene = ReadSceneOrDefault(args->scene);
     ConvergenceLadders l = args->quick ? ConvergenceLadders::Quick() : ConvergenceLadders{};
     if (!args->integrators.empty()) {
       l.integrators.clear();
@@ -145,13 +129,7 @@ void RegisterPaper(CLI::App* study) {
   cmd->add_flag("--quiet", opt->quiet, "no progress display");
   cmd->callback([opt, figures]() {
     opt->figures = {figures->begin(), figures->end()};
-    const PaperStudyResult r = RunPaperStudy(*opt);
-    for (const LawOutcome& o : r.laws) {
-      std::cout << o.law << ": " << o.verdict << " (value " << o.value << " +- " << o.stderr_
-                << ", paper " << o.paper_value << " +- " << o.paper_band << ", " << o.runs
-                << " runs)\n";
-    }
-    std::cout << "wrote " << r.reproduction_csv << ", " << r.report_md << '\n';
+    RunAndReportPaperStudy(*opt, std::cout);
   });
 }
 

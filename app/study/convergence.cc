@@ -18,6 +18,7 @@
 #include "app/formats/scene_file.h"
 #include "app/study/stability.h"
 #include "dem/lab/cycle_analysis.h"
+#include "models/numbers.h"
 
 namespace app {
 
@@ -25,13 +26,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using models::kNaN;
 
-std::string Setting(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+std::string Setting(double v) { return models::FormatSignificant(v, 6); }
 
 bool HasRepeats(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -134,6 +131,97 @@ std::vector<std::string> LadderProblems(const ConvergenceLadders& l) {
   return p;
 }
 
+namespace {
+
+// Adds the cases and ladder entries of a plan whose scene and ladders are set.
+class PlanBuilder {
+ public:
+  explicit PlanBuilder(ConvergencePlan* plan) : plan_(*plan) {}
+
+  // A case per distinct definition: a rung that equals the scene, or an earlier rung, shares
+  // its run (a Verlet scene's dt is on the Verlet dt ladder, say). Returns its index.
+  std::size_t AddCase(const std::string& id, lab::BiaxialDef def) {
+    for (std::size_t i = 0; i < plan_.cases.size(); ++i) {
+      lab::BiaxialDef same = def;
+      same.name = plan_.cases[i].def.name;
+      if (ResolvedSceneYaml(same) == ResolvedSceneYaml(plan_.cases[i].def)) return i;
+    }
+    if (id != "base") def.name = plan_.scene.name + "/" + id;
+    ConvergenceCase c{id, def, ""};
+    const std::vector<std::string> problems = def.Validate();
+    for (const std::string& s : problems) c.refused += (c.refused.empty() ? "" : "; ") + s;
+    plan_.cases.push_back(std::move(c));
+    return plan_.cases.size() - 1;
+  }
+
+  // A rung: the definition at seeds_per_rung seeds.
+  void AddRung(Knob knob, lab::IntegratorKind in, double setting, double h, const std::string& id,
+               const lab::BiaxialDef& def) {
+    LadderEntry e{knob, in, setting, h, {}};
+    for (int k = 0; k < plan_.ladders.seeds_per_rung; ++k) {
+      lab::BiaxialDef d = def;
+      d.seed = def.seed + static_cast<std::uint64_t>(k);
+      e.cases.push_back(AddCase(k == 0 ? id : id + "-seed" + std::to_string(d.seed), d));
+    }
+    plan_.entries.push_back(e);
+  }
+
+  // The dt ladder of one integrator changes the time step of every stage after the compression
+  // (StageDef::dt): its rungs cycle the same compressed packing, the scene's own when the
+  // integrator is the scene's. (A dt that also changed the compression would give every rung
+  // another realisation of the packing, and its differences would be the seed-to-seed spread.)
+  void AddDtLadder(lab::IntegratorKind in) {
+    const lab::BiaxialDef& scene = plan_.scene;
+    lab::BiaxialDef d = scene;
+    d.numerics.integrator = in;
+    const double limit = d.DtLimit();  // [t_s]
+    if (in != scene.numerics.integrator) {
+      // Compress within this integrator's own limit (a Verlet scene's dt may exceed Gear's).
+      d.numerics.dt = std::min(d.numerics.dt, 0.7 * limit);
+      for (lab::StageDef& st : d.stages) {
+        if (st.kind == lab::StageKind::kCompression && st.dt > 0) {
+          st.dt = std::min(st.dt, 0.7 * limit);
+        }
+      }
+    }
+    for (double f : plan_.ladders.dt_fractions) {
+      const double dt = f * limit;
+      for (lab::StageDef& st : d.stages) {
+        if (st.kind != lab::StageKind::kCompression) st.dt = dt == d.numerics.dt ? 0.0 : dt;
+      }
+      AddRung(Knob::kDt, in, f, dt, "dt-" + lab::ToString(in) + "-" + Setting(f), d);
+    }
+  }
+
+  // The t0 ladder: every cyclic stage's period times the factor; h = 1/t0.
+  void AddT0Ladder() {
+    const double t0 = CyclePeriod(plan_.scene);
+    for (double f : plan_.ladders.t0_factors) {
+      lab::BiaxialDef d = plan_.scene;
+      for (lab::StageDef& s : d.stages) {
+        if (s.kind == lab::StageKind::kCyclic) s.period *= f;
+      }
+      AddRung(Knob::kT0, plan_.scene.numerics.integrator, f, 1.0 / (f * t0), "t0-x" + Setting(f), d);
+    }
+  }
+
+  // The N ladder: the particles times the factor; h = 1/N.
+  void AddNLadder() {
+    const lab::BiaxialDef& scene = plan_.scene;
+    for (double f : plan_.ladders.n_factors) {
+      lab::BiaxialDef d = scene;
+      d.sample.particles = std::max(2, static_cast<int>(std::lround(f * scene.sample.particles)));
+      AddRung(Knob::kN, scene.numerics.integrator, f, 1.0 / d.sample.particles,
+              "N-x" + Setting(f), d);
+    }
+  }
+
+ private:
+  ConvergencePlan& plan_;
+};
+
+}  // namespace
+
 ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceLadders& ladders) {
   if (!HasCyclicStage(scene)) {
     throw CommandError("study convergence: scene '" + scene.name + "' has no cyclic stage",
@@ -147,89 +235,22 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
   ConvergencePlan plan;
   plan.scene = scene;
   plan.ladders = ladders;
-  const double t0 = CyclePeriod(scene);
-
-  // A case per distinct definition: a rung that equals the scene, or an earlier rung, shares
-  // its run (a Verlet scene's dt is on the Verlet dt ladder, say).
-  auto add_case = [&](const std::string& id, lab::BiaxialDef def) {
-    for (std::size_t i = 0; i < plan.cases.size(); ++i) {
-      lab::BiaxialDef same = def;
-      same.name = plan.cases[i].def.name;
-      if (ResolvedSceneYaml(same) == ResolvedSceneYaml(plan.cases[i].def)) return i;
-    }
-    if (id != "base") def.name = scene.name + "/" + id;
-    ConvergenceCase c{id, def, ""};
-    const std::vector<std::string> problems = def.Validate();
-    for (const std::string& s : problems) c.refused += (c.refused.empty() ? "" : "; ") + s;
-    plan.cases.push_back(std::move(c));
-    return plan.cases.size() - 1;
-  };
+  PlanBuilder b(&plan);
   // The scene and its other seeds first, so that the rungs that equal them share their ids.
   const int k_seeds = std::max(ladders.replicas, ladders.seeds_per_rung);
   std::vector<std::size_t> scene_seeds;
   for (int k = 0; k < k_seeds; ++k) {
     lab::BiaxialDef d = scene;
     d.seed = scene.seed + static_cast<std::uint64_t>(k);
-    scene_seeds.push_back(add_case(k == 0 ? "base" : "seed-" + std::to_string(d.seed), d));
+    scene_seeds.push_back(b.AddCase(k == 0 ? "base" : "seed-" + std::to_string(d.seed), d));
   }
-  // A rung: the definition at seeds_per_rung seeds.
-  auto rung = [&](Knob knob,
-                  lab::IntegratorKind in,
-                  double setting,
-                  double h,
-                  const std::string& id,
-                  const lab::BiaxialDef& def) {
-    LadderEntry e{knob, in, setting, h, {}};
-    for (int k = 0; k < ladders.seeds_per_rung; ++k) {
-      lab::BiaxialDef d = def;
-      d.seed = def.seed + static_cast<std::uint64_t>(k);
-      e.cases.push_back(add_case(k == 0 ? id : id + "-seed" + std::to_string(d.seed), d));
-    }
-    plan.entries.push_back(e);
-  };
-
-  // The dt ladder changes the time step of every stage after the compression (StageDef::dt):
-  // the rungs of one integrator cycle the same compressed packing, the scene's own when the
-  // integrator is the scene's. (A dt that also changed the compression would give every rung
-  // another realisation of the packing, and its differences would be the seed-to-seed spread.)
-  for (lab::IntegratorKind in : ladders.integrators) {
-    lab::BiaxialDef d = scene;
-    d.numerics.integrator = in;
-    const double limit = d.DtLimit();  // [t_s]
-    if (in != scene.numerics.integrator) {
-      // Compress within this integrator's own limit (a Verlet scene's dt may exceed Gear's).
-      d.numerics.dt = std::min(d.numerics.dt, 0.7 * limit);
-      for (lab::StageDef& st : d.stages) {
-        if (st.kind == lab::StageKind::kCompression && st.dt > 0) {
-          st.dt = std::min(st.dt, 0.7 * limit);
-        }
-      }
-    }
-    for (double f : ladders.dt_fractions) {
-      const double dt = f * limit;
-      for (lab::StageDef& st : d.stages) {
-        if (st.kind != lab::StageKind::kCompression) st.dt = dt == d.numerics.dt ? 0.0 : dt;
-      }
-      rung(Knob::kDt, in, f, dt, "dt-" + lab::ToString(in) + "-" + Setting(f), d);
-    }
-  }
-  const lab::IntegratorKind in0 = scene.numerics.integrator;
-  for (double f : ladders.t0_factors) {
-    lab::BiaxialDef d = scene;
-    for (lab::StageDef& s : d.stages) {
-      if (s.kind == lab::StageKind::kCyclic) s.period *= f;
-    }
-    rung(Knob::kT0, in0, f, 1.0 / (f * t0), "t0-x" + Setting(f), d);
-  }
-  for (double f : ladders.n_factors) {
-    lab::BiaxialDef d = scene;
-    d.sample.particles = std::max(2, static_cast<int>(std::lround(f * scene.sample.particles)));
-    rung(Knob::kN, in0, f, 1.0 / d.sample.particles, "N-x" + Setting(f), d);
-  }
+  for (lab::IntegratorKind in : ladders.integrators) b.AddDtLadder(in);
+  b.AddT0Ladder();
+  b.AddNLadder();
   for (int k = 0; k < ladders.replicas; ++k) {
     const std::size_t c = scene_seeds[static_cast<std::size_t>(k)];
-    plan.entries.push_back(
-        {Knob::kReplica, in0, static_cast<double>(plan.cases[c].def.seed), 0.0, {c}});
+    plan.entries.push_back({Knob::kReplica, scene.numerics.integrator,
+                            static_cast<double>(plan.cases[c].def.seed), 0.0, {c}});
   }
   return plan;
 }
@@ -281,43 +302,34 @@ CaseResult ReadCaseResult(const std::string& run_dir) {
   return r;
 }
 
-ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
-                                       const std::vector<std::string>& case_dirs,
-                                       const std::vector<std::string>& status) {
-  ConvergenceAnalysis a;
-  for (std::size_t i = 0; i < plan.cases.size(); ++i) {
-    CaseResult r;
-    if (status[i] == "done") {
-      r = ReadCaseResult(case_dirs[i]);
-    } else {
-      r.status = status[i];
-      r.wall_time_s = r.steps = kNaN;
-      r.value.fill(kNaN);
-      r.cycle_stderr.fill(kNaN);
-    }
-    a.cases.push_back(r);
-  }
-  auto asked = [&](std::size_t j) {
-    const auto& r = plan.ladders.results;
-    return std::find(r.begin(), r.end(), kConvergenceResults[j]) != r.end();
-  };
+namespace {
 
-  // Statistical errors and which results enter the tolerance.
-  const CaseResult& base = a.cases[0];
-  std::array<double, kNumResults> replica_std;
+// The results the study was asked to count (--results).
+bool Asked(const ConvergencePlan& plan, std::size_t j) {
+  const auto& r = plan.ladders.results;
+  return std::find(r.begin(), r.end(), kConvergenceResults[j]) != r.end();
+}
+
+// Statistical errors of every result and whether it enters the tolerance; `replica_std` gets the
+// seed-to-seed standard deviation of each.
+std::vector<ResultSummary> SummariseResults(const ConvergencePlan& plan,
+                                            const std::vector<CaseResult>& cases,
+                                            std::array<double, kNumResults>* replica_std) {
+  std::vector<ResultSummary> out;
+  const CaseResult& base = cases[0];
   for (std::size_t j = 0; j < kNumResults; ++j) {
     ResultSummary s;
     s.result = kConvergenceResults[j];
     s.base_value = base.value[j];
     std::vector<double> reps;
     for (const LadderEntry& e : plan.entries) {
-      if (e.knob == Knob::kReplica) reps.push_back(a.cases[e.case_index()].value[j]);
+      if (e.knob == Knob::kReplica) reps.push_back(cases[e.case_index()].value[j]);
     }
     const Spread sp = SampleSpread(reps);
-    replica_std[j] = sp.std_dev;
+    (*replica_std)[j] = sp.std_dev;
     s.rel_cycle_error = std::abs(base.cycle_stderr[j] / base.value[j]);
     s.rel_replica_error = std::abs(sp.std_dev / sp.mean);
-    if (!asked(j)) {
+    if (!Asked(plan, j)) {
       s.note = "not among the results asked for (--results)";
     } else if (!std::isfinite(base.value[j])) {
       s.note = "not measured on the scene itself";
@@ -329,15 +341,19 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
     } else {
       s.counted = true;
     }
-    a.results.push_back(s);
+    out.push_back(s);
   }
+  return out;
+}
 
-  // Wall time per particle-step of each integrator: the median over the finished runs.
+// Wall time per particle-step of each integrator [s]: the median over the finished runs.
+std::map<lab::IntegratorKind, double> StepCosts(const ConvergencePlan& plan,
+                                                const std::vector<CaseResult>& cases) {
   std::map<lab::IntegratorKind, double> rate;
   for (lab::IntegratorKind in : {lab::IntegratorKind::kGear5, lab::IntegratorKind::kVerlet}) {
     std::vector<double> v;
     for (std::size_t i = 0; i < plan.cases.size(); ++i) {
-      const CaseResult& c = a.cases[i];
+      const CaseResult& c = cases[i];
       const lab::BiaxialDef& d = plan.cases[i].def;
       if (d.numerics.integrator == in && c.status == "done" && c.wall_time_s > 0 && c.steps > 0) {
         v.push_back(c.wall_time_s / (c.steps * d.sample.particles));
@@ -347,130 +363,165 @@ ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
     std::sort(v.begin(), v.end());
     rate[in] = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
   }
+  return rate;
+}
 
-  // Every rung: the mean over its seeds, with its statistical error.
-  for (const LadderEntry& e : plan.entries) {
-    EntryResult r;
-    r.status = "done";
-    r.wall_time_s = r.steps = 0.0;
-    r.cost_s = kNaN;
-    std::array<double, kNumResults> sum{}, se2{};
-    std::array<int, kNumResults> n{};
-    for (std::size_t ci : e.cases) {
-      const CaseResult& c = a.cases[ci];
-      if (c.status != "done") {
-        if (r.status == "done") r.status = c.status;
-        continue;
-      }
-      ++r.seeds;
-      r.wall_time_s += c.wall_time_s;
-      r.steps += c.steps;
-      for (std::size_t j = 0; j < kNumResults; ++j) {
-        if (!std::isfinite(c.value[j])) continue;
-        sum[j] += c.value[j];
-        se2[j] += c.cycle_stderr[j] * c.cycle_stderr[j];
-        ++n[j];
-      }
+// One rung: the mean over its seeds, with its statistical error and its cost.
+EntryResult RungResult(const ConvergencePlan& plan, const LadderEntry& e,
+                       const std::vector<CaseResult>& cases,
+                       const std::map<lab::IntegratorKind, double>& rate,
+                       const std::array<double, kNumResults>& replica_std) {
+  EntryResult r;
+  r.status = "done";
+  r.wall_time_s = r.steps = 0.0;
+  r.cost_s = kNaN;
+  std::array<double, kNumResults> sum{}, se2{};
+  std::array<int, kNumResults> n{};
+  for (std::size_t ci : e.cases) {
+    const CaseResult& c = cases[ci];
+    if (c.status != "done") {
+      if (r.status == "done") r.status = c.status;
+      continue;
     }
-    r.wall_time_s = r.seeds ? r.wall_time_s / r.seeds : kNaN;
-    r.steps = r.seeds ? r.steps / r.seeds : kNaN;
-    const lab::BiaxialDef& d0 = plan.cases[e.case_index()].def;
-    const auto it = rate.find(d0.numerics.integrator);
-    r.cost_s = it == rate.end() ? kNaN : r.steps * d0.sample.particles * it->second;
-    const double size = std::sqrt(static_cast<double>(plan.scene.sample.particles) /
-                                  plan.cases[e.case_index()].def.sample.particles);
+    ++r.seeds;
+    r.wall_time_s += c.wall_time_s;
+    r.steps += c.steps;
     for (std::size_t j = 0; j < kNumResults; ++j) {
-      // A result missing at one seed of a rung makes the rung's value NaN: a mean over fewer
-      // seeds than the other rungs' would not compare like with like.
-      const bool all = r.status == "done" && n[j] == static_cast<int>(e.cases.size());
-      r.value[j] = all ? sum[j] / n[j] : kNaN;
-      const double cycle = std::sqrt(se2[j]) / n[j];
-      // The rungs of the t0 and dt ladders share their compressed packing bit for bit (they
-      // change only the stages after the compression), so their differences carry the noise
-      // within a run, not the seed-to-seed spread. A change of N changes the sample: another
-      // realisation.
-      // (Without a compression first, the dt ladder changes every stage: another trajectory.)
-      const bool compresses_first = plan.scene.stages.front().kind == lab::StageKind::kCompression;
-      const bool shared_packing = e.knob == Knob::kT0 || (e.knob == Knob::kDt && compresses_first);
-      r.stat_error[j] = std::isfinite(replica_std[j]) && !shared_packing
-                            ? replica_std[j] * size / std::sqrt(static_cast<double>(n[j]))
-                            : cycle;
+      if (!std::isfinite(c.value[j])) continue;
+      sum[j] += c.value[j];
+      se2[j] += c.cycle_stderr[j] * c.cycle_stderr[j];
+      ++n[j];
     }
-    if (e.knob == Knob::kReplica) r.stat_error = base.cycle_stderr;
-    a.entries.push_back(r);
   }
+  r.wall_time_s = r.seeds ? r.wall_time_s / r.seeds : kNaN;
+  r.steps = r.seeds ? r.steps / r.seeds : kNaN;
+  const lab::BiaxialDef& d0 = plan.cases[e.case_index()].def;
+  const auto it = rate.find(d0.numerics.integrator);
+  r.cost_s = it == rate.end() ? kNaN : r.steps * d0.sample.particles * it->second;
+  const double size = std::sqrt(static_cast<double>(plan.scene.sample.particles) /
+                                plan.cases[e.case_index()].def.sample.particles);
+  // The rungs of the t0 and dt ladders share their compressed packing bit for bit (they
+  // change only the stages after the compression), so their differences carry the noise
+  // within a run, not the seed-to-seed spread. A change of N changes the sample: another
+  // realisation. (Without a compression first, the dt ladder changes every stage: another
+  // trajectory.)
+  const bool compresses_first = plan.scene.stages.front().kind == lab::StageKind::kCompression;
+  const bool shared_packing = e.knob == Knob::kT0 || (e.knob == Knob::kDt && compresses_first);
+  for (std::size_t j = 0; j < kNumResults; ++j) {
+    // A result missing at one seed of a rung makes the rung's value NaN: a mean over fewer
+    // seeds than the other rungs' would not compare like with like.
+    const bool all = r.status == "done" && n[j] == static_cast<int>(e.cases.size());
+    r.value[j] = all ? sum[j] / n[j] : kNaN;
+    const double cycle = std::sqrt(se2[j]) / n[j];
+    r.stat_error[j] = std::isfinite(replica_std[j]) && !shared_packing
+                          ? replica_std[j] * size / std::sqrt(static_cast<double>(n[j]))
+                          : cycle;
+  }
+  if (e.knob == Knob::kReplica) r.stat_error = cases[0].cycle_stderr;
+  return r;
+}
 
+// The entries of the ladder entry `e` is on (the dt ladder is one per integrator).
+std::vector<std::size_t> LadderOf(const ConvergencePlan& plan, std::size_t e) {
+  std::vector<std::size_t> v;
+  for (std::size_t i = 0; i < plan.entries.size(); ++i) {
+    if (plan.entries[i].knob == plan.entries[e].knob &&
+        (plan.entries[i].knob != Knob::kDt ||
+         plan.entries[i].integrator == plan.entries[e].integrator)) {
+      v.push_back(i);
+    }
+  }
+  return v;
+}
+
+// Result j of entry e against its reference: the replica mean for replicas, else the estimate
+// from the rungs of its ladder (Richardson or the finest rung, convergence_analysis.h).
+ConvergenceRow RowOf(const ConvergencePlan& plan, const ConvergenceAnalysis& a, std::size_t e,
+                     std::size_t j, const std::vector<std::size_t>& ladder) {
+  const LadderEntry& entry = plan.entries[e];
+  const EntryResult& c = a.entries[e];
+  ConvergenceRow row;
+  row.entry = e;
+  row.result = j;
+  row.value = c.value[j];
+  row.cycle_stderr = a.cases[entry.case_index()].cycle_stderr[j];
+  row.rel_error_bound = kNaN;
+  if (entry.knob == Knob::kReplica) {
+    std::vector<double> reps;
+    for (std::size_t i : ladder) reps.push_back(a.entries[i].value[j]);
+    const Spread sp = SampleSpread(reps);
+    row.reference = {ReferenceKind::kNone, sp.mean, kNaN, kNaN, "replica mean"};
+    row.rel_error = RelativeError(row.value, row.reference.value);
+    return row;
+  }
+  std::vector<Rung> rungs;
+  double h_min = entry.h;
+  for (std::size_t i : ladder) {
+    rungs.push_back({plan.entries[i].h, a.entries[i].value[j], a.entries[i].stat_error[j]});
+    if (std::isfinite(a.entries[i].value[j])) h_min = std::min(h_min, plan.entries[i].h);
+  }
+  row.reference = EstimateReference(rungs);
+  row.is_reference = row.reference.kind == ReferenceKind::kFinest && entry.h == h_min &&
+                     std::isfinite(row.value);
+  if (!row.is_reference) {
+    row.rel_error = RelativeError(row.value, row.reference.value);
+    row.rel_error_bound =
+        row.rel_error + kNoiseSigmas * std::hypot(c.stat_error[j], row.reference.stat_error) /
+                            std::abs(row.reference.value);
+  } else {
+    row.rel_error = kNaN;
+  }
+  return row;
+}
+
+// The rows of entry e, and its largest counted error and bound (left NaN for replicas, an
+// unfinished rung, a counted result without an error, or when no result is counted).
+void AddRows(const ConvergencePlan& plan, std::size_t e, bool any_counted, ConvergenceAnalysis* a) {
+  const LadderEntry& entry = plan.entries[e];
+  const std::vector<std::size_t> ladder = LadderOf(plan, e);
+  double max_err = 0.0, max_bound = 0.0;
+  bool bad = false;
+  for (std::size_t j = 0; j < kNumResults; ++j) {
+    const ConvergenceRow row = RowOf(plan, *a, e, j, ladder);
+    if (entry.knob != Knob::kReplica && a->results[j].counted) {
+      if (std::isfinite(row.rel_error) && std::isfinite(row.rel_error_bound)) {
+        max_err = std::max(max_err, row.rel_error);
+        max_bound = std::max(max_bound, row.rel_error_bound);
+      } else {
+        bad = true;
+      }
+    }
+    a->rows.push_back(row);
+  }
+  if (entry.knob != Knob::kReplica && a->entries[e].status == "done" && !bad && any_counted) {
+    a->max_error[e] = max_err;
+    a->max_bound[e] = max_bound;
+  }
+}
+
+}  // namespace
+
+ConvergenceAnalysis AnalyseConvergence(const ConvergencePlan& plan,
+                                       const std::vector<std::string>& case_dirs,
+                                       const std::vector<std::string>& status) {
+  ConvergenceAnalysis a;
+  for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+    CaseResult r;  // every figure NaN
+    r.status = status[i];
+    a.cases.push_back(status[i] == "done" ? ReadCaseResult(case_dirs[i]) : r);
+  }
+  std::array<double, kNumResults> replica_std;
+  a.results = SummariseResults(plan, a.cases, &replica_std);
+  const std::map<lab::IntegratorKind, double> rate = StepCosts(plan, a.cases);
+  for (const LadderEntry& e : plan.entries) {
+    a.entries.push_back(RungResult(plan, e, a.cases, rate, replica_std));
+  }
   // With no result counted there is no error to speak of: every entry stays NaN.
   const bool any_counted = std::any_of(
       a.results.begin(), a.results.end(), [](const ResultSummary& r) { return r.counted; });
-
-  // Rows: per ladder, the reference of every result.
   a.max_error.assign(plan.entries.size(), kNaN);
   a.max_bound.assign(plan.entries.size(), kNaN);
-  auto ladder_of = [&](std::size_t e) {
-    std::vector<std::size_t> v;
-    for (std::size_t i = 0; i < plan.entries.size(); ++i) {
-      if (plan.entries[i].knob == plan.entries[e].knob &&
-          (plan.entries[i].knob != Knob::kDt ||
-           plan.entries[i].integrator == plan.entries[e].integrator)) {
-        v.push_back(i);
-      }
-    }
-    return v;
-  };
-  for (std::size_t e = 0; e < plan.entries.size(); ++e) {
-    const LadderEntry& entry = plan.entries[e];
-    const EntryResult& c = a.entries[e];
-    const std::vector<std::size_t> ladder = ladder_of(e);
-    double max_err = 0.0, max_bound = 0.0;
-    bool bad = false;
-    for (std::size_t j = 0; j < kNumResults; ++j) {
-      ConvergenceRow row;
-      row.entry = e;
-      row.result = j;
-      row.value = c.value[j];
-      row.cycle_stderr = a.cases[entry.case_index()].cycle_stderr[j];
-      row.rel_error_bound = kNaN;
-      if (entry.knob == Knob::kReplica) {
-        std::vector<double> reps;
-        for (std::size_t i : ladder) reps.push_back(a.entries[i].value[j]);
-        const Spread sp = SampleSpread(reps);
-        row.reference = {ReferenceKind::kNone, sp.mean, kNaN, kNaN, "replica mean"};
-        row.rel_error = RelativeError(row.value, row.reference.value);
-      } else {
-        std::vector<Rung> rungs;
-        double h_min = entry.h;
-        for (std::size_t i : ladder) {
-          rungs.push_back({plan.entries[i].h, a.entries[i].value[j], a.entries[i].stat_error[j]});
-          if (std::isfinite(a.entries[i].value[j])) h_min = std::min(h_min, plan.entries[i].h);
-        }
-        row.reference = EstimateReference(rungs);
-        row.is_reference = row.reference.kind == ReferenceKind::kFinest && entry.h == h_min &&
-                           std::isfinite(row.value);
-        if (!row.is_reference) {
-          row.rel_error = RelativeError(row.value, row.reference.value);
-          row.rel_error_bound =
-              row.rel_error + kNoiseSigmas * std::hypot(c.stat_error[j], row.reference.stat_error) /
-                                  std::abs(row.reference.value);
-        } else {
-          row.rel_error = kNaN;
-        }
-        if (a.results[j].counted) {
-          if (std::isfinite(row.rel_error) && std::isfinite(row.rel_error_bound)) {
-            max_err = std::max(max_err, row.rel_error);
-            max_bound = std::max(max_bound, row.rel_error_bound);
-          } else {
-            bad = true;
-          }
-        }
-      }
-      a.rows.push_back(row);
-    }
-    if (entry.knob != Knob::kReplica && c.status == "done" && !bad && any_counted) {
-      a.max_error[e] = max_err;
-      a.max_bound[e] = max_bound;
-    }
-  }
+  for (std::size_t e = 0; e < plan.entries.size(); ++e) AddRows(plan, e, any_counted, &a);
   return a;
 }
 

@@ -1,4 +1,5 @@
 #include "app/study/convergence_analysis.h"
+#include "models/numbers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,7 @@ namespace app {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using models::kNaN;
 
 // Observed order of three rungs a (coarsest), b, c (finest) in the ratio r; NaN when the
 // differences do not have the same sign or do not shrink.
@@ -26,12 +27,7 @@ bool Ratio(const Rung& coarse, const Rung& fine, double r) {
   return std::abs(coarse.h / fine.h - r) <= 1e-6 * r;
 }
 
-std::string Str(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
+std::string Str(double v) { return models::FormatSignificant(v, 3); }
 
 }  // namespace
 

@@ -22,6 +22,7 @@
 #include "app/run/stop_signals.h"
 #include "app/study/convergence.h"
 #include "app/sweep/sweep.h"
+#include "models/numbers.h"
 
 namespace app {
 
@@ -29,22 +30,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using models::kNaN;
 
 std::string F(double x) { return rio::FormatDouble(x); }
 
 std::string Pct(double x) {
   if (!std::isfinite(x)) return "-";
-  std::ostringstream s;
-  s << std::setprecision(2) << 100.0 * x << "%";
-  return s.str();
+  return models::FormatSignificant(100.0 * x, 2) + "%";
 }
 
-std::string Short(double x) {
-  std::ostringstream s;
-  s << std::setprecision(4) << x;
-  return s.str();
-}
+std::string Short(double x) { return models::FormatSignificant(x, 4); }
 
 // The case of an entry, and that case's run directory in DIR.
 std::string CaseDir(const std::string& dir, const ConvergenceCase& c) {
@@ -264,10 +259,10 @@ std::string RecommendationYaml(const ConvergencePlan& plan,
   return std::string(e.c_str()) + "\n";
 }
 
-std::string ConvergenceReport(const ConvergencePlan& plan,
-                              const ConvergenceAnalysis& a,
-                              const Recommendation& r) {
-  std::ostringstream o;
+namespace {
+
+// The report's table: per rung, the relative error of every counted result and the bound.
+void ErrorTable(const ConvergencePlan& plan, const ConvergenceAnalysis& a, std::ostream& o) {
   o << "relative error against each ladder's reference, +- " << kNoiseSigmas
     << " statistical errors (counted results; 'ref' the reference itself)\n";
   o << std::left << std::setw(13) << "ladder" << std::setw(18) << "case" << std::right
@@ -306,6 +301,15 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
     }
     o << std::setw(10) << Pct(a.max_bound[e]) << "\n";
   }
+}
+
+}  // namespace
+
+std::string ConvergenceReport(const ConvergencePlan& plan,
+                              const ConvergenceAnalysis& a,
+                              const Recommendation& r) {
+  std::ostringstream o;
+  ErrorTable(plan, a, o);
   o << "\nstatistical error of one run of the scene (relative):\n";
   o << std::left << std::setw(14) << "result" << std::right << std::setw(14) << "value"
     << std::setw(14) << "cycle-cycle" << std::setw(16) << "seed-to-seed"
@@ -350,47 +354,37 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
   return o.str();
 }
 
-ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
-                                       const ConvergenceLadders& ladders,
-                                       const ConvergenceOptions& opt,
-                                       std::ostream* out) {
-  if (!(opt.tolerance > 0.0 && std::isfinite(opt.tolerance))) {
-    throw CommandError("study convergence: --tolerance must be > 0 (a relative error)");
-  }
-  ConvergenceOutcome outcome;
-  outcome.plan = PlanConvergence(scene, ladders);
-  const ConvergencePlan& plan = outcome.plan;
+namespace {
+
+// Whether the study may run in DIR: a new directory, or the same study with --resume (the
+// tolerance and the results that enter it may change on resume, as they change no run; the
+// ladders and the scene may not). Throws CommandError otherwise.
+void CheckStudyDir(const ConvergenceOptions& opt, const ConvergencePlan& plan,
+                   const std::string& study_yaml, const std::string& scene_yaml) {
   const fs::path dir(opt.out_dir);
-  fs::create_directories(dir);
-  const DirLock lock(opt.out_dir);  // one process per study directory
-  const std::string study_yaml = StudyYaml(plan, opt.tolerance);
-  const std::string scene_yaml = ResolvedSceneYaml(scene);
   const fs::path study_path = dir / "study.yaml", scene_path = dir / "scene.resolved.yaml";
   if (!fs::exists(study_path) && fs::exists(dir / "index.csv")) {
     throw CommandError(opt.out_dir + " holds a sweep that is not a convergence study",
                        "choose another --out directory");
   }
-  if (fs::exists(study_path)) {
-    if (!opt.resume) {
-      throw CommandError(opt.out_dir + " holds a convergence study already",
-                         "use --resume to continue it, or choose another --out directory");
-    }
-    // The tolerance and the results that enter it may change on resume (they change no run);
-    // the ladders and the scene may not.
-    ConvergencePlan prev = ReadConvergencePlan(opt.out_dir);
-    prev.ladders.results = plan.ladders.results;
-    if (StudyYaml(prev, opt.tolerance) != study_yaml ||
-        rio::ReadWholeFile(scene_path.string()) != scene_yaml) {
-      throw CommandError(opt.out_dir + ": the study differs from the one that ran there",
-                         "compare the scene and the ladders with " + study_path.string() + " and " +
-                             scene_path.string());
-    }
+  if (!fs::exists(study_path)) return;
+  if (!opt.resume) {
+    throw CommandError(opt.out_dir + " holds a convergence study already",
+                       "use --resume to continue it, or choose another --out directory");
   }
-  fs::create_directories(dir);
-  rio::WriteFileAtomically(scene_path.string(), scene_yaml);
-  rio::WriteFileAtomically(study_path.string(), study_yaml);
+  ConvergencePlan prev = ReadConvergencePlan(opt.out_dir);
+  prev.ladders.results = plan.ladders.results;
+  if (StudyYaml(prev, opt.tolerance) != study_yaml ||
+      rio::ReadWholeFile(scene_path.string()) != scene_yaml) {
+    throw CommandError(opt.out_dir + ": the study differs from the one that ran there",
+                       "compare the scene and the ladders with " + study_path.string() + " and " +
+                           scene_path.string());
+  }
+}
 
-  // The cases as the members of a sweep, with the knobs as its axes.
+// The cases as the members of a sweep, with the knobs as its axes.
+SweepDef StudySweep(const lab::BiaxialDef& scene, const ConvergencePlan& plan,
+                    const std::string& scene_yaml) {
   SweepDef sweep;
   sweep.name = "convergence-" + scene.name;
   sweep.base = scene.name;
@@ -422,6 +416,64 @@ ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
     }
     sweep.members.push_back(std::move(m));
   }
+  return sweep;
+}
+
+// The analysis of the finished runs into DIR (convergence.csv, recommended.yaml, the plots) and
+// the report on `out`.
+void AnalyseAndReport(const ConvergenceOptions& opt, const SweepResult& sr,
+                      ConvergenceOutcome* outcome, std::ostream* out) {
+  const ConvergencePlan& plan = outcome->plan;
+  const fs::path dir(opt.out_dir);
+  std::vector<std::string> dirs, status;
+  for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+    dirs.push_back(CaseDir(opt.out_dir, plan.cases[i]));
+    status.push_back(sr.members[i].status);
+  }
+  outcome->analysis = AnalyseConvergence(plan, dirs, status);
+  outcome->recommendation = Recommend(plan, outcome->analysis, opt.tolerance);
+  rio::WriteFileAtomically((dir / "convergence.csv").string(),
+                           ConvergenceCsv(plan, outcome->analysis));
+  rio::WriteFileAtomically((dir / "recommended.yaml").string(),
+                           RecommendationYaml(plan, outcome->analysis, outcome->recommendation));
+  if (plan.scene.output.plots) {
+    if (rio::GnuplotAvailable()) {
+      WritePlots(plan, outcome->analysis, outcome->recommendation, opt.out_dir);
+    } else if (out) {
+      *out << "ratchet: warning: gnuplot not found; convergence.png not drawn\n";
+    }
+  }
+  if (out) {
+    *out << "\n" << ConvergenceReport(plan, outcome->analysis, outcome->recommendation);
+    *out << "\nwrote " << (dir / "convergence.csv").string() << ", "
+         << (dir / "recommended.yaml").string()
+         << (plan.scene.output.plots ? ", " + (dir / "convergence.png").string() : "") << "\n";
+  }
+}
+
+}  // namespace
+
+ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
+                                       const ConvergenceLadders& ladders,
+                                       const ConvergenceOptions& opt,
+                                       std::ostream* out) {
+  if (!(opt.tolerance > 0.0 && std::isfinite(opt.tolerance))) {
+    throw CommandError("study convergence: --tolerance must be > 0 (a relative error)");
+  }
+  ConvergenceOutcome outcome;
+  outcome.plan = PlanConvergence(scene, ladders);
+  const ConvergencePlan& plan = outcome.plan;
+  const fs::path dir(opt.out_dir);
+  fs::create_directories(dir);
+  const DirLock lock(opt.out_dir);  // one process per study directory
+  const std::string study_yaml = StudyYaml(plan, opt.tolerance);
+  const std::string scene_yaml = ResolvedSceneYaml(scene);
+  CheckStudyDir(opt, plan, study_yaml, scene_yaml);
+  fs::create_directories(dir);
+  rio::WriteFileAtomically((dir / "scene.resolved.yaml").string(), scene_yaml);
+  rio::WriteFileAtomically((dir / "study.yaml").string(), study_yaml);
+
+  const SweepDef sweep = StudySweep(scene, plan, scene_yaml);
   if (out) {
     *out << "ratchet study convergence: " << plan.cases.size() << " runs of scene '" << scene.name
          << "' into " << opt.out_dir << "\n";
@@ -439,31 +491,7 @@ ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
                        "resume with the same command and --resume", 128 + sr.signal);
   }
   if (!sr.is_root) return outcome;
-
-  std::vector<std::string> dirs, status;
-  for (std::size_t i = 0; i < plan.cases.size(); ++i) {
-    dirs.push_back(CaseDir(opt.out_dir, plan.cases[i]));
-    status.push_back(sr.members[i].status);
-  }
-  outcome.analysis = AnalyseConvergence(plan, dirs, status);
-  outcome.recommendation = Recommend(plan, outcome.analysis, opt.tolerance);
-  rio::WriteFileAtomically((dir / "convergence.csv").string(),
-                           ConvergenceCsv(plan, outcome.analysis));
-  rio::WriteFileAtomically((dir / "recommended.yaml").string(),
-                           RecommendationYaml(plan, outcome.analysis, outcome.recommendation));
-  if (plan.scene.output.plots) {
-    if (rio::GnuplotAvailable()) {
-      WritePlots(plan, outcome.analysis, outcome.recommendation, opt.out_dir);
-    } else if (out) {
-      *out << "ratchet: warning: gnuplot not found; convergence.png not drawn\n";
-    }
-  }
-  if (out) {
-    *out << "\n" << ConvergenceReport(plan, outcome.analysis, outcome.recommendation);
-    *out << "\nwrote " << (dir / "convergence.csv").string() << ", "
-         << (dir / "recommended.yaml").string()
-         << (plan.scene.output.plots ? ", " + (dir / "convergence.png").string() : "") << "\n";
-  }
+  AnalyseAndReport(opt, sr, &outcome, out);
   return outcome;
 }
 

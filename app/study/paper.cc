@@ -22,13 +22,14 @@
 #include "app/run/simulate.h"
 #include "app/sweep/sweep.h"
 #include "app/sweep/definition.h"
+#include "models/numbers.h"
 
 namespace app {
 
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using models::kNaN;
 
 // Cost model of a run before it has run [s per particle-step]: Gear-5, overlap-area law and
 // friction at N = 400 on these 2-core machines, one run per core (bench/README.md; measured
@@ -231,12 +232,7 @@ std::string CyclesSpan(const std::vector<std::string>& dirs) {
   return lo == hi ? std::to_string(lo) : std::to_string(lo) + "-" + std::to_string(hi);
 }
 
-std::string Num(double x) {
-  std::ostringstream o;
-  o.precision(4);
-  o << x;
-  return o.str();
-}
+std::string Num(double x) { return models::FormatSignificant(x, 4); }
 
 void Verdict(const StudyDef& def, bool magnitude, LawOutcome* o) {
   const double diff = std::fabs((magnitude ? std::fabs(o->value) : o->value) - o->paper_value);
@@ -462,31 +458,26 @@ void CheckOutDir(const PaperStudyOptions& opt) {
 
 std::string DefaultPaperStudyDefinition() { return std::string(RATCHET_SOURCE_DIR) + "/data/sweeps/paper"; }
 
-PaperStudyResult RunPaperStudy(const PaperStudyOptions& given) {
-  PaperStudyOptions opt = given;
-  if (opt.definition_dir.empty()) opt.definition_dir = DefaultPaperStudyDefinition();
-  const StudyDef def = ReadStudyDef(opt.definition_dir);
-  std::vector<const LawDef*> laws;
-  for (const LawDef& l : def.laws) {
-    if (opt.figures.empty() || opt.figures.count(l.figure)) laws.push_back(&l);
-  }
-  if (laws.empty()) throw CommandError("--figures selects no law of " + opt.definition_dir + "/laws.yaml");
-  CheckOutDir(opt);
-  fs::create_directories(opt.out_dir);
-  {
-    YAML::Emitter e;
-    e << YAML::BeginMap << YAML::Key << "study" << YAML::Value << "paper" << YAML::Key
-      << "definition" << YAML::Value << opt.definition_dir << YAML::EndMap;
-    rio::WriteFileAtomically((fs::path(opt.out_dir) / "study.yaml").string(), std::string(e.c_str()) + "\n");
-  }
+namespace {
 
-  // The sweeps the selected laws use, in laws.yaml order.
+// The law fits to draw, by figure.
+using FitsByFigure = std::map<std::string, std::vector<std::pair<const LawDef*, RunLawFit>>>;
+
+// The sweeps the selected laws use, in laws.yaml order.
+std::vector<std::string> SweepFiles(const std::vector<const LawDef*>& laws,
+                                    const PaperStudyOptions& opt) {
   std::vector<std::string> files;
   for (const LawDef* l : laws) {
     if (l->sweep == "all") continue;
     const std::string f = (fs::path(opt.definition_dir) / l->sweep).string();
     if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
   }
+  return files;
+}
+
+// Runs every sweep whose runs not yet done fit in what is left of --budget.
+std::vector<SweepPlan> RunSweeps(const std::vector<std::string>& files,
+                                 const PaperStudyOptions& opt) {
   std::vector<SweepPlan> plans;
   double budget_s = opt.budget_cpu_hours * 3600.0;
   for (const std::string& f : files) {
@@ -510,39 +501,44 @@ PaperStudyResult RunPaperStudy(const PaperStudyOptions& given) {
     }
     plans.push_back(p);
   }
+  return plans;
+}
 
-  PaperStudyResult result;
-  std::map<std::string, std::vector<std::pair<const LawDef*, RunLawFit>>> by_figure;
-  for (const LawDef* l : laws) {
-    std::vector<std::string> dirs;
-    for (const std::string& f : files) {
-      if (l->sweep == "all" || Stem(f) == Stem(l->sweep)) {
-        const std::vector<std::string> d = FinishedRuns(opt.out_dir, Stem(f));
-        dirs.insert(dirs.end(), d.begin(), d.end());
-      }
+// One law against the finished runs of its sweep (or of all the sweeps), with its verdict; a
+// power law's fit is kept in `by_figure` for the plot.
+LawOutcome LawResult(const StudyDef& def, const LawDef& l, const std::vector<std::string>& files,
+                     const PaperStudyOptions& opt, FitsByFigure* by_figure) {
+  std::vector<std::string> dirs;
+  for (const std::string& f : files) {
+    if (l.sweep == "all" || Stem(f) == Stem(l.sweep)) {
+      const std::vector<std::string> d = FinishedRuns(opt.out_dir, Stem(f));
+      dirs.insert(dirs.end(), d.begin(), d.end());
     }
-    LawOutcome o;
-    RunLawFit fit;
-    if (l->kind == "power") {
-      o = FitPowerLawOutcome(*l, dirs, &fit);
-      by_figure[l->figure].push_back({l, fit});
-    } else if (l->kind == "mean") {
-      o = MeanOutcome(*l, dirs);
-    } else {
-      o = BuGtBlOutcome(dirs);
-    }
-    o.law = l->name;
-    o.figure = l->figure;
-    o.paper_value = l->paper;
-    o.paper_band = l->band;
-    if (l->kind == "bu_gt_bl") {
-      o.verdict = o.runs < 3 ? "unresolved" : o.value >= 1.0 ? "within" : "outside";
-    } else {
-      Verdict(def, l->magnitude, &o);
-      if (l->magnitude) o.notes.push_back("compared in magnitude: |value| against the paper");
-    }
-    result.laws.push_back(o);
   }
+  LawOutcome o;
+  RunLawFit fit;
+  if (l.kind == "power") {
+    o = FitPowerLawOutcome(l, dirs, &fit);
+    (*by_figure)[l.figure].push_back({&l, fit});
+  } else if (l.kind == "mean") {
+    o = MeanOutcome(l, dirs);
+  } else {
+    o = BuGtBlOutcome(dirs);
+  }
+  o.law = l.name;
+  o.figure = l.figure;
+  o.paper_value = l.paper;
+  o.paper_band = l.band;
+  if (l.kind == "bu_gt_bl") {
+    o.verdict = o.runs < 3 ? "unresolved" : o.value >= 1.0 ? "within" : "outside";
+  } else {
+    Verdict(def, l.magnitude, &o);
+    if (l.magnitude) o.notes.push_back("compared in magnitude: |value| against the paper");
+  }
+  return o;
+}
+
+void PlotFigures(const FitsByFigure& by_figure, const PaperStudyOptions& opt) {
   for (const auto& [figure, entries] : by_figure) {
     std::vector<const LawDef*> ls;
     std::vector<RunLawFit> fs_;
@@ -552,11 +548,47 @@ PaperStudyResult RunPaperStudy(const PaperStudyOptions& given) {
     }
     PlotFigure(figure, ls, fs_, (fs::path(opt.out_dir) / ("fig" + figure + ".png")).string());
   }
+}
+
+}  // namespace
+
+PaperStudyResult RunPaperStudy(const PaperStudyOptions& given) {
+  PaperStudyOptions opt = given;
+  if (opt.definition_dir.empty()) opt.definition_dir = DefaultPaperStudyDefinition();
+  const StudyDef def = ReadStudyDef(opt.definition_dir);
+  std::vector<const LawDef*> laws;
+  for (const LawDef& l : def.laws) {
+    if (opt.figures.empty() || opt.figures.count(l.figure)) laws.push_back(&l);
+  }
+  if (laws.empty()) throw CommandError("--figures selects no law of " + opt.definition_dir + "/laws.yaml");
+  CheckOutDir(opt);
+  fs::create_directories(opt.out_dir);
+  {
+    YAML::Emitter e;
+    e << YAML::BeginMap << YAML::Key << "study" << YAML::Value << "paper" << YAML::Key
+      << "definition" << YAML::Value << opt.definition_dir << YAML::EndMap;
+    rio::WriteFileAtomically((fs::path(opt.out_dir) / "study.yaml").string(), std::string(e.c_str()) + "\n");
+  }
+  const std::vector<std::string> files = SweepFiles(laws, opt);
+  const std::vector<SweepPlan> plans = RunSweeps(files, opt);
+  PaperStudyResult result;
+  FitsByFigure by_figure;
+  for (const LawDef* l : laws) result.laws.push_back(LawResult(def, *l, files, opt, &by_figure));
+  PlotFigures(by_figure, opt);
   result.reproduction_csv = (fs::path(opt.out_dir) / "reproduction.csv").string();
   result.report_md = (fs::path(opt.out_dir) / "report.md").string();
   rio::WriteFileAtomically(result.reproduction_csv, ReproductionCsv(result.laws));
   rio::WriteFileAtomically(result.report_md, ReportMd(opt, plans, result.laws));
   return result;
+}
+
+void RunAndReportPaperStudy(const PaperStudyOptions& options, std::ostream& out) {
+  const PaperStudyResult r = RunPaperStudy(options);
+  for (const LawOutcome& o : r.laws) {
+    out << o.law << ": " << o.verdict << " (value " << o.value << " +- " << o.stderr_ << ", paper "
+        << o.paper_value << " +- " << o.paper_band << ", " << o.runs << " runs)\n";
+  }
+  out << "wrote " << r.reproduction_csv << ", " << r.report_md << '\n';
 }
 
 }  // namespace app

@@ -60,4 +60,8 @@ std::string DefaultPaperStudyDefinition();
 // key) and app::CommandError when DIR holds another study or holds one without --resume.
 PaperStudyResult RunPaperStudy(const PaperStudyOptions& options);
 
+// `ratchet study paper`: RunPaperStudy, then one line per law (verdict, value and the paper's)
+// and the files written, on `out`.
+void RunAndReportPaperStudy(const PaperStudyOptions& options, std::ostream& out);
+
 }  // namespace app

@@ -3,19 +3,23 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <limits>
 #include <ostream>
 #include <sstream>
 
+#include "app/io/atomic_file.h"
+#include "app/io/command_error.h"
 #include "dem/input_error.h"
 #include "dem/lab/biaxial_test.h"
+#include "models/numbers.h"
 
 namespace app {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using models::kNaN;
 
 // Collects what the pass checks need from the samples.
 class Watch : public lab::BiaxialObserver {
@@ -32,11 +36,7 @@ class Watch : public lab::BiaxialObserver {
   std::string bad;
 };
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s << std::setprecision(4) << v;
-  return s.str();
-}
+std::string Num(double v) { return models::FormatSignificant(v, 4); }
 
 // The base of every case: N = 64, a short compression and three short cycles.
 lab::BiaxialDef Base(const std::string& name) {
@@ -141,10 +141,13 @@ StabilityRun RunStabilityDef(const lab::BiaxialDef& def, const StabilityChecks& 
   return finish();
 }
 
-std::vector<StabilityCase> StabilityCases(bool quick) {
-  std::vector<StabilityCase> cs;
-  auto add = [&](const std::string& name, const std::string& what, StabilityExpect expect,
-                 const lab::BiaxialDef& d, StabilityChecks checks = {}) {
+namespace {
+
+// The suite as it is built: one Add per case, in the order of the table.
+struct CaseList {
+  std::vector<StabilityCase> cases;
+  void Add(const std::string& name, const std::string& what, StabilityExpect expect,
+           const lab::BiaxialDef& d, StabilityChecks checks = {}) {
     StabilityCase c;
     c.name = name;
     c.what = what;
@@ -152,18 +155,19 @@ std::vector<StabilityCase> StabilityCases(bool quick) {
     c.def = d;
     c.def.name = name;
     c.checks = checks;
-    cs.push_back(c);
-  };
-  using E = StabilityExpect;
-  const lab::BiaxialDef base = Base("base");
-  add("base", "N = 64, Fig. 1 parameters, dt = 0.05 t_s", E::kPass, base);
+    cases.push_back(c);
+  }
+};
+
+// Contact and loading extremes: k_t/k_n, P0/k_n, mu, Delta sigma.
+void AddContactCases(const lab::BiaxialDef& base, CaseList* l) {
   {
     lab::BiaxialDef d = base;
     d.material.kt_over_kn = 1e-3;
-    add("kt/kn=1e-3", "soft tangential springs", E::kPass, d);
+    l->Add("kt/kn=1e-3", "soft tangential springs", StabilityExpect::kPass, d);
     d.material.kt_over_kn = 10;  // 3 k_t > k_n: the limit drops; run at 0.7 of it
     d.numerics.dt = 0.7 * d.DtLimit();
-    add("kt/kn=10", "stiff tangential springs, dt = 0.7 x limit", E::kPass, d);
+    l->Add("kt/kn=10", "stiff tangential springs, dt = 0.7 x limit", StabilityExpect::kPass, d);
   }
   {
     lab::BiaxialDef d = base;
@@ -172,35 +176,39 @@ std::vector<StabilityCase> StabilityCases(bool quick) {
     // packing responds ~3x slower in t_s, so the cycles are made 10x longer to stay quasi-static.
     d.stages[1].period = 2000.0;
     d.stages[1].cycles = 2;
-    add("P0/kn=1e-6", "very stiff grains (tiny overlaps)", E::kPass, d);
+    l->Add("P0/kn=1e-6", "very stiff grains (tiny overlaps)", StabilityExpect::kPass, d);
     d.p0_over_kn = 1e-1;
     d.stages[1] = base.stages[1];
-    add("P0/kn=1e-1", "very soft grains: overlaps beyond the area law's range", E::kRefuse, d);
+    l->Add("P0/kn=1e-1", "very soft grains: overlaps beyond the area law's range", StabilityExpect::kRefuse, d);
   }
   {
     lab::BiaxialDef d = base;
     d.material.friction = 0;
-    add("mu=0", "frictionless", E::kPass, d);
+    l->Add("mu=0", "frictionless", StabilityExpect::kPass, d);
     d.material.friction = 10;
-    add("mu=10", "no sliding (friction far above any force ratio)", E::kPass, d);
+    l->Add("mu=10", "no sliding (friction far above any force ratio)", StabilityExpect::kPass, d);
   }
   {
     lab::BiaxialDef d = base;
     d.stages[1].dsigma = 0.01;
-    add("dsigma=0.01", "tiny load amplitude (strains near round-off of the box)", E::kPass, d);
+    l->Add("dsigma=0.01", "tiny load amplitude (strains near round-off of the box)", StabilityExpect::kPass, d);
     d.stages[1].dsigma = 0.6;
-    add("dsigma=0.6", "close to failure (mu = 0.1): passes or a diagnosed runaway wall",
-        E::kEither, d);
+    l->Add("dsigma=0.6", "close to failure (mu = 0.1): passes or a diagnosed runaway wall",
+        StabilityExpect::kEither, d);
   }
+}
+
+// Sample extremes: the size distribution and the number of disks.
+void AddSampleCases(const lab::BiaxialDef& base, bool quick, CaseList* l) {
   {
     lab::BiaxialDef d = base;
     d.sample.radius_relative_std = 0;
-    add("monodisperse", "radius_relative_std = 0 (crystallises)", E::kPass, d);
+    l->Add("monodisperse", "radius_relative_std = 0 (crystallises)", StabilityExpect::kPass, d);
     d.sample.radius_relative_std = 1.0;
     d.sample.radius_min = 0.2;
     d.sample.radius_max = 3.0;
     d.numerics.dt = 0.7 * d.DtLimit();  // lighter smallest disk: the limit drops
-    add("wide-sizes", "std = 1, radii 0.2 ... 3 mean radii, dt = 0.7 x limit", E::kPass, d);
+    l->Add("wide-sizes", "std = 1, radii 0.2 ... 3 mean radii, dt = 0.7 x limit", StabilityExpect::kPass, d);
   }
   {
     lab::BiaxialDef d = base;
@@ -208,10 +216,10 @@ std::vector<StabilityCase> StabilityCases(bool quick) {
     d.sample.initial_solid_fraction = 0.3;  // two disks do not fit a 0.5 box by random placement
     // The per-cycle energy balance is relative to a cycle's work, which is near zero for two
     // disks: not a meaningful check here (the kinetic-growth guard still runs).
-    add("N=2", "two disks, solid fraction 0.3: passes or a diagnosed refusal", E::kEither, d,
+    l->Add("N=2", "two disks, solid fraction 0.3: passes or a diagnosed refusal", StabilityExpect::kEither, d,
         StabilityChecks{INFINITY, 0.10, 1.0, false});
     d.sample.particles = 1;
-    add("N=1", "below the lab's minimum", E::kRefuse, d);
+    l->Add("N=1", "below the lab's minimum", StabilityExpect::kRefuse, d);
   }
   if (!quick) {
     lab::BiaxialDef d = base;
@@ -220,9 +228,13 @@ std::vector<StabilityCase> StabilityCases(bool quick) {
     d.stages[0].until.max_time = 5.0;  // 100 steps: the engine runs a large sample
     d.stages[0].until.check_every = 1.0;
     d.output.sample_interval = 1.0;
-    add("N=20000", "large sample, 100 steps only", E::kPass, d,
+    l->Add("N=20000", "large sample, 100 steps only", StabilityExpect::kPass, d,
         StabilityChecks{0.05, 0.10, 1.0, false});
   }
+}
+
+// Scales: k_n over nine decades (t_s scale invariance) and dt at the stability limit.
+void AddScaleCases(const lab::BiaxialDef& base, CaseList* l) {
   {
     lab::BiaxialDef d = base;
     // Compression for a fixed time (criteria that never hold), so both end on the same step, and
@@ -231,21 +243,32 @@ std::vector<StabilityCase> StabilityCases(bool quick) {
     d.stages[0].until.max_time = 4000;
     d.stages[1].dsigma = 0.02;
     d.material.kn = 1e3;
-    add("kn=1e3", "k_n = 1e3 N/m, P0/kn = 1e-4, fixed-time compression, dsigma = 0.02", E::kPass, d);
+    l->Add("kn=1e3", "k_n = 1e3 N/m, P0/kn = 1e-4, fixed-time compression, dsigma = 0.02", StabilityExpect::kPass, d);
     d.material.kn = 1e12;
-    add("kn=1e12", "k_n = 1e12 N/m, otherwise as kn=1e3", E::kPass, d);
+    l->Add("kn=1e12", "k_n = 1e12 N/m, otherwise as kn=1e3", StabilityExpect::kPass, d);
     d.material.kn = 1e3 * std::pow(4.0, 15);
-    add("kn=1e3x4^15", "k_n = 1.07e12 N/m (t_s ratio 2^15), otherwise as kn=1e3", E::kPass, d);
+    l->Add("kn=1e3x4^15", "k_n = 1.07e12 N/m (t_s ratio 2^15), otherwise as kn=1e3", StabilityExpect::kPass, d);
   }
   {
     lab::BiaxialDef d = base;
     const double limit = d.DtLimit();
     d.numerics.dt = 0.99 * limit;
-    add("dt=0.99xlimit", "dt just below Validate's limit " + Num(limit) + " t_s", E::kPass, d);
+    l->Add("dt=0.99xlimit", "dt just below Validate's limit " + Num(limit) + " t_s", StabilityExpect::kPass, d);
     d.numerics.dt = 1.01 * limit;
-    add("dt=1.01xlimit", "dt just above the limit: refused before the run", E::kRefuse, d);
+    l->Add("dt=1.01xlimit", "dt just above the limit: refused before the run", StabilityExpect::kRefuse, d);
   }
-  return cs;
+}
+
+}  // namespace
+
+std::vector<StabilityCase> StabilityCases(bool quick) {
+  CaseList l;
+  const lab::BiaxialDef base = Base("base");
+  l.Add("base", "N = 64, Fig. 1 parameters, dt = 0.05 t_s", StabilityExpect::kPass, base);
+  AddContactCases(base, &l);
+  AddSampleCases(base, quick, &l);
+  AddScaleCases(base, &l);
+  return l.cases;
 }
 
 StabilityRow RunStabilityCase(const StabilityCase& c) {
@@ -388,6 +411,20 @@ double MeasureBlowUpDt(lab::BiaxialDef def, double lo, double hi, int iterations
     (blows_up(mid) ? hi : lo) = mid;
   }
   return hi;
+}
+
+void RunStabilityStudy(bool quick, const std::string& out_dir, std::ostream& out) {
+  out << "ratchet study stability" << (quick ? " --quick" : "") << "\n";
+  const std::vector<StabilityRow> rows = RunStabilitySuite(quick, &out);
+  out << "\n" << StabilityTable(rows);
+  std::filesystem::create_directories(out_dir);
+  const std::string csv = (std::filesystem::path(out_dir) / "stability.csv").string();
+  rio::WriteFileAtomically(csv, StabilityCsv(rows));
+  out << "wrote " << csv << "\n";
+  if (AnyFailed(rows)) {
+    throw CommandError("study stability: a case that should have passed did not",
+                       "see the rows marked failed in " + csv);
+  }
 }
 
 }  // namespace app

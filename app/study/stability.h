@@ -74,6 +74,11 @@ std::string StabilityTable(const std::vector<StabilityRow>& rows);  // fixed-wid
 std::string StabilityCsv(const std::vector<StabilityRow>& rows);
 bool AnyFailed(const std::vector<StabilityRow>& rows);
 
+// `ratchet study stability`: the suite with its progress and table on `out`, written to
+// OUT_DIR/stability.csv; throws CommandError (after writing) when a case that should have
+// passed did not.
+void RunStabilityStudy(bool quick, const std::string& out_dir, std::ostream& out);
+
 // Smallest dt [t_s] in [lo, hi] at which `def` (its own stages, Validate() bypassed) is stopped
 // by a guard, by bisection over `iterations` runs; lo must run, hi must blow up (else NaN).
 double MeasureBlowUpDt(lab::BiaxialDef def, double lo, double hi, int iterations);
