@@ -240,7 +240,9 @@ void WriteStage(YAML::Emitter& e, const lab::StageDef& s) {
   if (s.kind == lab::StageKind::kCompression) {
     WriteSection(e, "until", schema::UntilKeys(), s.until);
     // only when the stage prepares the sample
-    if (s.preparation.active()) WriteSection(e, "preparation", schema::PreparationKeys(), s.preparation);
+    if (s.preparation.active()) {
+      WriteSection(e, "preparation", schema::PreparationKeys(), s.preparation);
+    }
   } else if (s.kind == lab::StageKind::kCyclic) {
     WriteKeys(e, schema::CyclicKeys(), s);
   } else {

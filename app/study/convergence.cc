@@ -201,7 +201,8 @@ class PlanBuilder {
       for (lab::StageDef& s : d.stages) {
         if (s.kind == lab::StageKind::kCyclic) s.period *= f;
       }
-      AddRung(Knob::kT0, plan_.scene.numerics.integrator, f, 1.0 / (f * t0), "t0-x" + Setting(f), d);
+      AddRung(Knob::kT0, plan_.scene.numerics.integrator, f, 1.0 / (f * t0), "t0-x" + Setting(f),
+              d);
     }
   }
 

@@ -209,8 +209,8 @@ std::vector<RunSummary> ReadRuns(const DemoPaths& p, const rio::CsvTable& index)
 }
 
 // 5. M_R against theta, one series per P0, with the fitted k-theta law (cf. Fig. 12).
-void PlotModulus(const DemoPaths& p, const rio::CsvTable& index, const std::vector<RunSummary>& runs,
-                 const material::MaterialFile& m) {
+void PlotModulus(const DemoPaths& p, const rio::CsvTable& index,
+                 const std::vector<RunSummary>& runs, const material::MaterialFile& m) {
   const int c_mr = index.ColumnIndex("M_R");
   std::map<double, rio::PlotSeries> by_p0;
   double theta_min = INFINITY, theta_max = 0;
@@ -254,7 +254,8 @@ void PlotModulus(const DemoPaths& p, const rio::CsvTable& index, const std::vect
 }
 
 // 6a. The report's table of runs.
-void PrintRuns(const DemoPaths& p, const rio::CsvTable& index, const std::vector<RunSummary>& runs) {
+void PrintRuns(const DemoPaths& p, const rio::CsvTable& index,
+               const std::vector<RunSummary>& runs) {
   std::cout << "\nratchet demo: virtual-lab runs (" << p.sweep_dir
             << "/index.csv; M_R in MPa with P0 in kPa: M_R[P0] x P0)\n";
   std::cout << std::left << std::setw(7) << "run" << std::setw(9) << "P0[kPa]" << std::setw(7)
@@ -292,7 +293,9 @@ void PrintModels(const DemoPaths& p, const material::MaterialFile& m,
     }
     for (const auto& w : e.warnings) std::cout << "    warning: " << w << '\n';
   }
-  for (const auto& [model, why] : refused) std::cout << "  " << model << ": refused: " << why << '\n';
+  for (const auto& [model, why] : refused) {
+    std::cout << "  " << model << ": refused: " << why << '\n';
+  }
   std::cout << "\nexports in " << p.export_dir.string() << "/, plot " << p.png << '\n';
 }
 

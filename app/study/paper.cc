@@ -494,7 +494,10 @@ std::vector<SweepPlan> RunSweeps(const std::vector<std::string>& files,
       so.jobs = opt.jobs;
       so.resume = true;  // the study owns its sweep directories (checked above)
       so.quiet = opt.quiet;
-      if (!opt.quiet) std::cerr << "ratchet study paper: " << p.stem << ": " << p.def.members.size() << " runs\n";
+      if (!opt.quiet) {
+        std::cerr << "ratchet study paper: " << p.stem << ": " << p.def.members.size()
+                  << " runs\n";
+      }
       const SweepResult res = RunSweep(p.def, so);
       budget_s -= p.estimate_s;
       p.status = res.failed.empty() ? "done" : std::to_string(res.failed.size()) + " failed";

@@ -143,6 +143,8 @@ StabilityRun RunStabilityDef(const lab::BiaxialDef& def, const StabilityChecks& 
 
 namespace {
 
+using E = StabilityExpect;
+
 // The suite as it is built: one Add per case, in the order of the table.
 struct CaseList {
   std::vector<StabilityCase> cases;
@@ -164,10 +166,10 @@ void AddContactCases(const lab::BiaxialDef& base, CaseList* l) {
   {
     lab::BiaxialDef d = base;
     d.material.kt_over_kn = 1e-3;
-    l->Add("kt/kn=1e-3", "soft tangential springs", StabilityExpect::kPass, d);
+    l->Add("kt/kn=1e-3", "soft tangential springs", E::kPass, d);
     d.material.kt_over_kn = 10;  // 3 k_t > k_n: the limit drops; run at 0.7 of it
     d.numerics.dt = 0.7 * d.DtLimit();
-    l->Add("kt/kn=10", "stiff tangential springs, dt = 0.7 x limit", StabilityExpect::kPass, d);
+    l->Add("kt/kn=10", "stiff tangential springs, dt = 0.7 x limit", E::kPass, d);
   }
   {
     lab::BiaxialDef d = base;
@@ -176,25 +178,25 @@ void AddContactCases(const lab::BiaxialDef& base, CaseList* l) {
     // packing responds ~3x slower in t_s, so the cycles are made 10x longer to stay quasi-static.
     d.stages[1].period = 2000.0;
     d.stages[1].cycles = 2;
-    l->Add("P0/kn=1e-6", "very stiff grains (tiny overlaps)", StabilityExpect::kPass, d);
+    l->Add("P0/kn=1e-6", "very stiff grains (tiny overlaps)", E::kPass, d);
     d.p0_over_kn = 1e-1;
     d.stages[1] = base.stages[1];
-    l->Add("P0/kn=1e-1", "very soft grains: overlaps beyond the area law's range", StabilityExpect::kRefuse, d);
+    l->Add("P0/kn=1e-1", "very soft grains: overlaps beyond the area law's range", E::kRefuse, d);
   }
   {
     lab::BiaxialDef d = base;
     d.material.friction = 0;
-    l->Add("mu=0", "frictionless", StabilityExpect::kPass, d);
+    l->Add("mu=0", "frictionless", E::kPass, d);
     d.material.friction = 10;
-    l->Add("mu=10", "no sliding (friction far above any force ratio)", StabilityExpect::kPass, d);
+    l->Add("mu=10", "no sliding (friction far above any force ratio)", E::kPass, d);
   }
   {
     lab::BiaxialDef d = base;
     d.stages[1].dsigma = 0.01;
-    l->Add("dsigma=0.01", "tiny load amplitude (strains near round-off of the box)", StabilityExpect::kPass, d);
+    l->Add("dsigma=0.01", "tiny load amplitude (strains near round-off of the box)", E::kPass, d);
     d.stages[1].dsigma = 0.6;
     l->Add("dsigma=0.6", "close to failure (mu = 0.1): passes or a diagnosed runaway wall",
-        StabilityExpect::kEither, d);
+        E::kEither, d);
   }
 }
 
@@ -203,12 +205,12 @@ void AddSampleCases(const lab::BiaxialDef& base, bool quick, CaseList* l) {
   {
     lab::BiaxialDef d = base;
     d.sample.radius_relative_std = 0;
-    l->Add("monodisperse", "radius_relative_std = 0 (crystallises)", StabilityExpect::kPass, d);
+    l->Add("monodisperse", "radius_relative_std = 0 (crystallises)", E::kPass, d);
     d.sample.radius_relative_std = 1.0;
     d.sample.radius_min = 0.2;
     d.sample.radius_max = 3.0;
     d.numerics.dt = 0.7 * d.DtLimit();  // lighter smallest disk: the limit drops
-    l->Add("wide-sizes", "std = 1, radii 0.2 ... 3 mean radii, dt = 0.7 x limit", StabilityExpect::kPass, d);
+    l->Add("wide-sizes", "std = 1, radii 0.2 ... 3 mean radii, dt = 0.7 x limit", E::kPass, d);
   }
   {
     lab::BiaxialDef d = base;
@@ -216,10 +218,10 @@ void AddSampleCases(const lab::BiaxialDef& base, bool quick, CaseList* l) {
     d.sample.initial_solid_fraction = 0.3;  // two disks do not fit a 0.5 box by random placement
     // The per-cycle energy balance is relative to a cycle's work, which is near zero for two
     // disks: not a meaningful check here (the kinetic-growth guard still runs).
-    l->Add("N=2", "two disks, solid fraction 0.3: passes or a diagnosed refusal", StabilityExpect::kEither, d,
+    l->Add("N=2", "two disks, solid fraction 0.3: passes or a diagnosed refusal", E::kEither, d,
         StabilityChecks{INFINITY, 0.10, 1.0, false});
     d.sample.particles = 1;
-    l->Add("N=1", "below the lab's minimum", StabilityExpect::kRefuse, d);
+    l->Add("N=1", "below the lab's minimum", E::kRefuse, d);
   }
   if (!quick) {
     lab::BiaxialDef d = base;
@@ -228,7 +230,7 @@ void AddSampleCases(const lab::BiaxialDef& base, bool quick, CaseList* l) {
     d.stages[0].until.max_time = 5.0;  // 100 steps: the engine runs a large sample
     d.stages[0].until.check_every = 1.0;
     d.output.sample_interval = 1.0;
-    l->Add("N=20000", "large sample, 100 steps only", StabilityExpect::kPass, d,
+    l->Add("N=20000", "large sample, 100 steps only", E::kPass, d,
         StabilityChecks{0.05, 0.10, 1.0, false});
   }
 }
@@ -243,19 +245,20 @@ void AddScaleCases(const lab::BiaxialDef& base, CaseList* l) {
     d.stages[0].until.max_time = 4000;
     d.stages[1].dsigma = 0.02;
     d.material.kn = 1e3;
-    l->Add("kn=1e3", "k_n = 1e3 N/m, P0/kn = 1e-4, fixed-time compression, dsigma = 0.02", StabilityExpect::kPass, d);
+    l->Add("kn=1e3", "k_n = 1e3 N/m, P0/kn = 1e-4, fixed-time compression, dsigma = 0.02",
+           E::kPass, d);
     d.material.kn = 1e12;
-    l->Add("kn=1e12", "k_n = 1e12 N/m, otherwise as kn=1e3", StabilityExpect::kPass, d);
+    l->Add("kn=1e12", "k_n = 1e12 N/m, otherwise as kn=1e3", E::kPass, d);
     d.material.kn = 1e3 * std::pow(4.0, 15);
-    l->Add("kn=1e3x4^15", "k_n = 1.07e12 N/m (t_s ratio 2^15), otherwise as kn=1e3", StabilityExpect::kPass, d);
+    l->Add("kn=1e3x4^15", "k_n = 1.07e12 N/m (t_s ratio 2^15), otherwise as kn=1e3", E::kPass, d);
   }
   {
     lab::BiaxialDef d = base;
     const double limit = d.DtLimit();
     d.numerics.dt = 0.99 * limit;
-    l->Add("dt=0.99xlimit", "dt just below Validate's limit " + Num(limit) + " t_s", StabilityExpect::kPass, d);
+    l->Add("dt=0.99xlimit", "dt just below Validate's limit " + Num(limit) + " t_s", E::kPass, d);
     d.numerics.dt = 1.01 * limit;
-    l->Add("dt=1.01xlimit", "dt just above the limit: refused before the run", StabilityExpect::kRefuse, d);
+    l->Add("dt=1.01xlimit", "dt just above the limit: refused before the run", E::kRefuse, d);
   }
 }
 

@@ -144,7 +144,8 @@ std::string Pad(std::size_t i, std::size_t count) {
 // ParseScene. A member's scene problem is attributed to the axis or override that wrote the key.
 class SweepReader {
  public:
-  SweepReader(rio::YamlFile& file, const std::string& base_dir) : file_(file), base_dir_(base_dir) {}
+  SweepReader(rio::YamlFile& file, const std::string& base_dir)
+      : file_(file), base_dir_(base_dir) {}
 
   SweepDef Read(const std::string& stem) {
     file_.RefuseNullValues();

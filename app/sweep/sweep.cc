@@ -439,7 +439,9 @@ class SweepRun {
 
 bool SweepMpiEnabled() { return internal::SweepClusterHasMpi(); }
 
-SweepResult RunSweep(const SweepDef& def, const SweepOptions& opt) { return SweepRun(def, opt).Run(); }
+SweepResult RunSweep(const SweepDef& def, const SweepOptions& opt) {
+  return SweepRun(def, opt).Run();
+}
 
 void RunSweepFile(const std::string& sweep_file, const SweepOptions& opt) {
   const SweepDef def = ReadSweep(sweep_file);

@@ -149,7 +149,9 @@ void LeafPaths(const YAML::Node& n, const std::string& path, std::set<std::strin
 std::set<std::string> SchemaLeaves() {
   std::set<std::string> all;
   for (const std::string& k : scene_schema::TableKeyPaths()) EXPECT_TRUE(all.insert(k).second) << k;
-  for (const std::string& k : scene_schema::HandWrittenKeys()) EXPECT_TRUE(all.insert(k).second) << k;
+  for (const std::string& k : scene_schema::HandWrittenKeys()) {
+    EXPECT_TRUE(all.insert(k).second) << k;
+  }
   std::set<std::string> leaves;
   for (const std::string& k : all) {
     const bool container = std::any_of(all.begin(), all.end(), [&](const std::string& o) {
@@ -197,7 +199,8 @@ void ExpectEachKeyRoundTrips(const std::vector<scene_schema::Key<S>>& keys, Sect
             v = std::nextafter(v, HUGE_VAL);
           }
           lab::BiaxialDef back;
-          ASSERT_NO_THROW(back = ParseScene(ResolvedSceneYaml(d), "changed")) << where << "." << k.name;
+          ASSERT_NO_THROW(back = ParseScene(ResolvedSceneYaml(d), "changed"))
+              << where << "." << k.name;
           EXPECT_EQ(section(back).*field, v) << where << "." << k.name;
           EXPECT_NE(section(back).*field, section(before).*field)
               << where << "." << k.name;
