@@ -47,12 +47,12 @@ endif()
 # Library boundaries (enforced by what each target links):
 #   models       header-only equations, no dependencies
 #   dem          the engine: no YAML, no Ceres
-#   dem_lab      the virtual biaxial lab on the engine (dem/lab): no YAML, no Ceres
+#   dem_biaxial      the virtual biaxial lab on the engine (dem/biaxial): no YAML, no Ceres
 #   calibration  Ceres + Eigen + models; never dem
 #   ratchet_io   file formats (YAML scenes and materials, CSV) for the command-line program
 add_subdirectory(models)
 add_subdirectory(dem)
-add_subdirectory(dem/lab)
+add_subdirectory(dem/biaxial)
 add_subdirectory(calibration)
 add_subdirectory(app)
 

@@ -4,7 +4,7 @@
 //   gamma*_L = q*/M_R + B_L (h^2 - q*^2)   on loading,   gamma*_U = q*/M_R - B_U (h^2 - q*^2)
 //   on unloading, h = dsigma / 2, residuals gamma*_obs - gamma*_model in linear space.
 //
-// Two variants are always fitted and reported (DESIGN §4):
+// Two variants are always fitted and reported (docs/design.md §4):
 //   shared   parameters {B_L, B_U, M_R}: one M_R for both branches, estimated
 //   fixed    M_R held at Eq. 14 (dsigma / gamma_R; over a window dsigma / mean gamma_R), so only
 //            {B_L, B_U} are estimated

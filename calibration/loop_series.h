@@ -1,7 +1,7 @@
 // Cyclic stress-strain time series: splitting into cycles, loading and unloading branches, the
 // scaled variables of the paper's Sec. V, and the numerical loop area.
 //
-// Conventions (DESIGN §2): stresses in units of the confining pressure P0, strains compression
+// Conventions (docs/design.md §2): stresses in units of the confining pressure P0, strains compression
 // positive, gamma = eps2 - eps1 (Eq. 13). The deviator d = sigma2 - sigma1 goes 0 -> dsigma -> 0
 // in each cycle (Eq. 11: sigma2 = P0 {1 + (dsigma/2)[1 - cos(2 pi t / t0)]}).
 //
@@ -17,7 +17,7 @@
 // peak). A first or last cycle that does not start or end in a trough is incomplete and dropped.
 // Per cycle (Secs. III-IV):
 //   gamma_0  = gamma at the start of the cycle (permanent strain up to the end of the previous one)
-//   gamma_R  = gamma(peak) - gamma(end)  recovered on unloading (DESIGN §3)
+//   gamma_R  = gamma(peak) - gamma(end)  recovered on unloading (docs/design.md §3)
 //   M_R      = dsigma / gamma_R                                              (Eq. 14)
 //   gamma*   = gamma_0 + gamma_R / 2 - gamma                                 (Eq. 16)
 //   q*       = dsigma / 2 - (sigma2 - sigma1)                                (Eq. 17)

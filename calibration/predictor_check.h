@@ -1,5 +1,5 @@
 // Collinearity checks on the predictors of a regression, before any fit is attempted
-// (DESIGN §5: a fit whose predictors are collinear is refused or flagged, never silently
+// (docs/design.md §5: a fit whose predictors are collinear is refused or flagged, never silently
 // returned). A predictor that does not vary cannot have its coefficient estimated; two
 // predictors with |Pearson correlation| close to 1 can only be estimated as a combination.
 #pragma once

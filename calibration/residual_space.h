@@ -1,4 +1,4 @@
-// The space in which residuals are formed, recorded with every fit (DESIGN §5).
+// The space in which residuals are formed, recorded with every fit (docs/design.md §5).
 //   log     r = ln y_obs - ln f(x; p)   relative errors; right for moduli and strain rates
 //                                       spanning decades (a power law becomes linear)
 //   linear  r = y_obs - f(x; p)         absolute errors; right for polynomials and loop branches

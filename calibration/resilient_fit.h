@@ -1,5 +1,5 @@
 // Fitting resilient-modulus models (models/resilient.h) to a table of stress states and moduli,
-// with the identifiability guard of DESIGN §5.
+// with the identifiability guard of docs/design.md §5.
 //
 //   std::vector<calib::ResilientPoint> pts = {calib::TriaxialPoint(20.7, 62.1, 142e3), ...};
 //   calib::ResilientFitResult r = calib::FitResilientModel(
@@ -18,7 +18,7 @@
 // Start values come from linear least squares in log space (exact for every model but
 // NCHRP 1-28A, whose k6 = 0, k7 = 1 start makes it the MEPDG model). NCHRP 1-28A keeps its
 // defining bounds k6 <= 0, k7 >= 1 (Andrei et al. 2004); no other coefficient is constrained
-// (k2 >= 0, k3 <= 0 are typical, not laws: DESIGN §5).
+// (k2 >= 0, k3 <= 0 are typical, not laws: docs/design.md §5).
 //
 // Identifiability guard (refused, or with options.fit.force a warning in fit.warnings):
 //   - fewer points than free parameters + 1;

@@ -1,5 +1,5 @@
 // dem/contact_geometry.h
-// Geometry of two overlapping disks (paper Sec. II, Eq. 3; DESIGN §1): the exact lens area A, the
+// Geometry of two overlapping disks (paper Sec. II, Eq. 3; docs/design.md §1): the exact lens area A, the
 // chord-midpoint contact point and the branch lengths, and the potential of the overlap-area law.
 //
 // Two disks of radii R_i, R_j [m] whose centres are d = R_i + R_j - delta apart overlap in a lens.

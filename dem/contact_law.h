@@ -29,7 +29,7 @@
 // tests/dem/contact_law_test.cc (U' = f, f' = k, names round trip) then cover it; add its closed
 // forms to that test. Two things are not automatic: a law that needs more than PairOverlap holds
 // (a velocity, a history slot) must extend PairOverlap and the kernel (force_kernels.h), and
-// lab::BiaxialDef::DtLimit assumes no contact is stiffer than k_n (true of both laws here:
+// biaxial::BiaxialDef::DtLimit assumes no contact is stiffer than k_n (true of both laws here:
 // the area law's 2h/L_c < 1); revisit it for a stiffer law.
 #pragma once
 

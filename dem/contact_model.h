@@ -4,7 +4,7 @@
 //
 // Units: SI-like and consistent. The engine is 2D; a disk is a cylinder of unit thickness, so a
 // "mass density" is mass per unit area [kg/m^2], forces are [N] (per unit thickness), k_n and
-// k_t are [N/m], and 2D stresses are forces per unit length [N/m] (DESIGN §1).
+// k_t are [N/m], and 2D stresses are forces per unit length [N/m] (docs/design.md §1).
 //
 // Sign conventions for a pair (i, j): n = (x_i - x_j)/|x_i - x_j| points from j to i,
 // t = perp(n) = (-n_y, n_x); v_n = (v_i - v_j).n (< 0 while approaching);

@@ -5,7 +5,7 @@
 // scene built from a list; code never relies on it.)
 //
 // Disks are unit-thickness cylinders: m = rho pi R^2 with rho a mass per area [kg/m^2],
-// I = m R^2 / 2 (DESIGN §1, Eq. 10).
+// I = m R^2 / 2 (docs/design.md §1, Eq. 10).
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,7 @@
 // dem/stability.h
 // Time scales and time-step limits.
 //
-// * t_s = sqrt(m_bar / k_n), m_bar the mass of a disk of mean radius (DESIGN §1: the paper's
+// * t_s = sqrt(m_bar / k_n), m_bar the mass of a disk of mean radius (docs/design.md §1: the paper's
 //   "t_s = sqrt(k_n / rho lambda^2)" is dimensionally a frequency; we use its inverse in the
 //   form of a time). Express dt, t0 and 1/gamma in units of t_s.
 // * Contact time of a linear spring-dashpot: contact_model.h LinearContactTime.

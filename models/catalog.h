@@ -11,7 +11,7 @@
 //   "stress^(1-K2)"     K1 of the unnormalised k-theta form
 //   "stress^(1-K2-K3)"  K1 of the unnormalised Uzan form
 //   "1/stress", "1/stress^2", "stress^-1" ...  polynomial coefficients in a stress variable
-// Spellings are stable: they are the keys of material files (DESIGN §9).
+// Spellings are stable: they are the keys of material files (docs/design.md §8.4).
 #pragma once
 
 #include <optional>

@@ -1,6 +1,6 @@
 // Unit-aware model coefficients: a model's coefficients together with their form, the stress
 // unit they were fitted in and the normalising stress, with exact conversions between units and
-// forms and stated approximations where no exact conversion exists (DESIGN §§5-6).
+// forms and stated approximations where no exact conversion exists (docs/design.md §§5-6).
 //
 // Every conversion here is an identity of the equations in models/resilient.h, for the triaxial
 // stress definitions theta = sigma_d + 3 sigma3 and tau_oct = (sqrt 2 / 3) sigma_d:

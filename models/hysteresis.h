@@ -1,4 +1,4 @@
-// Rayleigh-like hysteresis of the ratcheting loop (paper Sec. V, Eqs. 16-20; DESIGN §4).
+// Rayleigh-like hysteresis of the ratcheting loop (paper Sec. V, Eqs. 16-20; docs/design.md §4).
 //
 // Scaled variables of one cycle (stresses in units of P0, strains dimensionless):
 //   gamma* = gamma_0 + gamma_R / 2 - gamma                      (Eq. 16)

@@ -78,7 +78,7 @@ T StrainRatePower(const T* p, double x) {
 //   range A (plastic shakedown):     eps_p(5000) - eps_p(3000) < 4.5e-5   (0.045e-3)
 //   range B (plastic creep):         4.5e-5 <= difference <= 4.0e-4       (0.4e-3)
 //   range C (incremental collapse):  difference > 4.0e-4
-// THESE THRESHOLDS ARE FROM SECONDARY SOURCES (DESIGN §5) and must be checked against the text of
+// THESE THRESHOLDS ARE FROM SECONDARY SOURCES (docs/design.md §5) and must be checked against the text of
 // EN 13286-7 / Werkmeister 2001 before a result is relied on; they are parameters here for that
 // reason. Valid for a test of at least 5000 cycles at one stress state.
 

@@ -1,7 +1,7 @@
 // Resilient-modulus models of unbound granular materials, templated on the scalar type so that
 // the same equation runs with double and with ceres::Jet (automatic differentiation).
 //
-// Stress invariants (triaxial test, compression positive; DESIGN §5):
+// Stress invariants (triaxial test, compression positive; docs/design.md §5):
 //   bulk stress          theta   = sigma_1 + sigma_2 + sigma_3 = sigma_d + 3 sigma_3
 //   octahedral shear     tau_oct = (sqrt(2) / 3) sigma_d
 //   deviatoric stress    sigma_d = sigma_1 - sigma_3
@@ -93,7 +93,7 @@ T WitczakUzan(const T* p, double theta, double tau_oct, double p_a) {
 // MEPDG generalized model (NCHRP 1-37A, 2004, Part 2 Ch. 2):
 //   M_R = k1 p_a (theta / p_a)^k2 (tau_oct / p_a + 1)^k3,    p = {k1, k2, k3}
 // k1 > 0 dimensionless (M_R in units of p_a); typically k2 >= 0 and k3 <= 0 (not enforced:
-// DESIGN §5). The "+ 1" keeps the shear term finite at tau_oct = 0 (isotropic states).
+// docs/design.md §5). The "+ 1" keeps the shear term finite at tau_oct = 0 (isotropic states).
 // Valid for theta > 0, tau_oct >= 0; with k3 = 0 it is the k-theta model with eta = p_a.
 template <typename T>
 T Mepdg(const T* p, double theta, double tau_oct, double p_a) {

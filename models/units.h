@@ -1,4 +1,4 @@
-// Stress units of pavement practice and conversions between them (DESIGN §6).
+// Stress units of pavement practice and conversions between them (docs/design.md §6).
 //
 // Resilient moduli and stresses are quoted in kPa, MPa or psi. A coefficient of a normalised
 // model (k1 of the MEPDG form, k of k-theta with eta = p_a) is dimensionless or carries the unit

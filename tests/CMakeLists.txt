@@ -24,6 +24,6 @@ endfunction()
 
 add_subdirectory(models)
 add_subdirectory(dem)
-add_subdirectory(lab)
+add_subdirectory(dem/biaxial)
 add_subdirectory(calibration)
 add_subdirectory(app)

@@ -1,4 +1,4 @@
-// Inputs of `ratchet calibrate` (DESIGN §9; docs/calibration.md): table CSVs and run directories,
+// Inputs of `ratchet calibrate` (docs/design.md §9; docs/calibration.md): table CSVs and run directories,
 // read with diagnostics naming file, line (row) and column or key.
 #pragma once
 
@@ -46,7 +46,7 @@ NumericTable ReadNumericTable(const std::string& path,
                               const std::vector<bool>& positive,
                               const labrec::TableFormat& format = {});
 
-// The keys of a run directory's summary.yaml that calibration uses (DESIGN §8).
+// The keys of a run directory's summary.yaml that calibration uses (docs/design.md §8).
 struct RunSummary {
   std::string path;            // DIR/summary.yaml
   double P0 = 0.0;             // loading.P0, physical

@@ -1,4 +1,4 @@
-// ratchet export MATERIAL.yaml --format FORMAT [--out FILE]   (DESIGN §9; docs/export.md)
+// ratchet export MATERIAL.yaml --format FORMAT [--out FILE]   (docs/design.md §9; docs/export.md)
 //
 // Parses the flags; the job is app/formats/export/export_file.h.
 #include <memory>
@@ -35,7 +35,7 @@ void RegisterExport(CLI::App& cli) {
     if (!formats.empty()) formats += ", ";
     formats += f;
   }
-  cmd->add_option("material", a->material, "material file (calibrate or lab output, DESIGN §9)")
+  cmd->add_option("material", a->material, "material file (calibrate or lab output, docs/design.md §8.4)")
       ->required();
   cmd->add_option("--format", a->format, "one of: " + formats)
       ->required()

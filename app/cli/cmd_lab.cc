@@ -1,4 +1,4 @@
-// ratchet lab RECORDS.csv [--units kPa|MPa|psi] --out DIR   (DESIGN §9; docs/models.md)
+// ratchet lab RECORDS.csv [--units kPa|MPa|psi] --out DIR   (docs/design.md §9; docs/models.md)
 #include <memory>
 
 #include "app/cli/commands.h"

@@ -1,4 +1,4 @@
-// ratchet simulate SCENE.yaml --out DIR [--resume] [--quiet]   (DESIGN §9)
+// ratchet simulate SCENE.yaml --out DIR [--resume] [--quiet]   (docs/design.md §9)
 //          [--tolerance T [--study STUDY_DIR] [--jobs K]]     (issue 7; docs/numerics.md)
 #include <memory>
 #include <optional>
@@ -22,7 +22,7 @@ void RegisterSimulate(CLI::App& cli) {
   auto args = std::make_shared<Args>();
   cmd->add_option("scene", args->scene, "scene file (docs/scenes.md); 'default' for the built-in")
       ->required();
-  cmd->add_option("--out", args->out, "run directory to write (DESIGN §8)")->required();
+  cmd->add_option("--out", args->out, "run directory to write (docs/design.md §8)")->required();
   cmd->add_flag("--resume", args->resume, "continue an interrupted run from its last checkpoint");
   cmd->add_flag("--quiet", args->quiet, "no progress display");
   auto* tol = cmd->add_option(
@@ -40,7 +40,7 @@ void RegisterSimulate(CLI::App& cli) {
       ->needs(tol)
       ->check(FlagNumber<int>(rio::Range::AtLeast(0)));
   cmd->callback([args, tol]() {
-    lab::BiaxialDef scene = LoadScene(args->scene);
+    biaxial::BiaxialDef scene = LoadScene(args->scene);
     std::optional<ToleranceChoice> choice;
     if (tol->count() > 0) {
       choice = ChooseWithinTolerance(

@@ -1,4 +1,4 @@
-// ratchet study stability [--out DIR] [--quick]                      (DESIGN §9; docs/numerics.md)
+// ratchet study stability [--out DIR] [--quick]                      (docs/design.md §9; docs/numerics.md)
 // ratchet study convergence SCENE.yaml --out DIR [--tolerance T] [--quick] [--jobs K] [--resume]
 #include <iostream>
 
@@ -86,7 +86,7 @@ void RegisterConvergence(CLI::App* study) {
                   "strain_rate)")
       ->delimiter(',');
   cmd->callback([args, replicas, seeds]() {
-    const lab::BiaxialDef scene = ReadSceneOrDefault(args->scene);
+    const biaxial::BiaxialDef scene = ReadSceneOrDefault(args->scene);
     ConvergenceLadders l = args->quick ? ConvergenceLadders::Quick() : ConvergenceLadders{};
     if (!args->integrators.empty()) {
       l.integrators.clear();

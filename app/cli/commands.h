@@ -1,4 +1,4 @@
-// The subcommands of `ratchet` (DESIGN §9). Each RegisterX adds one CLI11 subcommand with its
+// The subcommands of `ratchet` (docs/design.md §9). Each RegisterX adds one CLI11 subcommand with its
 // options and a callback that does the work. A callback reports failure by throwing:
 // rio::InputError for bad input (every diagnostic is printed), CommandError for anything else.
 // main() turns either into a one-line reason, the details, and a non-zero exit status.

@@ -1,5 +1,5 @@
 // ratchet: calibrate constitutive models of unbound granular layers from cyclic loading, with a
-// 2D DEM virtual laboratory. One executable, one subcommand per job (DESIGN §9).
+// 2D DEM virtual laboratory. One executable, one subcommand per job (docs/design.md §9).
 #include <algorithm>
 #include <iostream>
 #include <string>

@@ -29,5 +29,5 @@ add_library(ratchet_formats
   export/read_back.cc
   export/export_file.cc)
 target_include_directories(ratchet_formats PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ratchet_formats PUBLIC ratchet_io dem_lab models)
+target_link_libraries(ratchet_formats PUBLIC ratchet_io dem_biaxial models)
 ratchet_warnings(ratchet_formats)

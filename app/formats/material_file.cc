@@ -274,7 +274,7 @@ void IntervalLine(std::ostringstream& o, const char* key, const std::optional<In
 
 std::string FormatMaterialFile(const MaterialFile& m) {
   std::ostringstream o;
-  o << "# ratchet material file (DESIGN §9; keys documented in app/formats/material_file.h)\n";
+  o << "# ratchet material file (docs/design.md §8.4; keys documented in app/formats/material_file.h)\n";
   o << "material:\n";
   o << "  name: " << Q(m.name) << "\n";
   o << "  source: " << Q(m.source) << "\n";

@@ -1,4 +1,4 @@
-// The material file (DESIGN §9): what `ratchet calibrate` and `ratchet lab` write and
+// The material file (docs/design.md §8.4): what `ratchet calibrate` and `ratchet lab` write and
 // `ratchet export` reads. YAML, read strictly (unknown keys, wrong types and coefficients a model
 // does not have are errors naming file:line:col and the key path), written atomically.
 //
@@ -94,7 +94,7 @@ struct StressRange {
   bool empty() const { return !sigma3 && !sigma_d && !theta && !tau_oct && !dsigma; }
 };
 
-// Default wording of the stress definitions (DESIGN §5).
+// Default wording of the stress definitions (docs/design.md §5).
 inline constexpr const char* kDefaultThetaDefinition =
     "theta = sigma_d + 3 sigma3 (triaxial bulk stress, compression positive)";
 inline constexpr const char* kDefaultShearDefinition = "tau_oct = sqrt(2)/3 sigma_d";

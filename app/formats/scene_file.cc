@@ -66,14 +66,14 @@ void ReadSection(const YamlNode& root, const char* key, const std::vector<schema
   n.Finish();
 }
 
-lab::EquilibriumDef ReadUntil(const YamlNode& n, lab::EquilibriumDef d) {
+biaxial::EquilibriumDef ReadUntil(const YamlNode& n, biaxial::EquilibriumDef d) {
   if (!n.IsDefined()) return d;
   ReadKeys(n, schema::UntilKeys(), &d);
   n.Finish();
   return d;
 }
 
-lab::PreparationDef ReadPreparation(const YamlNode& n, lab::PreparationDef d) {
+biaxial::PreparationDef ReadPreparation(const YamlNode& n, biaxial::PreparationDef d) {
   if (!n.IsDefined()) return d;
   ReadKeys(n, schema::PreparationKeys(), &d);
   n.Finish();
@@ -81,28 +81,28 @@ lab::PreparationDef ReadPreparation(const YamlNode& n, lab::PreparationDef d) {
   return d;
 }
 
-lab::StageDef ReadStage(const YamlNode& n) {
-  lab::StageDef s;
+biaxial::StageDef ReadStage(const YamlNode& n) {
+  biaxial::StageDef s;
   const std::string type = n.Enum("type", "", {"compression", "cyclic", "hold"});
   if (!n.Has("type")) n.Error("missing required key 'type' (compression, cyclic or hold)");
   s.name = n.String("name", type);
   s.dt = n.Double("dt", 0.0, Range::AtLeast(0.0));  // [t_s]; 0 = numerics.dt
   if (type == "compression") {
-    s.kind = lab::StageKind::kCompression;
+    s.kind = biaxial::StageKind::kCompression;
     s.until = ReadUntil(n.Child("until"), s.until);
     s.preparation = ReadPreparation(n.Child("preparation"), s.preparation);
   } else if (type == "cyclic") {
-    s.kind = lab::StageKind::kCyclic;
+    s.kind = biaxial::StageKind::kCyclic;
     ReadKeys(n, schema::CyclicKeys(), &s);
   } else if (type == "hold") {
-    s.kind = lab::StageKind::kHold;
+    s.kind = biaxial::StageKind::kHold;
     ReadKeys(n, schema::HoldKeys(), &s);
   }
   n.Finish();
   return s;
 }
 
-void ReadSample(const YamlNode& root, const std::string& base_dir, lab::SampleDef* s) {
+void ReadSample(const YamlNode& root, const std::string& base_dir, biaxial::SampleDef* s) {
   const YamlNode sm = root.Child("sample");
   ReadKeys(sm, schema::SampleKeys(), s);
   s->particle_file = sm.String("file", "");
@@ -112,21 +112,21 @@ void ReadSample(const YamlNode& root, const std::string& base_dir, lab::SampleDe
   sm.Finish();
 }
 
-void ReadMaterial(const YamlNode& root, lab::MaterialDef* m) {
+void ReadMaterial(const YamlNode& root, biaxial::MaterialDef* m) {
   const YamlNode mt = root.Child("material");
   m->normal_law = EnumKey(mt, "normal_law", m->normal_law, dem::kNormalLawNames);
   ReadKeys(mt, schema::MaterialKeys(), m);
   mt.Finish();
 }
 
-void ReadNumerics(const YamlNode& root, lab::NumericsDef* nd) {
+void ReadNumerics(const YamlNode& root, biaxial::NumericsDef* nd) {
   const YamlNode nm = root.Child("numerics");
   nd->integrator = EnumKey(nm, "integrator", nd->integrator, dem::kIntegratorTypeNames);
   ReadKeys(nm, schema::NumericsKeys(), nd);
   nm.Finish();
 }
 
-void ReadLoading(const YamlNode& root, lab::BiaxialDef* d) {
+void ReadLoading(const YamlNode& root, biaxial::BiaxialDef* d) {
   const YamlNode ld = root.Child("loading");
   ReadKeys(ld, schema::LoadingKeys(), d);
   const YamlNode stages = ld.Child("stages");
@@ -134,14 +134,14 @@ void ReadLoading(const YamlNode& root, lab::BiaxialDef* d) {
     for (const YamlNode& st : stages.Items()) d->stages.push_back(ReadStage(st));
     if (stages.IsSequence() && d->stages.empty()) stages.Error("at least one stage is needed");
   } else {
-    d->stages = lab::DefaultBiaxial().stages;
+    d->stages = biaxial::DefaultBiaxial().stages;
   }
   ld.Finish();
 }
 
 // BiaxialDef::Validate()'s physics checks, each reported at the line of the key it concerns
 // ("loading.stages[1].period: ...") as far as the file has that key path.
-void ReportPhysics(rio::YamlFile& file, const YamlNode& root, const lab::BiaxialDef& d) {
+void ReportPhysics(rio::YamlFile& file, const YamlNode& root, const biaxial::BiaxialDef& d) {
   for (const std::string& problem : d.Validate()) {
     const std::string key = problem.substr(0, problem.find(':'));
     YamlNode at = root;
@@ -171,9 +171,9 @@ void ReportPhysics(rio::YamlFile& file, const YamlNode& root, const lab::Biaxial
   }
 }
 
-lab::BiaxialDef FromYaml(rio::YamlFile& file, const std::string& base_dir) {
+biaxial::BiaxialDef FromYaml(rio::YamlFile& file, const std::string& base_dir) {
   file.RefuseNullValues();
-  lab::BiaxialDef d;
+  biaxial::BiaxialDef d;
   YamlNode root = file.Root();
   if (!root.IsMap()) {
     root.Error("a scene is a map of keys (name, seed, sample, material, numerics, walls, "
@@ -233,7 +233,7 @@ void WriteSection(YAML::Emitter& e, const char* key, const std::vector<schema::K
   e << YAML::EndMap;
 }
 
-void WriteSample(YAML::Emitter& e, const lab::SampleDef& s) {
+void WriteSample(YAML::Emitter& e, const biaxial::SampleDef& s) {
   e << YAML::Key << "sample" << YAML::Value << YAML::BeginMap;
   WriteKeys(e, schema::SampleKeys(), s);
   if (!s.particle_file.empty()) {
@@ -242,17 +242,17 @@ void WriteSample(YAML::Emitter& e, const lab::SampleDef& s) {
   e << YAML::EndMap;
 }
 
-void WriteStage(YAML::Emitter& e, const lab::StageDef& s) {
+void WriteStage(YAML::Emitter& e, const biaxial::StageDef& s) {
   e << YAML::BeginMap;
-  e << YAML::Key << "type" << YAML::Value << lab::ToString(s.kind);
+  e << YAML::Key << "type" << YAML::Value << biaxial::ToString(s.kind);
   e << YAML::Key << "name" << YAML::Value << s.name;
-  if (s.kind == lab::StageKind::kCompression) {
+  if (s.kind == biaxial::StageKind::kCompression) {
     WriteSection(e, "until", schema::UntilKeys(), s.until);
     // only when the stage prepares the sample
     if (s.preparation.active()) {
       WriteSection(e, "preparation", schema::PreparationKeys(), s.preparation);
     }
-  } else if (s.kind == lab::StageKind::kCyclic) {
+  } else if (s.kind == biaxial::StageKind::kCyclic) {
     WriteKeys(e, schema::CyclicKeys(), s);
   } else {
     WriteKeys(e, schema::HoldKeys(), s);
@@ -263,23 +263,23 @@ void WriteStage(YAML::Emitter& e, const lab::StageDef& s) {
 
 }  // namespace
 
-lab::BiaxialDef ParseScene(const std::string& text, const std::string& name) {
+biaxial::BiaxialDef ParseScene(const std::string& text, const std::string& name) {
   rio::YamlFile file = rio::YamlFile::FromString(text, name);
   return FromYaml(file, ".");
 }
 
-lab::BiaxialDef ReadScene(const std::string& path) {
+biaxial::BiaxialDef ReadScene(const std::string& path) {
   rio::YamlFile file = rio::YamlFile::Load(path);
   const std::string dir = std::filesystem::path(path).parent_path().string();
   return FromYaml(file, dir.empty() ? "." : dir);
 }
 
-lab::BiaxialDef ReadSceneOrDefault(const std::string& path_or_default) {
+biaxial::BiaxialDef ReadSceneOrDefault(const std::string& path_or_default) {
   return path_or_default == "default" ? ParseScene(DefaultSceneYaml(), "default scene")
                                       : ReadScene(path_or_default);
 }
 
-std::string ResolvedSceneYaml(const lab::BiaxialDef& d) {
+std::string ResolvedSceneYaml(const biaxial::BiaxialDef& d) {
   YAML::Emitter e;
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << d.name;
@@ -297,7 +297,7 @@ std::string ResolvedSceneYaml(const lab::BiaxialDef& d) {
   e << YAML::Key << "loading" << YAML::Value << YAML::BeginMap;
   WriteKeys(e, schema::LoadingKeys(), d);
   e << YAML::Key << "stages" << YAML::Value << YAML::BeginSeq;
-  for (const lab::StageDef& s : d.stages) WriteStage(e, s);
+  for (const biaxial::StageDef& s : d.stages) WriteStage(e, s);
   e << YAML::EndSeq << YAML::EndMap;
   WriteSection(e, "output", schema::OutputKeys(), d.output);
   WriteSection(e, "analysis", schema::AnalysisKeys(), d.analysis);

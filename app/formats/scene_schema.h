@@ -3,7 +3,7 @@
 // writer (ResolvedSceneYaml, scene.resolved.yaml) and the range checks of app/formats/
 // scene_file.cc are generated from these tables, in table order; adding a numeric key is one row
 // here (and one in docs/scenes.md). Defaults are not repeated: a key that is absent keeps the
-// field's initialiser in dem/lab/biaxial_def.h (lab::DefaultBiaxial()), so the engine and the
+// field's initialiser in dem/biaxial/definition.h (biaxial::DefaultBiaxial()), so the engine and the
 // file cannot disagree.
 //
 // The keys that are not a number or a flag are read and written by hand in scene_file.cc and
@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "app/io/range.h"
-#include "dem/lab/biaxial_def.h"
+#include "dem/biaxial/definition.h"
 
 namespace app::scene_schema {
 
@@ -36,16 +36,16 @@ struct Key {
 };
 
 using rio::Range;
-using lab::AnalysisDef;
-using lab::BiaxialDef;
-using lab::EquilibriumDef;
-using lab::MaterialDef;
-using lab::NumericsDef;
-using lab::OutputDef;
-using lab::PreparationDef;
-using lab::SampleDef;
-using lab::StageDef;
-using lab::WallDef;
+using biaxial::AnalysisDef;
+using biaxial::BiaxialDef;
+using biaxial::EquilibriumDef;
+using biaxial::MaterialDef;
+using biaxial::NumericsDef;
+using biaxial::OutputDef;
+using biaxial::PreparationDef;
+using biaxial::SampleDef;
+using biaxial::StageDef;
+using biaxial::WallDef;
 
 // sample: (then `file`, by hand)
 inline const std::vector<Key<SampleDef>>& SampleKeys() {

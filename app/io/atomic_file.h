@@ -1,6 +1,6 @@
 // Whole-file outputs (summaries, tables, material files) are written atomically: to a temporary
 // file beside the target, flushed, then renamed over it, so a killed run never leaves a
-// half-written file (DESIGN §8).
+// half-written file (docs/design.md §8).
 #pragma once
 
 #include <cstdint>

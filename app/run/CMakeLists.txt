@@ -15,5 +15,5 @@ add_library(ratchet_run
   simulate.cc
   simulate_command.cc)
 target_include_directories(ratchet_run PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ratchet_run PUBLIC ratchet_formats ratchet_io dem_lab calibration ZLIB::ZLIB)
+target_link_libraries(ratchet_run PUBLIC ratchet_formats ratchet_io dem_biaxial calibration ZLIB::ZLIB)
 ratchet_warnings(ratchet_run)

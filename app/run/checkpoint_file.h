@@ -8,7 +8,7 @@
 //   u64  timeseries.csv length      [bytes] at the checkpoint (resume cuts the file back to it)
 //   f64  wall time                  [s] spent before the checkpoint
 //   u64  body length                [bytes]
-//   ...  body                       lab::BiaxialTest::Save
+//   ...  body                       biaxial::BiaxialTest::Save
 //   u32  CRC-32 (zlib) of every byte before it
 // A flipped bit anywhere fails the CRC; a truncation fails the length; an older format, a file
 // of another program or another scene is named as such.

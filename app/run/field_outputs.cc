@@ -9,7 +9,7 @@ namespace app {
 
 using rio::FormatDouble;
 
-CycleSnapshot TakeSnapshot(const lab::BiaxialTest& test) {
+CycleSnapshot TakeSnapshot(const biaxial::BiaxialTest& test) {
   CycleSnapshot s;
   const dem::Particles& p = test.world().particles();
   s.valid = true;
@@ -22,7 +22,7 @@ CycleSnapshot TakeSnapshot(const lab::BiaxialTest& test) {
   return s;
 }
 
-std::string ParticleDisplacementsCsv(const lab::BiaxialTest& test, const CycleSnapshot& start) {
+std::string ParticleDisplacementsCsv(const biaxial::BiaxialTest& test, const CycleSnapshot& start) {
   const dem::Particles& p = test.world().particles();
   std::string out = "id,x,y,radius,dx,dy,dphi\n";
   for (std::size_t k = 0; k < p.size() && k < start.x.size(); ++k) {
@@ -35,7 +35,7 @@ std::string ParticleDisplacementsCsv(const lab::BiaxialTest& test, const CycleSn
   return out;
 }
 
-std::string ContactDisplacementsCsv(const lab::BiaxialTest& test, const CycleSnapshot& start) {
+std::string ContactDisplacementsCsv(const biaxial::BiaxialTest& test, const CycleSnapshot& start) {
   const dem::Particles& p = test.world().particles();
   std::string out = "id_i,id_j,x,y,s_i_x,s_i_y,s_j_x,s_j_y\n";
   // A material point at offset r0 from its grain's centre (in the start configuration) is at
@@ -61,7 +61,7 @@ std::string ContactDisplacementsCsv(const lab::BiaxialTest& test, const CycleSna
   return out;
 }
 
-std::string MobilisedAngleCsv(const lab::BiaxialTest& test, int bins) {
+std::string MobilisedAngleCsv(const biaxial::BiaxialTest& test, int bins) {
   const double mu = test.def().material.friction;
   std::vector<long> count(static_cast<std::size_t>(bins), 0);
   long total = 0;
@@ -86,7 +86,7 @@ std::string MobilisedAngleCsv(const lab::BiaxialTest& test, int bins) {
   return out;
 }
 
-std::string VtkSnapshot(const lab::BiaxialTest& test) {
+std::string VtkSnapshot(const biaxial::BiaxialTest& test) {
   const dem::Particles& p = test.world().particles();
   std::ostringstream v;
   v.precision(17);

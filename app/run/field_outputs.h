@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/lab/biaxial_test.h"
+#include "dem/biaxial/driver.h"
 
 namespace app {
 
@@ -26,22 +26,22 @@ struct CycleSnapshot {
   std::vector<Contact> contacts;  // grain-grain contacts
 };
 
-CycleSnapshot TakeSnapshot(const lab::BiaxialTest& test);
+CycleSnapshot TakeSnapshot(const biaxial::BiaxialTest& test);
 
 // Fig. 4: id, x, y (now), dx, dy, dphi over the cycle since `start`.
-std::string ParticleDisplacementsCsv(const lab::BiaxialTest& test, const CycleSnapshot& start);
+std::string ParticleDisplacementsCsv(const biaxial::BiaxialTest& test, const CycleSnapshot& start);
 
 // Fig. 3 (paper Sec. III): for each contact at the start of the cycle, the two material points
 // at the contact point move with their grains; s_k = (displacement of material point k) - s_rb,
 // s_rb the displacement of the contact point itself (taken as the midpoint of the two material
 // points at the end of the cycle). s = 0 when the pair moves as a rigid body.
-std::string ContactDisplacementsCsv(const lab::BiaxialTest& test, const CycleSnapshot& start);
+std::string ContactDisplacementsCsv(const biaxial::BiaxialTest& test, const CycleSnapshot& start);
 
 // Histogram of the mobilised ratio alpha = |f_t| / f_n over grain-grain contacts, `bins` bins
 // on [0, mu] (the sliding peak is the last bin).
-std::string MobilisedAngleCsv(const lab::BiaxialTest& test, int bins);
+std::string MobilisedAngleCsv(const biaxial::BiaxialTest& test, int bins);
 
 // Legacy-VTK polydata of the grains: points with radius, velocity and angular velocity.
-std::string VtkSnapshot(const lab::BiaxialTest& test);
+std::string VtkSnapshot(const biaxial::BiaxialTest& test);
 
 }  // namespace app

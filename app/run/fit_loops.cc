@@ -37,7 +37,7 @@ void Number(YAML::Emitter& e, const std::string& key, double value) {
   e << YAML::Key << key << YAML::Value << YamlNumber(value);
 }
 
-// n_points, r2 and residual_space of a fit (DESIGN §8: every fitted block records them).
+// n_points, r2 and residual_space of a fit (docs/design.md §8: every fitted block records them).
 void FitStats(YAML::Emitter& e, const calib::CurveFitResult& fit) {
   e << YAML::Key << "n_points" << YAML::Value << fit.num_residuals;
   Number(e, "r2", fit.r2);

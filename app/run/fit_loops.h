@@ -1,4 +1,4 @@
-// Inputs and outputs of `ratchet fit` (DESIGN §8-9): loops read from a run directory or a loops
+// Inputs and outputs of `ratchet fit` (docs/design.md §8-9): loops read from a run directory or a loops
 // CSV, and the hysteresis block written as YAML, a per-cycle CSV table, a Fig. 8 style PNG, and
 // in place into a run's summary.yaml.
 #pragma once
@@ -30,7 +30,7 @@ LoopInput ReadLoopInput(const std::string& path, std::optional<double> p0);
 // text a run is about to write there).
 LoopInput ReadRunLoops(const std::string& dir, rio::YamlFile& summary);
 
-// The hysteresis block (DESIGN §8 keys and the extras documented in docs/calibration.md) as a
+// The hysteresis block (docs/design.md §8 keys and the extras documented in docs/calibration.md) as a
 // YAML mapping text without the `hysteresis:` key, indented by `indent` spaces.
 std::string HysteresisBlockYaml(const calib::HysteresisResult& r,
                                 const std::string& dsigma_source,

@@ -12,12 +12,12 @@ namespace app {
 
 using rio::FormatDouble;
 
-std::string CyclesCsv(const std::vector<lab::CycleRecord>& cycles) {
+std::string CyclesCsv(const std::vector<biaxial::CycleRecord>& cycles) {
   std::string out =
       "cycle,t_end,gamma_p,eps1_R,eps2_R,gamma_R,M_R,zeta,A_H_loop,dissipated_energy,"
       "dissipated_friction,dissipated_viscous,boundary_work,stored_energy_change,"
       "energy_balance_error,sliding_fraction,coordination,solid_fraction,sigma1_error,sigma1_rms_error\n";
-  for (const lab::CycleRecord& c : cycles) {
+  for (const biaxial::CycleRecord& c : cycles) {
     out += rio::CsvLine({std::to_string(c.cycle), FormatDouble(c.t_end), FormatDouble(c.gamma_p),
                          FormatDouble(c.eps1_R), FormatDouble(c.eps2_R), FormatDouble(c.gamma_R),
                          FormatDouble(c.M_R), FormatDouble(c.zeta), FormatDouble(c.A_H_loop),
@@ -56,7 +56,7 @@ TimeseriesWriter::TimeseriesWriter(const std::string& path, bool resume, std::ui
   }
   if (!file_) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
   if (!resume) {
-    const std::string header = rio::CsvLine(lab::SampleRowColumns()) + "\n";
+    const std::string header = rio::CsvLine(biaxial::SampleRowColumns()) + "\n";
     std::fwrite(header.data(), 1, header.size(), file_);
     std::fflush(file_);
     bytes_ = header.size();
@@ -67,7 +67,7 @@ TimeseriesWriter::~TimeseriesWriter() {
   if (file_) std::fclose(file_);
 }
 
-void TimeseriesWriter::Append(const lab::SampleRow& r) {
+void TimeseriesWriter::Append(const biaxial::SampleRow& r) {
   const std::string line =
       rio::CsvLine({FormatDouble(r.t), std::to_string(r.stage), std::to_string(r.cycle),
                     FormatDouble(r.sigma1), FormatDouble(r.sigma2), FormatDouble(r.eps1),

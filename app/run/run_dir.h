@@ -1,8 +1,8 @@
-// The run directory of `ratchet simulate` (DESIGN §8).
+// The run directory of `ratchet simulate` (docs/design.md §8).
 //
 //   scene.resolved.yaml  the scene with every default filled in, plus the program version
-//   timeseries.csv       one row per sample, appended whole rows at a time (lab::SampleRow)
-//   cycles.csv           one row per completed cycle (lab::CycleRecord), rewritten atomically
+//   timeseries.csv       one row per sample, appended whole rows at a time (biaxial::SampleRow)
+//   cycles.csv           one row per completed cycle (biaxial::CycleRecord), rewritten atomically
 //   stages.csv           stage changes (start and end time, how the stage ended)
 //   summary.yaml         every result with its error, written atomically at the end
 //   checkpoint.bin       the whole state at the last checkpoint (written atomically)
@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "dem/lab/cycle_analysis.h"
-#include "dem/lab/timeseries.h"
+#include "dem/biaxial/cycle_analysis.h"
+#include "dem/biaxial/timeseries.h"
 
 namespace app {
 
@@ -31,7 +31,7 @@ struct StageEvent {
   std::string ended;   // "criteria met", "cycles done", "duration", "max_time reached: ..."
 };
 
-std::string CyclesCsv(const std::vector<lab::CycleRecord>& cycles);
+std::string CyclesCsv(const std::vector<biaxial::CycleRecord>& cycles);
 std::string StagesCsv(const std::vector<StageEvent>& events);
 
 // Appends time-series rows. Each row is written with one fwrite and flushed, so a kill leaves
@@ -45,7 +45,7 @@ class TimeseriesWriter {
   TimeseriesWriter(const TimeseriesWriter&) = delete;
   TimeseriesWriter& operator=(const TimeseriesWriter&) = delete;
 
-  void Append(const lab::SampleRow& row);
+  void Append(const biaxial::SampleRow& row);
   std::uint64_t Bytes() const { return bytes_; }
 
  private:

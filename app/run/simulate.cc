@@ -28,7 +28,7 @@
 #include "app/run/summary.h"
 #include "app/formats/scene_file.h"
 #include "app/run/stop_signals.h"
-#include "dem/lab/biaxial_test.h"
+#include "dem/biaxial/driver.h"
 #include "dem/state_hash.h"
 
 namespace app {
@@ -44,9 +44,9 @@ std::uint64_t SceneHash(const std::string& resolved_scene) {
   return h.digest();
 }
 
-class RunWriter : public lab::BiaxialObserver {
+class RunWriter : public biaxial::BiaxialObserver {
  public:
-  RunWriter(const lab::BiaxialDef& def, const SimulateOptions& opt, std::uint64_t scene_hash,
+  RunWriter(const biaxial::BiaxialDef& def, const SimulateOptions& opt, std::uint64_t scene_hash,
             double wall_time_before, std::uint64_t keep_bytes)
       : def_(def),
         opt_(opt),
@@ -66,14 +66,14 @@ class RunWriter : public lab::BiaxialObserver {
   bool stopped() const { return stop_; }
   int signal() const { return signal_; }
 
-  void OnSample(const lab::SampleRow& row) override {
+  void OnSample(const biaxial::SampleRow& row) override {
     timeseries_.Append(row);
     last_row_ = row;
   }
 
-  void OnCycle(const lab::BiaxialTest& test, const lab::CycleRecord& c) override {
+  void OnCycle(const biaxial::BiaxialTest& test, const biaxial::CycleRecord& c) override {
     rio::WriteFileAtomically(Path("cycles.csv"), CyclesCsv(test.cycles()));
-    const lab::OutputDef& o = def_.output;
+    const biaxial::OutputDef& o = def_.output;
     const auto& stage = def_.stages[static_cast<std::size_t>(c.stage)];
     const bool last = c.cycle == stage.cycles;
     if (o.vtk_every_cycles > 0 && c.cycle % o.vtk_every_cycles == 0) {
@@ -100,9 +100,9 @@ class RunWriter : public lab::BiaxialObserver {
     Progress(test);
   }
 
-  void OnStageEnd(const lab::BiaxialTest& test, const lab::StageEnd&) override {
+  void OnStageEnd(const biaxial::BiaxialTest& test, const biaxial::StageEnd&) override {
     rio::WriteFileAtomically(Path("stages.csv"), StagesCsv(Events(test)));
-    const lab::StageEnd& e = test.stage_ends().back();
+    const biaxial::StageEnd& e = test.stage_ends().back();
     const auto& s = def_.stages[static_cast<std::size_t>(e.stage)];
     if (progress_) std::fputs("\r\033[K", stderr);
     if (!opt_.quiet && progress_) {
@@ -115,7 +115,7 @@ class RunWriter : public lab::BiaxialObserver {
     }
   }
 
-  void OnCheckpoint(const lab::BiaxialTest& test) override {
+  void OnCheckpoint(const biaxial::BiaxialTest& test) override {
     std::ostringstream body(std::ios::binary);
     test.Save(body);
     rio::WriteFileAtomically(
@@ -147,7 +147,7 @@ class RunWriter : public lab::BiaxialObserver {
     return !stop_;
   }
 
-  void Attach(const lab::BiaxialTest* test) {
+  void Attach(const biaxial::BiaxialTest* test) {
     test_ = test;
     steps_at_start_ = test->steps_done();
     if (def_.output.particle_displacements || def_.output.contact_displacements) {
@@ -155,11 +155,11 @@ class RunWriter : public lab::BiaxialObserver {
     }
   }
 
-  std::vector<StageEvent> Events(const lab::BiaxialTest& test) const {
+  std::vector<StageEvent> Events(const biaxial::BiaxialTest& test) const {
     std::vector<StageEvent> ev;
-    for (const lab::StageEnd& e : test.stage_ends()) {
+    for (const biaxial::StageEnd& e : test.stage_ends()) {
       const auto& s = def_.stages[static_cast<std::size_t>(e.stage)];
-      ev.push_back({e.stage, s.name, lab::ToString(s.kind), e.t_start, e.t_end, e.ended});
+      ev.push_back({e.stage, s.name, biaxial::ToString(s.kind), e.t_start, e.t_end, e.ended});
     }
     return ev;
   }
@@ -167,7 +167,7 @@ class RunWriter : public lab::BiaxialObserver {
  private:
   std::string Path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
 
-  void Progress(const lab::BiaxialTest& test) {
+  void Progress(const biaxial::BiaxialTest& test) {
     if (!progress_) return;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -177,7 +177,7 @@ class RunWriter : public lab::BiaxialObserver {
     if (stage < static_cast<int>(def_.stages.size())) {
       const auto& s = def_.stages[static_cast<std::size_t>(stage)];
       what = s.name;
-      if (s.kind == lab::StageKind::kCyclic) {
+      if (s.kind == biaxial::StageKind::kCyclic) {
         what += " cycle " + std::to_string(last_row_.cycle) + "/" + std::to_string(s.cycles);
       }
     }
@@ -187,7 +187,7 @@ class RunWriter : public lab::BiaxialObserver {
     std::fflush(stderr);
   }
 
-  const lab::BiaxialDef& def_;
+  const biaxial::BiaxialDef& def_;
   const SimulateOptions& opt_;
   std::string dir_;
   std::uint64_t scene_hash_;
@@ -199,8 +199,8 @@ class RunWriter : public lab::BiaxialObserver {
   int checkpoints_ = 0;
   bool stop_ = false;
   int signal_ = 0;
-  lab::SampleRow last_row_;
-  const lab::BiaxialTest* test_ = nullptr;
+  biaxial::SampleRow last_row_;
+  const biaxial::BiaxialTest* test_ = nullptr;
   std::int64_t steps_at_start_ = 0;
   CycleSnapshot snapshot_;
 };
@@ -225,7 +225,7 @@ bool ReadCheckpoint(const std::string& path, std::uint64_t scene_hash, RunCheckp
 }
 
 void RestoreOrRefuse(const RunCheckpoint& checkpoint, const std::string& path,
-                     lab::BiaxialTest* test) {
+                     biaxial::BiaxialTest* test) {
   std::istringstream in(checkpoint.body, std::ios::binary);
   try {
     test->Restore(in);
@@ -283,7 +283,7 @@ void RemoveStaleTemporaries(const fs::path& dir) {
 
 // What the summary says about how the run went: counts, the preparation of the sample, one line
 // per stage, and the warnings of stages that ended badly (also printed).
-RunFacts FactsOf(const lab::BiaxialTest& test, const RunWriter& writer, const lab::BiaxialDef& def,
+RunFacts FactsOf(const biaxial::BiaxialTest& test, const RunWriter& writer, const biaxial::BiaxialDef& def,
                  const std::string& out_dir) {
   RunFacts facts;
   facts.steps = test.steps_done();
@@ -292,7 +292,7 @@ RunFacts FactsOf(const lab::BiaxialTest& test, const RunWriter& writer, const la
   facts.solid_fraction_start = test.CyclingStartSolidFraction();
   const auto& ends = test.stage_ends();
   for (std::size_t i = 0; i < ends.size(); ++i) {
-    const lab::StageEnd& e = ends[i];
+    const biaxial::StageEnd& e = ends[i];
     if (e.preparation_friction > 0) {
       facts.preparation_friction = e.preparation_friction;
       facts.preparation_trials = e.preparation_trials;
@@ -304,7 +304,7 @@ RunFacts FactsOf(const lab::BiaxialTest& test, const RunWriter& writer, const la
     }
     // A compression that ran out of max_time left the sample loose or unbalanced: every result
     // measured after it is unreliable, and the summary and the terminal say so.
-    if (s.kind == lab::StageKind::kCompression && e.ended.rfind("max_time reached", 0) == 0 &&
+    if (s.kind == biaxial::StageKind::kCompression && e.ended.rfind("max_time reached", 0) == 0 &&
         i + 1 < ends.size()) {
       const std::string w = "results after stage " + s.name +
                             " are unreliable: it ended on max_time without equilibrium "
@@ -318,7 +318,7 @@ RunFacts FactsOf(const lab::BiaxialTest& test, const RunWriter& writer, const la
 
 // The results of a finished run: cycles.csv, the plots, the run's own hysteresis fit and then
 // summary.yaml, written once with the fit's block in it (docs/design.md §8).
-void WriteResults(const lab::BiaxialDef& def, const lab::BiaxialTest& test, const RunFacts& facts,
+void WriteResults(const biaxial::BiaxialDef& def, const biaxial::BiaxialTest& test, const RunFacts& facts,
                   const SimulateOptions& opt, SimulateOutcome* outcome) {
   const fs::path dir(opt.out_dir);
   rio::WriteFileAtomically((dir / "cycles.csv").string(), CyclesCsv(test.cycles()));
@@ -337,7 +337,7 @@ void WriteResults(const lab::BiaxialDef& def, const lab::BiaxialTest& test, cons
 
 }  // namespace
 
-SimulateOutcome Simulate(const lab::BiaxialDef& def, const SimulateOptions& opt) {
+SimulateOutcome Simulate(const biaxial::BiaxialDef& def, const SimulateOptions& opt) {
   SimulateOutcome outcome;
   const fs::path dir(opt.out_dir);
   const bool created = !fs::exists(dir);
@@ -377,7 +377,7 @@ SimulateOutcome Simulate(const lab::BiaxialDef& def, const SimulateOptions& opt)
   if (have_checkpoint && cleanup) cleanup->Disarm();
 
   // The sample is built (and refused: particle file, placement) before anything is written.
-  lab::BiaxialTest test(def);
+  biaxial::BiaxialTest test(def);
   if (have_checkpoint) RestoreOrRefuse(checkpoint, ckpt_path, &test);
   else rio::WriteFileAtomically((dir / "scene.resolved.yaml").string(), resolved);
   SimulateOptions o = opt;

@@ -1,11 +1,11 @@
-// `ratchet simulate`: one virtual-lab run into a run directory (DESIGN §8), with progress,
+// `ratchet simulate`: one virtual-lab run into a run directory (docs/design.md §8), with progress,
 // checkpoints and --resume. The logic lives here (in ratchet_app) so tests can drive it.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "dem/lab/biaxial_def.h"
+#include "dem/biaxial/definition.h"
 
 namespace app {
 
@@ -33,9 +33,9 @@ struct SimulateOutcome {
 };
 
 // Runs the scene and writes the run directory, holding its lock (DirLock) throughout. Throws
-// rio::InputError / app::CommandError / lab::RunError on failure, leaving the last checkpoint in
+// rio::InputError / app::CommandError / biaxial::RunError on failure, leaving the last checkpoint in
 // place; a fresh run refused before its first checkpoint removes what it wrote (and the
 // directory, when it created it).
-SimulateOutcome Simulate(const lab::BiaxialDef& def, const SimulateOptions& options);
+SimulateOutcome Simulate(const biaxial::BiaxialDef& def, const SimulateOptions& options);
 
 }  // namespace app

@@ -8,12 +8,12 @@
 
 namespace app {
 
-lab::BiaxialDef LoadScene(const std::string& scene_arg) {
+biaxial::BiaxialDef LoadScene(const std::string& scene_arg) {
   return scene_arg == "default" ? ParseScene(DefaultSceneYaml(), "default scene")
                                 : ReadScene(scene_arg);
 }
 
-void RunSimulateCommand(const lab::BiaxialDef& scene, const SimulateCommand& c,
+void RunSimulateCommand(const biaxial::BiaxialDef& scene, const SimulateCommand& c,
                         const std::function<void()>& on_finished) {
   SimulateOptions opt;
   opt.out_dir = c.out;

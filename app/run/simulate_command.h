@@ -7,7 +7,7 @@
 #include <string>
 
 #include "app/run/simulate.h"
-#include "dem/lab/biaxial_def.h"
+#include "dem/biaxial/definition.h"
 
 namespace app {
 
@@ -18,11 +18,11 @@ struct SimulateCommand {
 };
 
 // The scene a `simulate` argument names: "default" is the built-in scene, else a scene file.
-lab::BiaxialDef LoadScene(const std::string& scene_arg);
+biaxial::BiaxialDef LoadScene(const std::string& scene_arg);
 
 // Runs `scene` into c.out and reports. `on_finished` runs once the run is complete (before the
 // incomplete-results check), e.g. to write files beside it.
-void RunSimulateCommand(const lab::BiaxialDef& scene, const SimulateCommand& c,
+void RunSimulateCommand(const biaxial::BiaxialDef& scene, const SimulateCommand& c,
                         const std::function<void()>& on_finished = {});
 
 }  // namespace app

@@ -10,16 +10,16 @@
 
 namespace app {
 
-lab::SteadyState AnalyseLastCyclicStage(const lab::BiaxialDef& def,
-                                        const std::vector<lab::CycleRecord>& cycles,
-                                        std::vector<lab::CycleRecord>* stage_cycles) {
+biaxial::SteadyState AnalyseLastCyclicStage(const biaxial::BiaxialDef& def,
+                                        const std::vector<biaxial::CycleRecord>& cycles,
+                                        std::vector<biaxial::CycleRecord>* stage_cycles) {
   stage_cycles->clear();
-  if (cycles.empty()) return lab::SteadyState{};
+  if (cycles.empty()) return biaxial::SteadyState{};
   const int last = cycles.back().stage;
   for (const auto& c : cycles) {
     if (c.stage == last) stage_cycles->push_back(c);
   }
-  return lab::AnalyseSteadyState(*stage_cycles, def.analysis);
+  return biaxial::AnalyseSteadyState(*stage_cycles, def.analysis);
 }
 
 YAML::Node SummaryNode(const YAML::Node& root, std::initializer_list<const char*> path) {
@@ -43,7 +43,7 @@ class Emit {
 
   // {value: x, stderr: s}; {value: ~, stderr: ~, reason: ...} when the value is not finite,
   // {value: x, stderr: ~, reason: ...} when only its error is not.
-  void Estimate(const std::string& key, const lab::Estimate& v) {
+  void Estimate(const std::string& key, const biaxial::Estimate& v) {
     e_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
     const bool value_ok = std::isfinite(v.value);
     const bool error_ok = value_ok && std::isfinite(v.stderr_);
@@ -80,7 +80,7 @@ class Emit {
 };
 
 // Why the results of the steady window are not measurable, in words.
-std::string WhyUnmeasured(const lab::SteadyState& ss, bool has_cyclic_stage) {
+std::string WhyUnmeasured(const biaxial::SteadyState& ss, bool has_cyclic_stage) {
   if (!has_cyclic_stage) return "no cyclic stage ran";
   if (!ss.found) return ss.note.empty() ? "no steady window was found" : ss.note;
   return "not finite over the steady window (cycles " + std::to_string(ss.first_cycle) + " to " +
@@ -101,7 +101,7 @@ namespace {
 using rio::FormatDouble;
 
 // run: how the run went (steps, cycles, wall time, particles, scene, program).
-void RunBlock(YAML::Emitter& e, const lab::BiaxialDef& def, std::size_t cycles,
+void RunBlock(YAML::Emitter& e, const biaxial::BiaxialDef& def, std::size_t cycles,
               const RunFacts& facts) {
   e << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "steps" << YAML::Value << facts.steps;
@@ -115,8 +115,8 @@ void RunBlock(YAML::Emitter& e, const lab::BiaxialDef& def, std::size_t cycles,
 }
 
 // loading (and preparation): what calibration needs to place this run in stress space.
-void LoadingBlock(YAML::Emitter& e, Emit& emit, const lab::BiaxialDef& def,
-                  const lab::StageDef* cyclic, const RunFacts& facts) {
+void LoadingBlock(YAML::Emitter& e, Emit& emit, const biaxial::BiaxialDef& def,
+                  const biaxial::StageDef* cyclic, const RunFacts& facts) {
   const double p0_kpa = def.P0Pascal() / 1000.0;
   // (docs/calibration.md)
   e << YAML::Key << "loading" << YAML::Value << YAML::BeginMap;
@@ -145,7 +145,7 @@ void LoadingBlock(YAML::Emitter& e, Emit& emit, const lab::BiaxialDef& def,
 }
 
 // steady, resilient, permanent: the results of the steady window (Secs. IV-VI).
-void ResultBlocks(YAML::Emitter& e, Emit& emit, const lab::SteadyState& ss, double p0_kpa) {
+void ResultBlocks(YAML::Emitter& e, Emit& emit, const biaxial::SteadyState& ss, double p0_kpa) {
   e << YAML::Key << "steady" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "first_cycle" << YAML::Value << ss.first_cycle;
   e << YAML::Key << "last_cycle" << YAML::Value << ss.last_cycle;
@@ -156,24 +156,24 @@ void ResultBlocks(YAML::Emitter& e, Emit& emit, const lab::SteadyState& ss, doub
   emit.Estimate("M_R", ss.M_R);
   emit.Estimate("zeta", ss.zeta);
   // M_R in physical units: M_R [P0] x P0 [kPa].
-  emit.Estimate("M_R_kPa", lab::Estimate{ss.M_R.value * p0_kpa, ss.M_R.stderr_ * p0_kpa});
+  emit.Estimate("M_R_kPa", biaxial::Estimate{ss.M_R.value * p0_kpa, ss.M_R.stderr_ * p0_kpa});
   e << YAML::EndMap;
 
   e << YAML::Key << "permanent" << YAML::Value << YAML::BeginMap;
   emit.Estimate("strain_rate", ss.strain_rate);
   Window(e, "rate_window", ss.rate_first_cycle, ss.rate_last_cycle);
-  // Trend of the increments, d gamma/dN ~ N^-alpha (dem/lab/rate_trend.h).
+  // Trend of the increments, d gamma/dN ~ N^-alpha (dem/biaxial/rate_trend.h).
   emit.Estimate("decay_exponent", ss.trend.decay_exponent);
   Window(e, "trend_window", ss.trend.first_cycle, ss.trend.last_cycle);
-  e << YAML::Key << "regime" << YAML::Value << lab::ToString(ss.regime);
+  e << YAML::Key << "regime" << YAML::Value << biaxial::ToString(ss.regime);
   e << YAML::Key << "note" << YAML::Value << ss.note;
   e << YAML::EndMap;
 
 }
 
 // checks and energy: the run's own checks (energy balance, stress control) and the loop energy.
-void CheckBlocks(YAML::Emitter& e, Emit& emit, const lab::SteadyState& ss,
-                 const std::vector<lab::CycleRecord>& sc) {
+void CheckBlocks(YAML::Emitter& e, Emit& emit, const biaxial::SteadyState& ss,
+                 const std::vector<biaxial::CycleRecord>& sc) {
   // Checks of the run itself.
   double balance_max = 0, sigma1_max = 0, sigma1_rms_max = 0, diss = 0;
   for (const auto& c : sc) {
@@ -186,7 +186,7 @@ void CheckBlocks(YAML::Emitter& e, Emit& emit, const lab::SteadyState& ss,
     for (int k = ss.first_cycle; k <= ss.last_cycle && k >= 1; ++k) {
       d.push_back(sc[static_cast<std::size_t>(k - 1)].dissipated_energy);
     }
-    diss = lab::MeanWithError(d).value;
+    diss = biaxial::MeanWithError(d).value;
   }
   e << YAML::Key << "checks" << YAML::Value << YAML::BeginMap;
   emit.Number("energy_balance_error_max", balance_max);
@@ -202,13 +202,13 @@ void CheckBlocks(YAML::Emitter& e, Emit& emit, const lab::SteadyState& ss,
 
 }  // namespace
 
-std::string SummaryYaml(const lab::BiaxialDef& def,
-                        const std::vector<lab::CycleRecord>& cycles,
+std::string SummaryYaml(const biaxial::BiaxialDef& def,
+                        const std::vector<biaxial::CycleRecord>& cycles,
                         const RunFacts& facts,
                         std::vector<std::string>* unmeasured) {
-  std::vector<lab::CycleRecord> sc;
-  const lab::SteadyState ss = AnalyseLastCyclicStage(def, cycles, &sc);
-  const lab::StageDef* cyclic = nullptr;
+  std::vector<biaxial::CycleRecord> sc;
+  const biaxial::SteadyState ss = AnalyseLastCyclicStage(def, cycles, &sc);
+  const biaxial::StageDef* cyclic = nullptr;
   if (!sc.empty()) cyclic = &def.stages[static_cast<std::size_t>(sc.front().stage)];
 
   YAML::Emitter e;

@@ -1,4 +1,4 @@
-// summary.yaml of a run directory (DESIGN §8): every result with its error.
+// summary.yaml of a run directory (docs/design.md §8): every result with its error.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "dem/lab/biaxial_def.h"
-#include "dem/lab/cycle_analysis.h"
+#include "dem/biaxial/definition.h"
+#include "dem/biaxial/cycle_analysis.h"
 
 namespace app {
 
@@ -18,15 +18,15 @@ struct RunFacts {
   int particles = 0;
   std::vector<std::string> stage_lines;  // "compression: equilibrium: ..." per finished stage
   std::vector<std::string> warnings;
-  double solid_fraction_start = lab::kNaN;  // Phi at the start of cyclic loading [-]
+  double solid_fraction_start = biaxial::kNaN;  // Phi at the start of cyclic loading [-]
   double preparation_friction = 0.0;        // mu_p of a prepared compression; 0 = none
   int preparation_trials = 0;               // trial compressions of a solid-fraction search
 };
 
 // The steady-state analysis of the last cyclic stage of `cycles` (empty when none ran).
-lab::SteadyState AnalyseLastCyclicStage(const lab::BiaxialDef& def,
-                                        const std::vector<lab::CycleRecord>& cycles,
-                                        std::vector<lab::CycleRecord>* stage_cycles);
+biaxial::SteadyState AnalyseLastCyclicStage(const biaxial::BiaxialDef& def,
+                                        const std::vector<biaxial::CycleRecord>& cycles,
+                                        std::vector<biaxial::CycleRecord>* stage_cycles);
 
 // The node of a parsed summary.yaml at a key path ({"resilient", "M_R"}), or an undefined node
 // when a key on the way is absent or a step is not a map. A {value, stderr} map is returned whole.
@@ -36,8 +36,8 @@ YAML::Node SummaryNode(const YAML::Node& root, std::initializer_list<const char*
 // It holds no NaN or inf: a result that cannot be measured (no steady window, a non-finite
 // value) is null with a `reason` beside it, and is listed in *unmeasured ("M_R: why") when
 // given, so that the caller can report the run as incomplete.
-std::string SummaryYaml(const lab::BiaxialDef& def,
-                        const std::vector<lab::CycleRecord>& cycles,
+std::string SummaryYaml(const biaxial::BiaxialDef& def,
+                        const std::vector<biaxial::CycleRecord>& cycles,
                         const RunFacts& facts,
                         std::vector<std::string>* unmeasured = nullptr);
 

@@ -59,7 +59,7 @@ std::string Xyz(double x, double y) { return FormatDouble(x) + " " + FormatDoubl
 
 }  // namespace
 
-std::string VtpGrains(const lab::BiaxialTest& test) {
+std::string VtpGrains(const biaxial::BiaxialTest& test) {
   const dem::Particles& p = test.world().particles();
   const std::size_t n = p.size();
   std::ostringstream o;
@@ -79,7 +79,7 @@ std::string VtpGrains(const lab::BiaxialTest& test) {
   return o.str();
 }
 
-std::string VtpContacts(const lab::BiaxialTest& test) {
+std::string VtpContacts(const biaxial::BiaxialTest& test) {
   const dem::Particles& p = test.world().particles();
   std::vector<std::size_t> lines;
   std::vector<double> fn, ft, fx, fy;
@@ -108,7 +108,7 @@ std::string VtpContacts(const lab::BiaxialTest& test) {
   return o.str();
 }
 
-std::string VtpWalls(const lab::BiaxialTest& test) {
+std::string VtpWalls(const biaxial::BiaxialTest& test) {
   // Axis-aligned walls {x . n = s}: x = s / n_x or y = s / n_y; the box is where they meet.
   const dem::World& w = test.world();
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
@@ -170,7 +170,7 @@ std::string PvdIndex(const std::vector<PvdEntry>& entries) {
   return o.str();
 }
 
-void WriteVtkSeriesSnapshot(const lab::BiaxialTest& test, int cycle, const std::string& vtk_dir) {
+void WriteVtkSeriesSnapshot(const biaxial::BiaxialTest& test, int cycle, const std::string& vtk_dir) {
   fs::create_directories(vtk_dir);
   char tag[32];
   std::snprintf(tag, sizeof tag, "%06d.vtp", cycle);

@@ -17,13 +17,13 @@
 #include <string>
 #include <vector>
 
-#include "dem/lab/biaxial_test.h"
+#include "dem/biaxial/driver.h"
 
 namespace app {
 
-std::string VtpGrains(const lab::BiaxialTest& test);
-std::string VtpContacts(const lab::BiaxialTest& test);
-std::string VtpWalls(const lab::BiaxialTest& test);
+std::string VtpGrains(const biaxial::BiaxialTest& test);
+std::string VtpContacts(const biaxial::BiaxialTest& test);
+std::string VtpWalls(const biaxial::BiaxialTest& test);
 
 struct PvdEntry {
   double time = 0.0;  // [t_s]
@@ -35,6 +35,6 @@ std::string PvdIndex(const std::vector<PvdEntry>& entries);
 
 // Writes the three .vtp files of `test` for `cycle` into `vtk_dir` and rewrites
 // `vtk_dir`/series.pvd over every grains_*.vtp there (each atomically).
-void WriteVtkSeriesSnapshot(const lab::BiaxialTest& test, int cycle, const std::string& vtk_dir);
+void WriteVtkSeriesSnapshot(const biaxial::BiaxialTest& test, int cycle, const std::string& vtk_dir);
 
 }  // namespace app

@@ -5,5 +5,5 @@ add_library(ratchet_study stability.cc convergence_analysis.cc convergence.cc co
 target_include_directories(ratchet_study PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ratchet_study PRIVATE RATCHET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(ratchet_study PUBLIC ratchet_sweep ratchet_calibrate ratchet_run ratchet_formats
-  ratchet_io dem_lab)
+  ratchet_io dem_biaxial)
 ratchet_warnings(ratchet_study)

@@ -17,7 +17,7 @@
 #include "app/run/summary.h"
 #include "app/formats/scene_file.h"
 #include "app/study/stability.h"
-#include "dem/lab/cycle_analysis.h"
+#include "dem/biaxial/cycle_analysis.h"
 #include "models/numbers.h"
 
 namespace app {
@@ -35,9 +35,9 @@ bool HasRepeats(std::vector<double> v) {
   return std::adjacent_find(v.begin(), v.end()) != v.end();
 }
 
-bool HasCyclicStage(const lab::BiaxialDef& d) {
-  return std::any_of(d.stages.begin(), d.stages.end(), [](const lab::StageDef& s) {
-    return s.kind == lab::StageKind::kCyclic;
+bool HasCyclicStage(const biaxial::BiaxialDef& d) {
+  return std::any_of(d.stages.begin(), d.stages.end(), [](const biaxial::StageDef& s) {
+    return s.kind == biaxial::StageKind::kCyclic;
   });
 }
 
@@ -66,17 +66,17 @@ void Figure(const YAML::Node& root,
 
 }  // namespace
 
-std::size_t LastCyclicStage(const lab::BiaxialDef& d) {
+std::size_t LastCyclicStage(const biaxial::BiaxialDef& d) {
   std::size_t k = 0;
   for (std::size_t i = 0; i < d.stages.size(); ++i) {
-    if (d.stages[i].kind == lab::StageKind::kCyclic) k = i;
+    if (d.stages[i].kind == biaxial::StageKind::kCyclic) k = i;
   }
   return k;
 }
 
-double CyclePeriod(const lab::BiaxialDef& d) { return d.stages[LastCyclicStage(d)].period; }
+double CyclePeriod(const biaxial::BiaxialDef& d) { return d.stages[LastCyclicStage(d)].period; }
 
-double CycleDt(const lab::BiaxialDef& d) { return d.StageDt(LastCyclicStage(d)); }
+double CycleDt(const biaxial::BiaxialDef& d) { return d.StageDt(LastCyclicStage(d)); }
 
 std::string ToString(Knob k) {
   switch (k) {
@@ -140,9 +140,9 @@ class PlanBuilder {
 
   // A case per distinct definition: a rung that equals the scene, or an earlier rung, shares
   // its run (a Verlet scene's dt is on the Verlet dt ladder, say). Returns its index.
-  std::size_t AddCase(const std::string& id, lab::BiaxialDef def) {
+  std::size_t AddCase(const std::string& id, biaxial::BiaxialDef def) {
     for (std::size_t i = 0; i < plan_.cases.size(); ++i) {
-      lab::BiaxialDef same = def;
+      biaxial::BiaxialDef same = def;
       same.name = plan_.cases[i].def.name;
       if (ResolvedSceneYaml(same) == ResolvedSceneYaml(plan_.cases[i].def)) return i;
     }
@@ -156,10 +156,10 @@ class PlanBuilder {
 
   // A rung: the definition at seeds_per_rung seeds.
   void AddRung(Knob knob, dem::IntegratorType in, double setting, double h, const std::string& id,
-               const lab::BiaxialDef& def) {
+               const biaxial::BiaxialDef& def) {
     LadderEntry e{knob, in, setting, h, {}};
     for (int k = 0; k < plan_.ladders.seeds_per_rung; ++k) {
-      lab::BiaxialDef d = def;
+      biaxial::BiaxialDef d = def;
       d.seed = def.seed + static_cast<std::uint64_t>(k);
       e.cases.push_back(AddCase(k == 0 ? id : id + "-seed" + std::to_string(d.seed), d));
     }
@@ -171,23 +171,23 @@ class PlanBuilder {
   // integrator is the scene's. (A dt that also changed the compression would give every rung
   // another realisation of the packing, and its differences would be the seed-to-seed spread.)
   void AddDtLadder(dem::IntegratorType in) {
-    const lab::BiaxialDef& scene = plan_.scene;
-    lab::BiaxialDef d = scene;
+    const biaxial::BiaxialDef& scene = plan_.scene;
+    biaxial::BiaxialDef d = scene;
     d.numerics.integrator = in;
     const double limit = d.DtLimit();  // [t_s]
     if (in != scene.numerics.integrator) {
       // Compress within this integrator's own limit (a Verlet scene's dt may exceed Gear's).
       d.numerics.dt = std::min(d.numerics.dt, 0.7 * limit);
-      for (lab::StageDef& st : d.stages) {
-        if (st.kind == lab::StageKind::kCompression && st.dt > 0) {
+      for (biaxial::StageDef& st : d.stages) {
+        if (st.kind == biaxial::StageKind::kCompression && st.dt > 0) {
           st.dt = std::min(st.dt, 0.7 * limit);
         }
       }
     }
     for (double f : plan_.ladders.dt_fractions) {
       const double dt = f * limit;
-      for (lab::StageDef& st : d.stages) {
-        if (st.kind != lab::StageKind::kCompression) st.dt = dt == d.numerics.dt ? 0.0 : dt;
+      for (biaxial::StageDef& st : d.stages) {
+        if (st.kind != biaxial::StageKind::kCompression) st.dt = dt == d.numerics.dt ? 0.0 : dt;
       }
       AddRung(Knob::kDt, in, f, dt, "dt-" + std::string(dem::ToString(in)) + "-" + Setting(f), d);
     }
@@ -197,9 +197,9 @@ class PlanBuilder {
   void AddT0Ladder() {
     const double t0 = CyclePeriod(plan_.scene);
     for (double f : plan_.ladders.t0_factors) {
-      lab::BiaxialDef d = plan_.scene;
-      for (lab::StageDef& s : d.stages) {
-        if (s.kind == lab::StageKind::kCyclic) s.period *= f;
+      biaxial::BiaxialDef d = plan_.scene;
+      for (biaxial::StageDef& s : d.stages) {
+        if (s.kind == biaxial::StageKind::kCyclic) s.period *= f;
       }
       AddRung(Knob::kT0, plan_.scene.numerics.integrator, f, 1.0 / (f * t0), "t0-x" + Setting(f),
               d);
@@ -208,9 +208,9 @@ class PlanBuilder {
 
   // The N ladder: the particles times the factor; h = 1/N.
   void AddNLadder() {
-    const lab::BiaxialDef& scene = plan_.scene;
+    const biaxial::BiaxialDef& scene = plan_.scene;
     for (double f : plan_.ladders.n_factors) {
-      lab::BiaxialDef d = scene;
+      biaxial::BiaxialDef d = scene;
       d.sample.particles = std::max(2, static_cast<int>(std::lround(f * scene.sample.particles)));
       AddRung(Knob::kN, scene.numerics.integrator, f, 1.0 / d.sample.particles,
               "N-x" + Setting(f), d);
@@ -223,7 +223,7 @@ class PlanBuilder {
 
 }  // namespace
 
-ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceLadders& ladders) {
+ConvergencePlan PlanConvergence(const biaxial::BiaxialDef& scene, const ConvergenceLadders& ladders) {
   if (!HasCyclicStage(scene)) {
     throw CommandError("study convergence: scene '" + scene.name + "' has no cyclic stage",
                        "the results (M_R, zeta, B_L, B_U, A_H, strain rate) come from cycles");
@@ -241,7 +241,7 @@ ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceL
   const int k_seeds = std::max(ladders.replicas, ladders.seeds_per_rung);
   std::vector<std::size_t> scene_seeds;
   for (int k = 0; k < k_seeds; ++k) {
-    lab::BiaxialDef d = scene;
+    biaxial::BiaxialDef d = scene;
     d.seed = scene.seed + static_cast<std::uint64_t>(k);
     scene_seeds.push_back(b.AddCase(k == 0 ? "base" : "seed-" + std::to_string(d.seed), d));
   }
@@ -296,7 +296,7 @@ CaseResult ReadCaseResult(const std::string& run_dir) {
           const double x = std::strtod(row[cols[k]].c_str(), nullptr);
           if (std::isfinite(x)) v.push_back(x);
         }
-        r.cycle_stderr[2 + k] = lab::MeanWithError(v).stderr_;
+        r.cycle_stderr[2 + k] = biaxial::MeanWithError(v).stderr_;
       }
     }
   }
@@ -355,7 +355,7 @@ std::map<dem::IntegratorType, double> StepCosts(const ConvergencePlan& plan,
     std::vector<double> v;
     for (std::size_t i = 0; i < plan.cases.size(); ++i) {
       const CaseResult& c = cases[i];
-      const lab::BiaxialDef& d = plan.cases[i].def;
+      const biaxial::BiaxialDef& d = plan.cases[i].def;
       if (d.numerics.integrator == in && c.status == "done" && c.wall_time_s > 0 && c.steps > 0) {
         v.push_back(c.wall_time_s / (c.steps * d.sample.particles));
       }
@@ -396,7 +396,7 @@ EntryResult RungResult(const ConvergencePlan& plan, const LadderEntry& e,
   }
   r.wall_time_s = r.seeds ? r.wall_time_s / r.seeds : kNaN;
   r.steps = r.seeds ? r.steps / r.seeds : kNaN;
-  const lab::BiaxialDef& d0 = plan.cases[e.case_index()].def;
+  const biaxial::BiaxialDef& d0 = plan.cases[e.case_index()].def;
   const auto it = rate.find(d0.numerics.integrator);
   r.cost_s = it == rate.end() ? kNaN : r.steps * d0.sample.particles * it->second;
   const double size = std::sqrt(static_cast<double>(plan.scene.sample.particles) /
@@ -406,7 +406,7 @@ EntryResult RungResult(const ConvergencePlan& plan, const LadderEntry& e,
   // within a run, not the seed-to-seed spread. A change of N changes the sample: another
   // realisation. (Without a compression first, the dt ladder changes every stage: another
   // trajectory.)
-  const bool compresses_first = plan.scene.stages.front().kind == lab::StageKind::kCompression;
+  const bool compresses_first = plan.scene.stages.front().kind == biaxial::StageKind::kCompression;
   const bool shared_packing = e.knob == Knob::kT0 || (e.knob == Knob::kDt && compresses_first);
   for (std::size_t j = 0; j < kNumResults; ++j) {
     // A result missing at one seed of a rung makes the rung's value NaN: a mean over fewer

@@ -1,4 +1,4 @@
-// `ratchet study convergence SCENE.yaml --out DIR` (issue 7; DESIGN §9; docs/numerics.md): the
+// `ratchet study convergence SCENE.yaml --out DIR` (issue 7; docs/design.md §9; docs/numerics.md): the
 // error of every result against the run time it took.
 //
 // The scene is run over one-at-a-time ladders around it:
@@ -33,7 +33,7 @@
 #include <vector>
 
 #include "app/study/convergence_analysis.h"
-#include "dem/lab/biaxial_def.h"
+#include "dem/biaxial/definition.h"
 
 namespace app {
 
@@ -49,9 +49,9 @@ constexpr std::array<double, kNumResults> NoValues() {
 
 // The stage the results come from (the last cyclic one; summary.yaml analyses it), its loading
 // period t0 and its time step [t_s]: what the t0 and dt ladders vary.
-std::size_t LastCyclicStage(const lab::BiaxialDef& d);
-double CyclePeriod(const lab::BiaxialDef& d);
-double CycleDt(const lab::BiaxialDef& d);
+std::size_t LastCyclicStage(const biaxial::BiaxialDef& d);
+double CyclePeriod(const biaxial::BiaxialDef& d);
+double CycleDt(const biaxial::BiaxialDef& d);
 
 enum class Knob { kDt, kT0, kN, kReplica };
 std::string ToString(Knob k);
@@ -81,7 +81,7 @@ std::vector<std::string> LadderProblems(const ConvergenceLadders& ladders);
 
 struct ConvergenceCase {
   std::string id;  // "base", "dt-gear5-0.4", "t0-x2", "N-x0.5", "seed-2"
-  lab::BiaxialDef def;
+  biaxial::BiaxialDef def;
   std::string refused;  // why def fails Validate(), else ""
 };
 
@@ -97,14 +97,14 @@ struct LadderEntry {
 };
 
 struct ConvergencePlan {
-  lab::BiaxialDef scene;
+  biaxial::BiaxialDef scene;
   ConvergenceLadders ladders;
   std::vector<ConvergenceCase> cases;  // distinct runs, "base" first
   std::vector<LadderEntry> entries;    // ladder order: dt per integrator, t0, N, replicas
 };
 
 // Throws app::CommandError when the scene has no cyclic stage or the ladders are bad.
-ConvergencePlan PlanConvergence(const lab::BiaxialDef& scene, const ConvergenceLadders& ladders);
+ConvergencePlan PlanConvergence(const biaxial::BiaxialDef& scene, const ConvergenceLadders& ladders);
 
 // What one finished case measured (summary.yaml and hysteresis_cycles.csv of its run directory).
 struct CaseResult {
@@ -244,7 +244,7 @@ struct ConvergenceOutcome {
 
 // Runs (or, with resume, completes) the study and writes DIR. Prints the report on `out` unless
 // null. Throws CommandError / rio::InputError.
-ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
+ConvergenceOutcome RunConvergenceStudy(const biaxial::BiaxialDef& scene,
                                        const ConvergenceLadders& ladders,
                                        const ConvergenceOptions& options,
                                        std::ostream* out);
@@ -266,7 +266,7 @@ StudyOnDisk ReadConvergenceStudy(const std::string& dir);
 // cheapest setting within `tol`. Throws CommandError when the study's scene differs from `scene`
 // in anything but name, seed, cycle counts, particles, numerics and output, or when no rung of
 // the dt or t0 ladder is within tol. `chosen` gets a one-line account.
-lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
+biaxial::BiaxialDef ApplyTolerance(const biaxial::BiaxialDef& scene,
                                const StudyOnDisk& study,
                                const std::string& study_dir,
                                double tol,

@@ -383,7 +383,7 @@ void CheckStudyDir(const ConvergenceOptions& opt, const ConvergencePlan& plan,
 }
 
 // The cases as the members of a sweep, with the knobs as its axes.
-SweepDef StudySweep(const lab::BiaxialDef& scene, const ConvergencePlan& plan,
+SweepDef StudySweep(const biaxial::BiaxialDef& scene, const ConvergencePlan& plan,
                     const std::string& scene_yaml) {
   SweepDef sweep;
   sweep.name = "convergence-" + scene.name;
@@ -453,7 +453,7 @@ void AnalyseAndReport(const ConvergenceOptions& opt, const SweepResult& sr,
 
 }  // namespace
 
-ConvergenceOutcome RunConvergenceStudy(const lab::BiaxialDef& scene,
+ConvergenceOutcome RunConvergenceStudy(const biaxial::BiaxialDef& scene,
                                        const ConvergenceLadders& ladders,
                                        const ConvergenceOptions& opt,
                                        std::ostream* out) {
@@ -571,7 +571,7 @@ StudyOnDisk ReadConvergenceStudy(const std::string& dir) {
   return s;
 }
 
-lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
+biaxial::BiaxialDef ApplyTolerance(const biaxial::BiaxialDef& scene,
                                const StudyOnDisk& study,
                                const std::string& study_dir,
                                double tol,
@@ -581,7 +581,7 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
   }
   // The study applies if it studied the same physics: everything but what the study varies or
   // what does not change the mechanics (name, seed, cycle counts, particles, numerics, output).
-  auto normalised = [](lab::BiaxialDef d, const lab::BiaxialDef& like) {
+  auto normalised = [](biaxial::BiaxialDef d, const biaxial::BiaxialDef& like) {
     d.name = like.name;
     d.seed = like.seed;
     d.sample.particles = like.sample.particles;
@@ -593,7 +593,7 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
     }
     return ResolvedSceneYaml(d);
   };
-  const lab::BiaxialDef& studied = study.plan.scene;
+  const biaxial::BiaxialDef& studied = study.plan.scene;
   const std::string a = normalised(scene, studied), b = normalised(studied, studied);
   if (a != b) {
     std::istringstream sa(a), sb(b);
@@ -630,17 +630,17 @@ lab::BiaxialDef ApplyTolerance(const lab::BiaxialDef& scene,
   if (!r.t0.found) refuse("t0", r.t0);
   const LadderEntry& dt = study.plan.entries[r.dt.entry];
   const LadderEntry& t0 = study.plan.entries[r.t0.entry];
-  lab::BiaxialDef d = scene;
+  biaxial::BiaxialDef d = scene;
   // The rung's numerics and the time step of every stage, as studied (the stages match: the
   // scene passed the comparison above).
-  const lab::BiaxialDef& rung = study.plan.cases[dt.case_index()].def;
+  const biaxial::BiaxialDef& rung = study.plan.cases[dt.case_index()].def;
   d.numerics.integrator = rung.numerics.integrator;
   d.numerics.dt = rung.numerics.dt;
   for (std::size_t i = 0; i < d.stages.size() && i < rung.stages.size(); ++i) {
     d.stages[i].dt = rung.stages[i].dt;
   }
-  for (lab::StageDef& s : d.stages) {
-    if (s.kind == lab::StageKind::kCyclic) s.period *= t0.setting;
+  for (biaxial::StageDef& s : d.stages) {
+    if (s.kind == biaxial::StageKind::kCyclic) s.period *= t0.setting;
   }
   if (chosen) {
     std::ostringstream o;

@@ -116,14 +116,14 @@ std::vector<std::string> FinishedRuns(const std::string& out_dir, const std::str
 
 // Steps a member needs (a compression of about kCompressionTime, twice when prepared, and its
 // cyclic stages).
-double MemberSteps(const lab::BiaxialDef& d) {
+double MemberSteps(const biaxial::BiaxialDef& d) {
   double steps = 0.0;
   for (std::size_t k = 0; k < d.stages.size(); ++k) {
-    const lab::StageDef& s = d.stages[k];
+    const biaxial::StageDef& s = d.stages[k];
     const double dt = d.StageDt(k);
-    if (s.kind == lab::StageKind::kCompression) {
+    if (s.kind == biaxial::StageKind::kCompression) {
       steps += kCompressionTime / dt * (s.preparation.active() ? 2.0 : 1.0);
-    } else if (s.kind == lab::StageKind::kCyclic) {
+    } else if (s.kind == biaxial::StageKind::kCyclic) {
       steps += std::round(s.period / dt) * s.cycles;
     } else {
       steps += s.duration / dt;
@@ -143,8 +143,8 @@ struct SweepPlan {
 };
 
 // Runs (or reads back) the compression-only run that finds the sweep's preparation friction.
-double PrepareOnce(const lab::BiaxialDef& base, const fs::path& dir, bool quiet, std::string* note) {
-  lab::BiaxialDef prep = base;
+double PrepareOnce(const biaxial::BiaxialDef& base, const fs::path& dir, bool quiet, std::string* note) {
+  biaxial::BiaxialDef prep = base;
   prep.name = base.name + "-preparation";
   prep.stages = {base.stages.front()};
   prep.output.plots = false;
@@ -171,8 +171,8 @@ SweepPlan PlanSweep(const std::string& file, const PaperStudyOptions& opt) {
   p.file = file;
   p.stem = Stem(file);
   p.def = ReadSweep(file);
-  const lab::BiaxialDef base = ParseScene(p.def.base_scene_yaml, p.def.base);
-  p.prepare = !base.stages.empty() && base.stages.front().kind == lab::StageKind::kCompression &&
+  const biaxial::BiaxialDef base = ParseScene(p.def.base_scene_yaml, p.def.base);
+  p.prepare = !base.stages.empty() && base.stages.front().kind == biaxial::StageKind::kCompression &&
               base.stages.front().preparation.solid_fraction > 0;
   if (p.prepare && !fs::exists(fs::path(opt.out_dir) / p.stem / "preparation" / "summary.yaml")) {
     const double trials = base.stages.front().preparation.max_trials + 1.0;
@@ -193,7 +193,7 @@ SweepPlan PlanSweep(const std::string& file, const PaperStudyOptions& opt) {
 // member: loading.stages[0].preparation becomes {friction: mu_p}.
 void PrepareSweep(const PaperStudyOptions& opt, SweepPlan* p) {
   if (!p->prepare) return;
-  const lab::BiaxialDef base = ParseScene(p->def.base_scene_yaml, p->def.base);
+  const biaxial::BiaxialDef base = ParseScene(p->def.base_scene_yaml, p->def.base);
   const fs::path dir = fs::path(opt.out_dir) / p->stem / "preparation";
   if (!opt.quiet) std::cerr << "ratchet study paper: " << p->stem << ": preparation\n";
   p->preparation_friction = PrepareOnce(base, dir, opt.quiet, &p->preparation_note);

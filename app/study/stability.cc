@@ -12,7 +12,7 @@
 #include "app/io/atomic_file.h"
 #include "app/io/command_error.h"
 #include "dem/input_error.h"
-#include "dem/lab/biaxial_test.h"
+#include "dem/biaxial/driver.h"
 #include "models/numbers.h"
 
 namespace app {
@@ -22,9 +22,9 @@ namespace {
 using models::kNaN;
 
 // Collects what the pass checks need from the samples.
-class Watch : public lab::BiaxialObserver {
+class Watch : public biaxial::BiaxialObserver {
  public:
-  void OnSample(const lab::SampleRow& r) override {
+  void OnSample(const biaxial::SampleRow& r) override {
     for (double v : {r.sigma1, r.sigma2, r.eps1, r.eps2, r.kinetic_energy, r.solid_fraction}) {
       if (!std::isfinite(v) && bad.empty()) {
         std::ostringstream s;
@@ -39,8 +39,8 @@ class Watch : public lab::BiaxialObserver {
 std::string Num(double v) { return models::FormatSignificant(v, 4); }
 
 // The base of every case: N = 64, a short compression and three short cycles.
-lab::BiaxialDef Base(const std::string& name) {
-  lab::BiaxialDef d = lab::DefaultBiaxial();
+biaxial::BiaxialDef Base(const std::string& name) {
+  biaxial::BiaxialDef d = biaxial::DefaultBiaxial();
   d.name = name;
   d.sample.particles = 64;
   d.stages[0].until.max_time = 2.0e4;  // [t_s]; a warning, not a failure, when reached
@@ -62,7 +62,7 @@ std::string ToString(StabilityExpect e) {
   return "pass";
 }
 
-StabilityRun RunStabilityDef(const lab::BiaxialDef& def, const StabilityChecks& checks,
+StabilityRun RunStabilityDef(const biaxial::BiaxialDef& def, const StabilityChecks& checks,
                              bool validate) {
   StabilityRun r;
   r.M_R = r.zeta = kNaN;
@@ -82,10 +82,10 @@ StabilityRun RunStabilityDef(const lab::BiaxialDef& def, const StabilityChecks& 
   }
   Watch watch;
   try {
-    lab::BiaxialTest test(def);
+    biaxial::BiaxialTest test(def);
     try {
       test.Run(&watch);
-    } catch (const lab::RunError& e) {
+    } catch (const biaxial::RunError& e) {
       r.steps = test.steps_done();
       r.refused = true;
       r.reason = std::string("RunError: ") + e.what();
@@ -94,7 +94,7 @@ StabilityRun RunStabilityDef(const lab::BiaxialDef& def, const StabilityChecks& 
     r.steps = test.steps_done();
     // The checks of a pass.
     std::string fail = watch.bad;
-    for (const lab::CycleRecord& c : test.cycles()) {
+    for (const biaxial::CycleRecord& c : test.cycles()) {
       r.max_sigma1_error = std::max(r.max_sigma1_error, c.sigma1_error);
       r.max_sigma1_rms = std::max(r.max_sigma1_rms, c.sigma1_rms_error);
       if (std::isfinite(c.energy_balance_error)) {
@@ -119,8 +119,8 @@ StabilityRun RunStabilityDef(const lab::BiaxialDef& def, const StabilityChecks& 
              Num(checks.max_energy_balance_error);
     }
     double dsigma = 0;
-    for (const lab::StageDef& st : def.stages) {
-      if (st.kind == lab::StageKind::kCyclic) dsigma = std::max(dsigma, st.dsigma);
+    for (const biaxial::StageDef& st : def.stages) {
+      if (st.kind == biaxial::StageKind::kCyclic) dsigma = std::max(dsigma, st.dsigma);
     }
     const double rms_limit = std::max(checks.max_sigma1_rms, checks.sigma1_rms_per_dsigma * dsigma);
     if (fail.empty() && r.max_sigma1_rms > rms_limit) {
@@ -131,7 +131,7 @@ StabilityRun RunStabilityDef(const lab::BiaxialDef& def, const StabilityChecks& 
       fail = "stress control: max |sigma1/P0 - 1| = " + Num(r.max_sigma1_error) + " >= 1";
     }
     r.reason = fail;
-  } catch (const lab::RunError& e) {
+  } catch (const biaxial::RunError& e) {
     r.refused = true;
     r.reason = std::string("RunError: ") + e.what();
   } catch (const std::exception& e) {  // sample builder or engine definition (dem::InputError)
@@ -149,7 +149,7 @@ using E = StabilityExpect;
 struct CaseList {
   std::vector<StabilityCase> cases;
   void Add(const std::string& name, const std::string& what, StabilityExpect expect,
-           const lab::BiaxialDef& d, StabilityChecks checks = {}) {
+           const biaxial::BiaxialDef& d, StabilityChecks checks = {}) {
     StabilityCase c;
     c.name = name;
     c.what = what;
@@ -162,9 +162,9 @@ struct CaseList {
 };
 
 // Contact and loading extremes: k_t/k_n, P0/k_n, mu, Delta sigma.
-void AddContactCases(const lab::BiaxialDef& base, CaseList* l) {
+void AddContactCases(const biaxial::BiaxialDef& base, CaseList* l) {
   {
-    lab::BiaxialDef d = base;
+    biaxial::BiaxialDef d = base;
     d.material.kt_over_kn = 1e-3;
     l->Add("kt/kn=1e-3", "soft tangential springs", E::kPass, d);
     d.material.kt_over_kn = 10;  // 3 k_t > k_n: the limit drops; run at 0.7 of it
@@ -172,7 +172,7 @@ void AddContactCases(const lab::BiaxialDef& base, CaseList* l) {
     l->Add("kt/kn=10", "stiff tangential springs, dt = 0.7 x limit", E::kPass, d);
   }
   {
-    lab::BiaxialDef d = base;
+    biaxial::BiaxialDef d = base;
     d.p0_over_kn = 1e-6;
     // The area law's tangent stiffness ~ k_n sqrt(delta / R) is 10x softer than at 1e-4: the
     // packing responds ~3x slower in t_s, so the cycles are made 10x longer to stay quasi-static.
@@ -184,14 +184,14 @@ void AddContactCases(const lab::BiaxialDef& base, CaseList* l) {
     l->Add("P0/kn=1e-1", "very soft grains: overlaps beyond the area law's range", E::kRefuse, d);
   }
   {
-    lab::BiaxialDef d = base;
+    biaxial::BiaxialDef d = base;
     d.material.friction = 0;
     l->Add("mu=0", "frictionless", E::kPass, d);
     d.material.friction = 10;
     l->Add("mu=10", "no sliding (friction far above any force ratio)", E::kPass, d);
   }
   {
-    lab::BiaxialDef d = base;
+    biaxial::BiaxialDef d = base;
     d.stages[1].dsigma = 0.01;
     l->Add("dsigma=0.01", "tiny load amplitude (strains near round-off of the box)", E::kPass, d);
     d.stages[1].dsigma = 0.6;
@@ -201,9 +201,9 @@ void AddContactCases(const lab::BiaxialDef& base, CaseList* l) {
 }
 
 // Sample extremes: the size distribution and the number of disks.
-void AddSampleCases(const lab::BiaxialDef& base, bool quick, CaseList* l) {
+void AddSampleCases(const biaxial::BiaxialDef& base, bool quick, CaseList* l) {
   {
-    lab::BiaxialDef d = base;
+    biaxial::BiaxialDef d = base;
     d.sample.radius_relative_std = 0;
     l->Add("monodisperse", "radius_relative_std = 0 (crystallises)", E::kPass, d);
     d.sample.radius_relative_std = 1.0;
@@ -213,7 +213,7 @@ void AddSampleCases(const lab::BiaxialDef& base, bool quick, CaseList* l) {
     l->Add("wide-sizes", "std = 1, radii 0.2 ... 3 mean radii, dt = 0.7 x limit", E::kPass, d);
   }
   {
-    lab::BiaxialDef d = base;
+    biaxial::BiaxialDef d = base;
     d.sample.particles = 2;
     d.sample.initial_solid_fraction = 0.3;  // two disks do not fit a 0.5 box by random placement
     // The per-cycle energy balance is relative to a cycle's work, which is near zero for two
@@ -224,7 +224,7 @@ void AddSampleCases(const lab::BiaxialDef& base, bool quick, CaseList* l) {
     l->Add("N=1", "below the lab's minimum", E::kRefuse, d);
   }
   if (!quick) {
-    lab::BiaxialDef d = base;
+    biaxial::BiaxialDef d = base;
     d.sample.particles = 20000;
     d.stages.resize(1);
     d.stages[0].until.max_time = 5.0;  // 100 steps: the engine runs a large sample
@@ -236,9 +236,9 @@ void AddSampleCases(const lab::BiaxialDef& base, bool quick, CaseList* l) {
 }
 
 // Scales: k_n over nine decades (t_s scale invariance) and dt at the stability limit.
-void AddScaleCases(const lab::BiaxialDef& base, CaseList* l) {
+void AddScaleCases(const biaxial::BiaxialDef& base, CaseList* l) {
   {
-    lab::BiaxialDef d = base;
+    biaxial::BiaxialDef d = base;
     // Compression for a fixed time (criteria that never hold), so both end on the same step, and
     // a small amplitude (little rearrangement in the cycles).
     d.stages[0].until.kinetic_energy_ratio = 0;
@@ -253,7 +253,7 @@ void AddScaleCases(const lab::BiaxialDef& base, CaseList* l) {
     l->Add("kn=1e3x4^15", "k_n = 1.07e12 N/m (t_s ratio 2^15), otherwise as kn=1e3", E::kPass, d);
   }
   {
-    lab::BiaxialDef d = base;
+    biaxial::BiaxialDef d = base;
     const double limit = d.DtLimit();
     d.numerics.dt = 0.99 * limit;
     l->Add("dt=0.99xlimit", "dt just below Validate's limit " + Num(limit) + " t_s", E::kPass, d);
@@ -266,7 +266,7 @@ void AddScaleCases(const lab::BiaxialDef& base, CaseList* l) {
 
 std::vector<StabilityCase> StabilityCases(bool quick) {
   CaseList l;
-  const lab::BiaxialDef base = Base("base");
+  const biaxial::BiaxialDef base = Base("base");
   l.Add("base", "N = 64, Fig. 1 parameters, dt = 0.05 t_s", StabilityExpect::kPass, base);
   AddContactCases(base, &l);
   AddSampleCases(base, quick, &l);
@@ -397,7 +397,7 @@ bool AnyFailed(const std::vector<StabilityRow>& rows) {
                      [](const StabilityRow& r) { return r.result.rfind("failed", 0) == 0; });
 }
 
-double MeasureBlowUpDt(lab::BiaxialDef def, double lo, double hi, int iterations) {
+double MeasureBlowUpDt(biaxial::BiaxialDef def, double lo, double hi, int iterations) {
   StabilityChecks none;
   none.need_cycles = false;
   none.max_energy_balance_error = INFINITY;

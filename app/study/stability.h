@@ -1,7 +1,7 @@
-// `ratchet study stability` (issue 7; DESIGN §9): a suite of stiff and extreme virtual-lab cases,
-// each built from lab::DefaultBiaxial() with a small sample and a short protocol, each ending as
+// `ratchet study stability` (issue 7; docs/design.md §9): a suite of stiff and extreme virtual-lab cases,
+// each built from biaxial::DefaultBiaxial() with a small sample and a short protocol, each ending as
 //   passed             finite, bounded energy, stress control holding (StabilityChecks below),
-//   refused: <reason>  BiaxialDef::Validate(), the sample builder or a lab::RunError stopped it
+//   refused: <reason>  BiaxialDef::Validate(), the sample builder or a biaxial::RunError stopped it
 //                      with a diagnosis (expected for the cases built to be refused),
 //   failed: <diagnosis> a case that should have passed did not (or should have been refused and
 //                      was not).
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/lab/biaxial_def.h"
+#include "dem/biaxial/definition.h"
 
 namespace app {
 
@@ -36,7 +36,7 @@ struct StabilityCase {
   std::string name;
   std::string what;  // one line: what the case probes
   StabilityExpect expect = StabilityExpect::kPass;
-  lab::BiaxialDef def;
+  biaxial::BiaxialDef def;
   StabilityChecks checks;
 };
 
@@ -49,7 +49,7 @@ struct StabilityRun {
   double M_R = 0, zeta = 0;  // the last cycle's (NaN without cycles) [P0], [-]
   double max_sigma1_error = 0, max_sigma1_rms = 0, max_balance_error = 0;
 };
-StabilityRun RunStabilityDef(const lab::BiaxialDef& def, const StabilityChecks& checks,
+StabilityRun RunStabilityDef(const biaxial::BiaxialDef& def, const StabilityChecks& checks,
                              bool validate = true);
 
 struct StabilityRow {
@@ -81,6 +81,6 @@ void RunStabilityStudy(bool quick, const std::string& out_dir, std::ostream& out
 
 // Smallest dt [t_s] in [lo, hi] at which `def` (its own stages, Validate() bypassed) is stopped
 // by a guard, by bisection over `iterations` runs; lo must run, hi must blow up (else NaN).
-double MeasureBlowUpDt(lab::BiaxialDef def, double lo, double hi, int iterations);
+double MeasureBlowUpDt(biaxial::BiaxialDef def, double lo, double hi, int iterations);
 
 }  // namespace app

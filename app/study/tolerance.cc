@@ -12,7 +12,7 @@
 
 namespace app {
 
-ToleranceChoice ChooseWithinTolerance(const lab::BiaxialDef& scene, const ToleranceRequest& r) {
+ToleranceChoice ChooseWithinTolerance(const biaxial::BiaxialDef& scene, const ToleranceRequest& r) {
   ToleranceChoice c;
   c.study = r.study;
   if (c.study.empty()) {

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "dem/lab/biaxial_def.h"
+#include "dem/biaxial/definition.h"
 
 namespace app {
 
@@ -19,14 +19,14 @@ struct ToleranceRequest {
 };
 
 struct ToleranceChoice {
-  lab::BiaxialDef scene;  // the scene with the chosen settings
+  biaxial::BiaxialDef scene;  // the scene with the chosen settings
   std::string study;      // the study the choice was read from
   std::string chosen;     // the setting, in words
 };
 
 // Throws CommandError / rio::InputError when the study cannot be run or read, or no setting
 // meets the tolerance.
-ToleranceChoice ChooseWithinTolerance(const lab::BiaxialDef& scene, const ToleranceRequest& r);
+ToleranceChoice ChooseWithinTolerance(const biaxial::BiaxialDef& scene, const ToleranceRequest& r);
 
 // OUT/tolerance.yaml: the choice, beside the finished run (its scene.resolved.yaml holds the
 // settings themselves).

@@ -156,7 +156,7 @@ class SweepReader {
       file_.ThrowIfErrors();
     }
     d_.name = root.String("name", stem);
-    const std::optional<lab::BiaxialDef> base_def = ReadBase(root.Required("base"));
+    const std::optional<biaxial::BiaxialDef> base_def = ReadBase(root.Required("base"));
     ReadOverrides(root.Child("overrides"));
     d_.mode =
         root.Enum("mode", "grid", {"grid", "zip"}) == "zip" ? SweepMode::kZip : SweepMode::kGrid;
@@ -199,7 +199,7 @@ class SweepReader {
  private:
   // `base:`: "default" or the path of a scene file (relative to the sweep file's directory).
   // Empty when it could not be read (the problem is reported).
-  std::optional<lab::BiaxialDef> ReadBase(const YamlNode& base) {
+  std::optional<biaxial::BiaxialDef> ReadBase(const YamlNode& base) {
     if (!base.IsDefined()) return std::nullopt;
     const std::string b = base.AsString();
     if (b == "default") {

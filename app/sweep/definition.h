@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/lab/biaxial_def.h"
+#include "dem/biaxial/definition.h"
 
 namespace app {
 
@@ -31,7 +31,7 @@ struct SweepMember {
   int replica = 0;
   std::uint64_t seed = 0;
   std::string scene_yaml;              // the member's scene (base + overrides + axis values)
-  std::optional<lab::BiaxialDef> def;  // empty when the scene was refused
+  std::optional<biaxial::BiaxialDef> def;  // empty when the scene was refused
   std::string error;                   // why it was refused (one line), when def is empty
 };
 

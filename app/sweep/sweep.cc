@@ -24,7 +24,7 @@
 #include "app/run/simulate.h"
 #include "app/run/stop_signals.h"
 #include "app/sweep/cluster.h"
-#include "dem/lab/biaxial_def.h"
+#include "dem/biaxial/definition.h"
 
 namespace app {
 

@@ -1,5 +1,5 @@
 // `ratchet sweep`: the members of a sweep (app/sweep/definition.h) run in parallel, each into its own run
-// directory DIR/members/<id>/ (DESIGN §8), with DIR/index.csv listing every member's axis
+// directory DIR/members/<id>/ (docs/design.md §8), with DIR/index.csv listing every member's axis
 // values, status and summary figures, and DIR/sweep.resolved.yaml. The logic lives here (in
 // ratchet_app) so that `ratchet demo` and `ratchet calibrate SWEEP_DIR` can drive it and tests
 // can call it.

@@ -4,7 +4,7 @@
 #  - friction, k_t/k_n and the damping times are not given for Fig. 1; the Fig. 6 values
 #    (mu = 0.1, 1/gamma_n = 400 t_s, 1/gamma_t = 80 t_s) and k_t/k_n = 0.33 (Figs. 7, 10) are used;
 #  - the radii: mean 0.1 L0 with "variance 0.36" cannot describe 400 disks in a box of side L0
-#    (DESIGN §1); a relative standard deviation of 0.2, truncated to [0.5, 1.5] mean radii, is used;
+#    (docs/design.md §1); a relative standard deviation of 0.2, truncated to [0.5, 1.5] mean radii, is used;
 #  - t_s = sqrt(m_mean / k_n) (the paper's printed formula is a frequency).
 name: fig1
 seed: 1

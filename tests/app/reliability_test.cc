@@ -44,7 +44,7 @@ std::string Interrupted(const std::string& name, int checkpoints = 3) {
   return d;
 }
 
-std::string ResumeError(const std::string& d, const lab::BiaxialDef& def) {
+std::string ResumeError(const std::string& d, const biaxial::BiaxialDef& def) {
   SimulateOptions o;
   o.out_dir = d;
   o.quiet = true;
@@ -88,7 +88,7 @@ TEST(Checkpoint, ATruncationIsRefusedNamingTheFile) {
 
 TEST(Checkpoint, ACheckpointOfAnotherSceneIsRefusedNamingTheFile) {
   const std::string d = Interrupted("other_scene", 2);
-  lab::BiaxialDef other = ParseScene(kScene, "scene");
+  biaxial::BiaxialDef other = ParseScene(kScene, "scene");
   other.material.friction = 0.2;
   const std::string err = ResumeError(d, other);
   EXPECT_THAT(err, HasSubstr(d + "/checkpoint.bin: a checkpoint of another scene"));

@@ -203,7 +203,7 @@ TEST(LoopArea, EqualsTheExactIntegralOfTheBranchesNotThePaperEq20) {
   spec.samples_per_cycle = 2000;
   const LoopSeries s = MakeLoops(spec);
   const std::vector<Cycle> cycles = SplitCycles(s);
-  const double exact = models::HysteresisAreaExact(kBL, kBU, kDsigma);  // 4.618e-5 (DESIGN §4)
+  const double exact = models::HysteresisAreaExact(kBL, kBU, kDsigma);  // 4.618e-5 (docs/design.md §4)
   EXPECT_NEAR(exact, 4.618e-5, 1e-8);
   for (const Cycle& c : cycles) {
     const double area = LoopArea(s, c.begin, c.end);

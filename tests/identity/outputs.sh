@@ -39,6 +39,7 @@ path, root, here = sys.argv[1:4]
 text = open(path, encoding="utf-8", errors="surrogateescape").read()
 text = text.replace(root + "/", "").replace(here + "/", "")
 for old, new in [("app/lab/lab_run.h", "app/records/lab_run.h"),
+                 ("(DESIGN §9; keys", "(docs/design.md §8.4; keys"),
                  ("app/material/material_file.h", "app/formats/material_file.h"),
                  ("DESIGN §", "docs/design.md §")]:
     text = text.replace(old, new)

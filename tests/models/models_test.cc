@@ -214,7 +214,7 @@ TEST(Shakedown, RangesAtAndAroundTheLimits) {
   EXPECT_FALSE(models::ParseShakedownRange("D").has_value());
 }
 
-// --- Hysteresis (DESIGN §4) -----------------------------------------------------------------
+// --- Hysteresis (docs/design.md §4) -----------------------------------------------------------------
 
 TEST(Hysteresis, ExactAreaIsTheIntegralOfTheBranchesAndEq20IsFiveFourthsOfIt) {
   const double bl = 0.04543, bu = 0.05554, ds = 0.14, inv_mr = 1.0 / 335.0;
@@ -230,8 +230,8 @@ TEST(Hysteresis, ExactAreaIsTheIntegralOfTheBranchesAndEq20IsFiveFourthsOfIt) {
   }
   area *= dq / 3.0;
   EXPECT_NEAR(models::HysteresisAreaExact(bl, bu, ds), area, 1e-18);
-  EXPECT_NEAR(models::HysteresisAreaExact(bl, bu, ds), 4.618e-5, 0.0005e-5);        // DESIGN §4
-  EXPECT_NEAR(models::HysteresisAreaPaperEq20(bl, bu, ds), 5.772e-5, 0.0005e-5);  // DESIGN §4
+  EXPECT_NEAR(models::HysteresisAreaExact(bl, bu, ds), 4.618e-5, 0.0005e-5);        // docs/design.md §4
+  EXPECT_NEAR(models::HysteresisAreaPaperEq20(bl, bu, ds), 5.772e-5, 0.0005e-5);  // docs/design.md §4
   EXPECT_NEAR(models::HysteresisAreaPaperEq20(bl, bu, ds) / area, 1.25, 1e-12);
   // Branches meet at the loop ends q* = +-dsigma/2.
   EXPECT_NEAR(models::HysteresisLoading(bl, inv_mr, h, ds), models::HysteresisUnloading(bu, inv_mr, h, ds), 1e-18);

@@ -1,5 +1,5 @@
 // `ratchet export MATERIAL.yaml --format FORMAT`: material files (app/material) written in the
-// forms pavement design tools take (DESIGN §§6, 9). Layouts: docs/export.md.
+// forms pavement design tools take (docs/design.md §§6, 9). Layouts: docs/export.md.
 //
 //   card-yaml, card-json  the material card: every model with equation, source, valid range,
 //                         form, coefficients with errors and units, normalising stress, stress

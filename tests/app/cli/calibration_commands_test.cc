@@ -288,7 +288,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadTable{"ZeroDeviator", "sigma3,sigma_d,M_R\n20,20,100\n20,0,90\n", ":3:2: column 'sigma_d': must be > 0"}),
     [](const auto& test_info) { return test_info.param.name; });
 
-// A DEM run directory's summary.yaml (DESIGN §8) with the keys calibration reads.
+// A DEM run directory's summary.yaml (docs/design.md §8) with the keys calibration reads.
 void WriteRun(const fs::path& dir, double p0_kpa, double dsigma, double mr_p0, double zeta,
               double rate, double mu, double kt, double p0_over_kn) {
   fs::create_directories(dir);

@@ -30,11 +30,11 @@ std::string ErrorOf(const std::string& text) {
 }
 
 TEST(SceneYaml, BuiltInDefaultSceneParsesAndIsTheDataFile) {
-  const lab::BiaxialDef d = ParseScene(DefaultSceneYaml(), "default");
+  const biaxial::BiaxialDef d = ParseScene(DefaultSceneYaml(), "default");
   EXPECT_EQ(d.sample.particles, 400);
   EXPECT_DOUBLE_EQ(d.p0_over_kn, 1e-4);
   ASSERT_EQ(d.stages.size(), 2u);
-  EXPECT_EQ(d.stages[1].kind, lab::StageKind::kCyclic);
+  EXPECT_EQ(d.stages[1].kind, biaxial::StageKind::kCyclic);
   EXPECT_DOUBLE_EQ(d.stages[1].dsigma, 0.14);
   std::ifstream f(std::string(RATCHET_SOURCE_DIR) + "/data/scenes/default.yaml");
   std::stringstream text;
@@ -44,22 +44,22 @@ TEST(SceneYaml, BuiltInDefaultSceneParsesAndIsTheDataFile) {
 
 TEST(SceneYaml, TheDefaultSceneFileIsTheProgramsDefault) {
   EXPECT_EQ(ResolvedSceneYaml(ParseScene(DefaultSceneYaml(), "default")),
-            ResolvedSceneYaml(lab::DefaultBiaxial()));
+            ResolvedSceneYaml(biaxial::DefaultBiaxial()));
 }
 
 TEST(SceneYaml, ResolvedSceneReadsBackToTheSameDefinition) {
-  lab::BiaxialDef d = ParseScene(DefaultSceneYaml(), "default");
+  biaxial::BiaxialDef d = ParseScene(DefaultSceneYaml(), "default");
   d.material.friction = 0.3;
   d.numerics.integrator = dem::IntegratorType::kVelocityVerlet;
   d.material.normal_law = dem::NormalLaw::kHooke;
-  lab::StageDef hold;
-  hold.kind = lab::StageKind::kHold;
+  biaxial::StageDef hold;
+  hold.kind = biaxial::StageKind::kHold;
   hold.name = "rest";
   hold.duration = 12.5;
   hold.dt = 0.025;  // a stage with its own time step
   d.stages.push_back(hold);
   const std::string y = ResolvedSceneYaml(d);
-  const lab::BiaxialDef back = ParseScene(y, "resolved");
+  const biaxial::BiaxialDef back = ParseScene(y, "resolved");
   EXPECT_EQ(ResolvedSceneYaml(back), y);
   EXPECT_EQ(back.stages.back().dt, 0.025);
   EXPECT_EQ(back.StageDt(0), d.numerics.dt);  // the others keep numerics.dt
@@ -116,16 +116,16 @@ TEST(SceneYaml, PhysicsChecksPointAtTheKey) {
 
 // A scene that has every optional part: a particle file, a compression that searches a solid
 // fraction, one with a given preparation friction, a cyclic stage and a hold with its own dt.
-lab::BiaxialDef EveryPart() {
-  lab::BiaxialDef d = lab::DefaultBiaxial();
+biaxial::BiaxialDef EveryPart() {
+  biaxial::BiaxialDef d = biaxial::DefaultBiaxial();
   d.sample.particle_file = "/tmp/particles.csv";
   d.stages[0].preparation.solid_fraction = 0.8;
-  lab::StageDef given = d.stages[0];
-  given.preparation = lab::PreparationDef{};
+  biaxial::StageDef given = d.stages[0];
+  given.preparation = biaxial::PreparationDef{};
   given.preparation.friction = 0.3;
   d.stages.insert(d.stages.begin() + 1, given);
-  lab::StageDef hold;
-  hold.kind = lab::StageKind::kHold;
+  biaxial::StageDef hold;
+  hold.kind = biaxial::StageKind::kHold;
   hold.name = "rest";
   hold.dt = 0.025;
   d.stages.push_back(hold);
@@ -169,7 +169,7 @@ TEST(SceneSchema, TheWriterWritesExactlyTheSchemasKeys) {
   EXPECT_EQ(written, SchemaLeaves());
   // The default scene writes a subset (no particle file, no preparation).
   std::set<std::string> plain;
-  LeafPaths(YAML::Load(ResolvedSceneYaml(lab::DefaultBiaxial())), "", &plain);
+  LeafPaths(YAML::Load(ResolvedSceneYaml(biaxial::DefaultBiaxial())), "", &plain);
   for (const std::string& k : plain) EXPECT_EQ(SchemaLeaves().count(k), 1u) << k;
   EXPECT_EQ(plain.count("sample.file"), 0u);
   EXPECT_EQ(plain.count("loading.stages[].preparation.solid_fraction"), 0u);
@@ -181,12 +181,12 @@ template <typename S, typename Section>
 void ExpectEachKeyRoundTrips(const std::vector<scene_schema::Key<S>>& keys, Section section,
                              const char* where) {
   for (const scene_schema::Key<S>& k : keys) {
-    lab::BiaxialDef d = EveryPart();
+    biaxial::BiaxialDef d = EveryPart();
     if (std::string(where) == "preparation" && std::string(k.name) == "friction") {
-      d.stages[0].preparation = lab::PreparationDef{};
+      d.stages[0].preparation = biaxial::PreparationDef{};
       d.stages[0].preparation.friction = 0.25;
     }
-    lab::BiaxialDef before = d;
+    biaxial::BiaxialDef before = d;
     std::visit(
         [&](auto field) {
           auto& v = section(d).*field;
@@ -198,7 +198,7 @@ void ExpectEachKeyRoundTrips(const std::vector<scene_schema::Key<S>>& keys, Sect
           } else {
             v = std::nextafter(v, HUGE_VAL);
           }
-          lab::BiaxialDef back;
+          biaxial::BiaxialDef back;
           ASSERT_NO_THROW(back = ParseScene(ResolvedSceneYaml(d), "changed"))
               << where << "." << k.name;
           EXPECT_EQ(section(back).*field, v) << where << "." << k.name;
@@ -211,28 +211,28 @@ void ExpectEachKeyRoundTrips(const std::vector<scene_schema::Key<S>>& keys, Sect
 
 TEST(SceneSchema, EveryTableKeyIsReadIntoItsOwnField) {
   namespace s = scene_schema;
-  ExpectEachKeyRoundTrips(s::SampleKeys(), [](lab::BiaxialDef& d) -> auto& { return d.sample; },
+  ExpectEachKeyRoundTrips(s::SampleKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.sample; },
                           "sample");
-  ExpectEachKeyRoundTrips(s::MaterialKeys(), [](lab::BiaxialDef& d) -> auto& { return d.material; },
+  ExpectEachKeyRoundTrips(s::MaterialKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.material; },
                           "material");
-  ExpectEachKeyRoundTrips(s::NumericsKeys(), [](lab::BiaxialDef& d) -> auto& { return d.numerics; },
+  ExpectEachKeyRoundTrips(s::NumericsKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.numerics; },
                           "numerics");
-  ExpectEachKeyRoundTrips(s::WallsKeys(), [](lab::BiaxialDef& d) -> auto& { return d.walls; },
+  ExpectEachKeyRoundTrips(s::WallsKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.walls; },
                           "walls");
-  ExpectEachKeyRoundTrips(s::LoadingKeys(), [](lab::BiaxialDef& d) -> auto& { return d; },
+  ExpectEachKeyRoundTrips(s::LoadingKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d; },
                           "loading");
   ExpectEachKeyRoundTrips(
-      s::UntilKeys(), [](lab::BiaxialDef& d) -> auto& { return d.stages[0].until; }, "until");
+      s::UntilKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.stages[0].until; }, "until");
   ExpectEachKeyRoundTrips(
-      s::PreparationKeys(), [](lab::BiaxialDef& d) -> auto& { return d.stages[0].preparation; },
+      s::PreparationKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.stages[0].preparation; },
       "preparation");
-  ExpectEachKeyRoundTrips(s::CyclicKeys(), [](lab::BiaxialDef& d) -> auto& { return d.stages[2]; },
+  ExpectEachKeyRoundTrips(s::CyclicKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.stages[2]; },
                           "cyclic");
-  ExpectEachKeyRoundTrips(s::HoldKeys(), [](lab::BiaxialDef& d) -> auto& { return d.stages[3]; },
+  ExpectEachKeyRoundTrips(s::HoldKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.stages[3]; },
                           "hold");
-  ExpectEachKeyRoundTrips(s::OutputKeys(), [](lab::BiaxialDef& d) -> auto& { return d.output; },
+  ExpectEachKeyRoundTrips(s::OutputKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.output; },
                           "output");
-  ExpectEachKeyRoundTrips(s::AnalysisKeys(), [](lab::BiaxialDef& d) -> auto& { return d.analysis; },
+  ExpectEachKeyRoundTrips(s::AnalysisKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.analysis; },
                           "analysis");
 }
 

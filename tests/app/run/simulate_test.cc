@@ -65,7 +65,7 @@ TEST(Simulate, WritesTheRunDirectory) {
 TEST(Simulate, OptionalFieldOutputsAreWrittenOnlyWhenAsked) {
   EXPECT_FALSE(fs::exists(StraightRun() + "/particle_displacements.csv"));
   EXPECT_FALSE(fs::exists(StraightRun() + "/vtk"));
-  lab::BiaxialDef d = ParseScene(kScene, "scene");
+  biaxial::BiaxialDef d = ParseScene(kScene, "scene");
   d.stages[1].cycles = 2;
   d.output.particle_displacements = true;
   d.output.contact_displacements = true;
@@ -140,7 +140,7 @@ TEST(Simulate, ResumeRefusesADifferentScene) {
   o.quiet = true;
   o.stop_after_checkpoints = 2;
   Simulate(ParseScene(kScene, "scene"), o);
-  lab::BiaxialDef other = ParseScene(kScene, "scene");
+  biaxial::BiaxialDef other = ParseScene(kScene, "scene");
   other.material.friction = 0.2;
   o.resume = true;
   o.stop_after_checkpoints = 0;

@@ -16,7 +16,7 @@
 #include "app/io/command_error.h"
 #include "app/study/convergence.h"
 #include "app/study/stability.h"
-#include "dem/lab/biaxial_def.h"
+#include "dem/biaxial/definition.h"
 
 namespace app {
 namespace {
@@ -121,14 +121,14 @@ TEST(ConvergenceStatistics, RelativeErrorAndSpread) {
   EXPECT_TRUE(std::isnan(SampleSpread({4.0}).std_dev));
 }
 
-lab::BiaxialDef Scene() {
-  lab::BiaxialDef d = lab::DefaultBiaxial();
+biaxial::BiaxialDef Scene() {
+  biaxial::BiaxialDef d = biaxial::DefaultBiaxial();
   d.name = "plan";
   return d;
 }
 
 TEST(ConvergencePlan, LaddersAroundTheSceneShareItsRun) {
-  const lab::BiaxialDef scene = Scene();
+  const biaxial::BiaxialDef scene = Scene();
   const ConvergencePlan plan = PlanConvergence(scene, ConvergenceLadders{});
   // 4 dt rungs x 2 integrators, t0 and N ladders of 4 with the scene as one rung, 8 replicas
   // with the scene as one: 8 + 3 + 3 + 7 distinct runs and the scene itself.
@@ -142,11 +142,11 @@ TEST(ConvergencePlan, LaddersAroundTheSceneShareItsRun) {
   }
   int base_uses = 0;
   for (const LadderEntry& e : plan.entries) {
-    const lab::BiaxialDef& d = plan.cases[e.case_index()].def;
+    const biaxial::BiaxialDef& d = plan.cases[e.case_index()].def;
     if (e.case_index() == 0) ++base_uses;
     switch (e.knob) {
       case Knob::kDt: {
-        lab::BiaxialDef like = scene;
+        biaxial::BiaxialDef like = scene;
         like.numerics.integrator = e.integrator;
         EXPECT_EQ(d.numerics.integrator, e.integrator);
         // The rung's dt is that of the cyclic stage; the compression keeps the scene's dt
@@ -174,7 +174,7 @@ TEST(ConvergencePlan, LaddersAroundTheSceneShareItsRun) {
 }
 
 TEST(ConvergencePlan, ARungEqualToTheSceneSharesItsRun) {
-  lab::BiaxialDef scene = Scene();
+  biaxial::BiaxialDef scene = Scene();
   scene.numerics.integrator = dem::IntegratorType::kVelocityVerlet;
   scene.numerics.dt = 0.1 * scene.DtLimit();
   const ConvergencePlan plan = PlanConvergence(scene, ConvergenceLadders{});
@@ -201,8 +201,8 @@ TEST(ConvergencePlan, SeedsPerRungRunEveryRungAtEverySeed) {
       continue;
     }
     ASSERT_EQ(e.cases.size(), 2u);
-    const lab::BiaxialDef& a = plan.cases[e.cases[0]].def;
-    const lab::BiaxialDef& b = plan.cases[e.cases[1]].def;
+    const biaxial::BiaxialDef& a = plan.cases[e.cases[0]].def;
+    const biaxial::BiaxialDef& b = plan.cases[e.cases[1]].def;
     EXPECT_EQ(b.seed, a.seed + 1);
     EXPECT_EQ(a.numerics.dt, b.numerics.dt);
     EXPECT_EQ(a.stages[1].period, b.stages[1].period);
@@ -215,7 +215,7 @@ TEST(ConvergencePlan, SeedsPerRungRunEveryRungAtEverySeed) {
 }
 
 TEST(ConvergencePlan, RefusesASceneWithoutCyclesAndBadLadders) {
-  lab::BiaxialDef d = Scene();
+  biaxial::BiaxialDef d = Scene();
   d.stages.resize(1);
   EXPECT_THROW(PlanConvergence(d, ConvergenceLadders{}), CommandError);
   ConvergenceLadders l;
@@ -290,7 +290,7 @@ TEST(ConvergenceRecommendation, TakesTheCheapestRungWithinTheTolerance) {
 // Run directories with a summary.yaml each, written from a model of the results.
 std::vector<std::string> WriteSummaries(const ConvergencePlan& plan,
                                         const std::string& name,
-                                        const std::function<double(const lab::BiaxialDef&)>& m_r) {
+                                        const std::function<double(const biaxial::BiaxialDef&)>& m_r) {
   namespace fs = std::filesystem;
   const fs::path root = fs::path(::testing::TempDir()) /
                         ("ratchet_analysis_" + std::to_string(getpid()) + "_" + name);
@@ -326,7 +326,7 @@ ConvergenceLadders GearOnly() {
 // the strain rate 0 (shakedown).
 TEST(ConvergenceAnalysis, ExtrapolatesCleanLaddersThroughTheRunSummaries) {
   const ConvergencePlan plan = PlanConvergence(Scene(), GearOnly());
-  const auto m_r = [](const lab::BiaxialDef& d) {
+  const auto m_r = [](const biaxial::BiaxialDef& d) {
     return 100.0 * (1.0 + 50.0 * d.StageDt(1) * d.StageDt(1)) * (1.0 + 100.0 / d.stages[1].period) *
            (1.0 + 1e-4 * (static_cast<double>(d.seed) - 1));
   };
@@ -343,7 +343,7 @@ TEST(ConvergenceAnalysis, ExtrapolatesCleanLaddersThroughTheRunSummaries) {
     const LadderEntry& e = plan.entries[row.entry];
     if (row.result != 0 || e.knob == Knob::kReplica || e.knob == Knob::kN) continue;
     ASSERT_EQ(row.reference.kind, ReferenceKind::kRichardson) << row.reference.why;
-    const lab::BiaxialDef& d = plan.cases[e.case_index()].def;
+    const biaxial::BiaxialDef& d = plan.cases[e.case_index()].def;
     if (e.knob == Knob::kDt) {
       EXPECT_NEAR(row.reference.order, 2.0, 1e-6);
       EXPECT_NEAR(row.reference.value, 105.0, 1e-8);  // dt -> 0 at t0 = 2000
@@ -387,7 +387,7 @@ TEST(ConvergenceAnalysis, NothingMeasuredMeansNoSettingIsWithinAnyTolerance) {
   only_m_r.results = {"M_R"};
   const ConvergencePlan plan = PlanConvergence(Scene(), only_m_r);
   const std::vector<std::string> dirs =
-      WriteSummaries(plan, "nothing", [](const lab::BiaxialDef&) { return std::nan(""); });
+      WriteSummaries(plan, "nothing", [](const biaxial::BiaxialDef&) { return std::nan(""); });
   const ConvergenceAnalysis a =
       AnalyseConvergence(plan, dirs, std::vector<std::string>(plan.cases.size(), "done"));
   for (double e : a.max_error) EXPECT_TRUE(std::isnan(e));

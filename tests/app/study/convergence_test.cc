@@ -154,11 +154,11 @@ void WritesTheErrorOfEveryResultBesideItsStatisticalError(const Study& s) {
   EXPECT_EQ(compression("dt-gear5-0.8"), base);
   EXPECT_EQ(compression("dt-gear5-0.2"), base);
   // The dt rungs are the fractions of the stability limit, in the cyclic stage.
-  const lab::BiaxialDef scene = ReadScene(s.scene);
+  const biaxial::BiaxialDef scene = ReadScene(s.scene);
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     if (Text(t, r, "knob") == "dt") {
       EXPECT_DOUBLE_EQ(Cell(t, r, "dt"), Cell(t, r, "setting") * scene.DtLimit());
-      const lab::BiaxialDef ran =
+      const biaxial::BiaxialDef ran =
           ReadScene(s.dir + "/members/" + Text(t, r, "case") + "/scene.resolved.yaml");
       EXPECT_EQ(ran.StageDt(1), Cell(t, r, "dt"));
       EXPECT_EQ(ran.StageDt(0), scene.numerics.dt);
@@ -202,7 +202,7 @@ void ReadsBackAndResumesWithoutRunningAgain(const Study& s) {
 
 void SimulateWithAToleranceTakesTheStudysSetting(const Study& s) {
   const StudyOnDisk study = ReadConvergenceStudy(s.dir);
-  const lab::BiaxialDef scene = ReadScene(s.scene);
+  const biaxial::BiaxialDef scene = ReadScene(s.scene);
   // So small a sample (N = 100) scatters by tens of percent from seed to seed, and the error
   // bounds with it: take the tolerance that admits the cheapest rung of the dt and t0 ladders.
   const Recommendation any = Recommend(study.plan, study.analysis, 1e9);
@@ -217,7 +217,7 @@ void SimulateWithAToleranceTakesTheStudysSetting(const Study& s) {
   EXPECT_FALSE(tighter.dt.found && tighter.t0.found && tighter.dt.entry == rec.dt.entry &&
                tighter.t0.entry == rec.t0.entry);
   std::string chosen;
-  const lab::BiaxialDef d = ApplyTolerance(scene, study, s.dir, tol, &chosen);
+  const biaxial::BiaxialDef d = ApplyTolerance(scene, study, s.dir, tol, &chosen);
   EXPECT_EQ(d.numerics.dt,
             study.plan.cases[study.plan.entries[rec.dt.entry].case_index()].def.numerics.dt);
   EXPECT_EQ(d.stages[1].period, scene.stages[1].period * study.plan.entries[rec.t0.entry].setting);
@@ -238,7 +238,7 @@ void SimulateWithAToleranceTakesTheStudysSetting(const Study& s) {
                        &err),
             0)
       << err;
-  const lab::BiaxialDef ran = ReadScene(run + "/scene.resolved.yaml");
+  const biaxial::BiaxialDef ran = ReadScene(run + "/scene.resolved.yaml");
   EXPECT_EQ(ran.numerics.dt, d.numerics.dt);
   EXPECT_EQ(ran.numerics.integrator, d.numerics.integrator);
   EXPECT_EQ(ran.stages[1].period, d.stages[1].period);
@@ -341,7 +341,7 @@ output: {samples_per_cycle: 40, plots: false}
             0)
       << err;
   EXPECT_EQ(fs::last_write_time(run + "/convergence/members/base/summary.yaml"), base_time);
-  const lab::BiaxialDef ran = ReadScene(run + "/scene.resolved.yaml");
+  const biaxial::BiaxialDef ran = ReadScene(run + "/scene.resolved.yaml");
   EXPECT_EQ(ran.numerics.dt,
             study.plan.cases[study.plan.entries[any.dt.entry].case_index()].def.numerics.dt);
   EXPECT_EQ(ran.stages[1].period, 300.0 * study.plan.entries[any.t0.entry].setting);

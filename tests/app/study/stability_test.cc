@@ -12,13 +12,13 @@
 #include <sstream>
 #include <string>
 
-#include "dem/lab/biaxial_test.h"
+#include "dem/biaxial/driver.h"
 
 namespace app {
 namespace {
 
-lab::BiaxialDef Small(int n) {
-  lab::BiaxialDef d = lab::DefaultBiaxial();
+biaxial::BiaxialDef Small(int n) {
+  biaxial::BiaxialDef d = biaxial::DefaultBiaxial();
   d.sample.particles = n;
   d.stages[0].until.max_time = 2.0e4;
   d.stages[1].period = 200.0;
@@ -27,19 +27,19 @@ lab::BiaxialDef Small(int n) {
   return d;
 }
 
-std::string RunErrorOf(const lab::BiaxialDef& d) {
-  lab::BiaxialTest test(d);
+std::string RunErrorOf(const biaxial::BiaxialDef& d) {
+  biaxial::BiaxialTest test(d);
   try {
     test.Run(nullptr);
-  } catch (const lab::RunError& e) {
+  } catch (const biaxial::RunError& e) {
     return e.what();
   }
   return "";
 }
 
 // A fixed-time compression: criteria that never hold, ended by max_time.
-lab::BiaxialDef FixedCompression(int n, double time_ts) {
-  lab::BiaxialDef d = Small(n);
+biaxial::BiaxialDef FixedCompression(int n, double time_ts) {
+  biaxial::BiaxialDef d = Small(n);
   d.stages.resize(1);
   d.stages[0].until.kinetic_energy_ratio = 0;
   d.stages[0].until.max_time = time_ts;
@@ -52,7 +52,7 @@ TEST(StudyStability, ValidateRefusesJustAboveTheLimitAndAcceptsJustBelow) {
   // dt = 0.30 / sqrt(4 k_n / (m_mean / 4)) = 0.30 / 4 t_s.
   EXPECT_NEAR(Small(64).DtLimit(), 0.075, 1e-12);
   for (double kt : {0.33, 10.0}) {
-    lab::BiaxialDef d = Small(64);
+    biaxial::BiaxialDef d = Small(64);
     d.material.kt_over_kn = kt;
     const double limit = d.DtLimit();
     d.numerics.dt = 0.99 * limit;
@@ -64,7 +64,7 @@ TEST(StudyStability, ValidateRefusesJustAboveTheLimitAndAcceptsJustBelow) {
 }
 
 TEST(StudyStability, OverlapGuardFiresOnSoftGrains) {
-  lab::BiaxialDef d = Small(64);
+  biaxial::BiaxialDef d = Small(64);
   d.p0_over_kn = 0.1;
   const std::string e = RunErrorOf(d);
   EXPECT_NE(e.find("overlap"), std::string::npos) << e;
@@ -75,7 +75,7 @@ TEST(StudyStability, KineticGrowthGuardFiresAboveTheLimitAtLowPressure) {
   // dt = 30 x Validate's limit on a stiff packing (P0 = 1e-6 k_n): the stiffest mode grows
   // exponentially while the overlaps stay far below half a radius (at 15 x and 20 x this
   // packing still runs: its contacts are soft, see docs/numerics.md).
-  lab::BiaxialDef d = Small(64);
+  biaxial::BiaxialDef d = Small(64);
   d.p0_over_kn = 1e-6;
   d.numerics.dt = 30.0 * d.DtLimit();
   const std::string e = RunErrorOf(d);
@@ -85,7 +85,7 @@ TEST(StudyStability, KineticGrowthGuardFiresAboveTheLimitAtLowPressure) {
 
 TEST(StudyStability, NonFiniteGuardFiresWhenTheStateOverflows) {
   // dt = 1e200 t_s (Validate() bypassed): the first steps overflow the wall positions to inf.
-  lab::BiaxialDef d = Small(64);
+  biaxial::BiaxialDef d = Small(64);
   d.numerics.dt = 1e200;
   d.walls.damping_time = 1e210;
   d.stages[0].until.check_every = 1e200;
@@ -97,7 +97,7 @@ TEST(StudyStability, NonFiniteGuardFiresWhenTheStateOverflows) {
 TEST(StudyStability, RunawayWallGuardFiresOnATensileConfinement) {
   // A confining "pressure" that pulls (P0 < 0, which Validate() refuses: built here without
   // it): the mobile walls accelerate outwards and leave the sample.
-  lab::BiaxialDef d = Small(64);
+  biaxial::BiaxialDef d = Small(64);
   d.p0_over_kn = -1e-4;
   EXPECT_FALSE(d.Validate().empty());
   const std::string e = RunErrorOf(d);
@@ -110,7 +110,7 @@ TEST(StudyStability, RunawayWallGuardFiresOnATensileConfinement) {
 // (docs/numerics.md): two disks 1.06 t_s, 64 disks 1.17 t_s, against the limit 0.075 t_s.
 TEST(StudyStability, DtLimitIsConservativeWithinAFactorOf20OnTwoDisksAndAPacking) {
   for (int n : {2, 64}) {
-    lab::BiaxialDef d = FixedCompression(n, 2000);
+    biaxial::BiaxialDef d = FixedCompression(n, 2000);
     if (n == 2) d.sample.initial_solid_fraction = 0.3;
     const double limit = d.DtLimit();
     const double blow = MeasureBlowUpDt(d, 0.5 * limit, 30 * limit, 8);
@@ -126,7 +126,7 @@ TEST(StudyStability, DtLimitIsConservativeWithinAFactorOf20OnTwoDisksAndAPacking
 }
 
 TEST(StudyStability, DimensionlessResultsDoNotDependOnKn) {
-  lab::BiaxialDef d = Small(64);
+  biaxial::BiaxialDef d = Small(64);
   d.stages[0].until.kinetic_energy_ratio = 0;
   d.stages[0].until.max_time = 4000;
   d.stages[1].dsigma = 0.02;

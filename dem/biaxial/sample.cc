@@ -1,4 +1,4 @@
-#include "dem/lab/sample.h"
+#include "dem/biaxial/sample.h"
 
 #include "dem/particle_file.h"
 
@@ -14,7 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace lab {
+namespace biaxial {
 
 namespace {
 
@@ -294,4 +294,4 @@ Sample ReadSampleFile(const std::string& path) {
   return s;
 }
 
-}  // namespace lab
+}  // namespace biaxial

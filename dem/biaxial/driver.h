@@ -1,7 +1,7 @@
-// The virtual biaxial test (paper Secs. III-IV; DESIGN §§2-3): a sample of disks between four
+// The virtual biaxial test (paper Secs. III-IV; docs/design.md §§2-3): a sample of disks between four
 // walls, the right (sigma_1) and top (sigma_2) walls stress-controlled, run through an ordered
 // list of stages (isotropic compression to equilibrium, cyclic loading by Eq. 11, holds), with
-// the per-cycle measurements of DESIGN §3.
+// the per-cycle measurements of docs/design.md §3.
 //
 // All times count in whole steps, so that stage ends, samples, the peak of sigma_2 and cycle
 // ends fall on the same steps in an interrupted-and-resumed run as in a straight one: the
@@ -20,12 +20,12 @@
 #include <string>
 #include <vector>
 
-#include "dem/lab/biaxial_def.h"
-#include "dem/lab/cycle_analysis.h"
-#include "dem/lab/timeseries.h"
+#include "dem/biaxial/definition.h"
+#include "dem/biaxial/cycle_analysis.h"
+#include "dem/biaxial/timeseries.h"
 #include "dem/world.h"
 
-namespace lab {
+namespace biaxial {
 
 class BiaxialTest;
 
@@ -136,7 +136,7 @@ class BiaxialTest {
   void TakeSample(BiaxialObserver* obs);
   void CheckHealth() const;
   // Kinetic-energy growth without a load increase (compression and hold stages, where the
-  // applied stresses are constant): see kKineticGrowthFactor in biaxial_test.cc.
+  // applied stresses are constant): see kKineticGrowthFactor in dem/biaxial/driver.cc.
   void CheckKineticGrowth();
   bool Equilibrated(const EquilibriumDef& until, std::string* status) const;
   // The time step of the stage under way [t_s] (StageDef::dt or numerics.dt), and putting it
@@ -162,4 +162,4 @@ class BiaxialTest {
   double ke_ref_kinetic_ = 0, ke_ref_elastic_ = 0, ke_ref_work_ = 0, ke_ref_t_ = 0;
 };
 
-}  // namespace lab
+}  // namespace biaxial

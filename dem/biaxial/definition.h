@@ -1,13 +1,13 @@
 // The virtual biaxial test as plain data (Box2D-style Def structs): what the sample is, how the
 // grains interact, how the walls and the loading protocol are set up, and what is measured.
-// Paper Secs. II-IV; DESIGN §§1-3. Nothing here parses files: app/formats/scene_file.cc fills these
+// Paper Secs. II-IV; docs/design.md §§1-3. Nothing here parses files: app/formats/scene_file.cc fills these
 // from a scene YAML, and tests or sweeps build them directly. Validate() is the physics check.
 //
 // Units. Lengths [m], masses [kg], times [s] unless a field says "[t_s]". Disks are cylinders of
 // thickness `thickness` [m]; in 2D a stress is a force per length [N/m] like k_n, so P0/k_n is
 // the dimensionless pressure (paper: 1e-4 ... 1e-2). The 3D-equivalent stress of a 2D stress s
 // is s / thickness [Pa]. The characteristic time is t_s = sqrt(m_mean / k_n), m_mean the mass of
-// a disk of the mean radius (DESIGN §1: the paper's printed formula is a frequency).
+// a disk of the mean radius (docs/design.md §1: the paper's printed formula is a frequency).
 #pragma once
 
 #include <cstdint>
@@ -17,7 +17,7 @@
 #include "dem/contact_law.h"  // dem::NormalLaw and its names
 #include "dem/integrator.h"   // dem::IntegratorType and its names
 
-namespace lab {
+namespace biaxial {
 
 // Largest step count of one stage (a duration / dt): far beyond any run that can finish, far
 // below the int64 range it is counted in. Validate() refuses a stage above it.
@@ -28,7 +28,7 @@ constexpr double kMinRadiusAcceptance = 1e-3;
 struct SampleDef {
   int particles = 400;                  // N
   double mean_radius = 1.0e-3;          // [m]
-  double radius_relative_std = 0.2;     // std / mean of the Gaussian radii (DESIGN §1)
+  double radius_relative_std = 0.2;     // std / mean of the Gaussian radii (docs/design.md §1)
   double radius_min = 0.5;              // truncation [mean radius]
   double radius_max = 1.5;              // truncation [mean radius]
   double initial_solid_fraction = 0.5;  // loose random placement; sizes the box
@@ -63,7 +63,7 @@ struct WallDef {
   double damping_time = 100.0;   // M_w / c_w [t_s]
 };
 
-// Criteria that end an equilibrium stage; all must hold (DESIGN §2).
+// Criteria that end an equilibrium stage; all must hold (docs/design.md §2).
 struct EquilibriumDef {
   double kinetic_energy_ratio = 1.0e-4;  // E_kin / E_elastic
   double wall_stress_error = 2.0e-3;     // |sigma_wall - target| / P0 for each mobile wall
@@ -122,14 +122,14 @@ struct OutputDef {
   bool plots = true;                     // PNG plots with gnuplot
 };
 
-// Post-processing of the per-cycle table (DESIGN §3).
+// Post-processing of the per-cycle table (docs/design.md §3).
 struct AnalysisDef {
   // A steady |d gamma / dN| below this is shakedown [1/cycle]. The default is Werkmeister's
   // range-A bound (permanent strain between cycles 3000 and 5000 below 4.5e-5) per cycle,
   // 4.5e-5 / 2000, applied to the deviatoric strain (docs/validation.md).
   double shakedown_rate = 2.25e-8;
   int min_steady_cycles = 5;       // a steady window needs at least this many cycles
-  // A rate whose decay exponent alpha (d gamma/dN ~ N^-alpha, dem/lab/rate_trend.h) is within
+  // A rate whose decay exponent alpha (d gamma/dN ~ N^-alpha, dem/biaxial/rate_trend.h) is within
   // this of 0 by two standard errors is constant (ratcheting); one above it by two standard
   // errors is still falling (decaying). 0.2: the rate changes by less than 15 % per doubling of
   // the cycle count.
@@ -171,4 +171,4 @@ struct BiaxialDef {
 // parameters (Delta sigma = 0.14, P0 = 1e-4 k_n), a short t0.
 BiaxialDef DefaultBiaxial();
 
-}  // namespace lab
+}  // namespace biaxial

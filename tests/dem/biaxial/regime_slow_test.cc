@@ -3,10 +3,10 @@
 // strain rate grows with Delta sigma. Each run is the full default scene (N = 400): label `slow`.
 #include <gtest/gtest.h>
 
-#include "dem/lab/biaxial_test.h"
-#include "dem/lab/cycle_analysis.h"
+#include "dem/biaxial/driver.h"
+#include "dem/biaxial/cycle_analysis.h"
 
-namespace lab {
+namespace biaxial {
 namespace {
 
 SteadyState RunDefault(double dsigma) {
@@ -38,4 +38,4 @@ TEST(DefaultScene, SmallAmplitudeShakesDownLargeOneRatchetsFaster) {
 }
 
 }  // namespace
-}  // namespace lab
+}  // namespace biaxial

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "dem/lab/sample.h"
+#include "dem/biaxial/sample.h"
 
-namespace lab {
+namespace biaxial {
 namespace {
 
 std::string Write(const std::string& name, const std::string& text) {
@@ -40,4 +40,4 @@ TEST(SampleFileFormats, LammpsDumpYadeAndCsvGiveTheSameSample) {
 }
 
 }  // namespace
-}  // namespace lab
+}  // namespace biaxial

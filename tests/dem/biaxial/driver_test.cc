@@ -1,6 +1,6 @@
 // The virtual biaxial test on small samples: stress control, equilibrium criteria, the energy
 // balance per cycle, determinism and bit-identical restore.
-#include "dem/lab/biaxial_test.h"
+#include "dem/biaxial/driver.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <memory>
 #include <sstream>
 
-namespace lab {
+namespace biaxial {
 namespace {
 
 BiaxialDef SmallScene(int particles, double dsigma, double period, int cycles) {
@@ -365,4 +365,4 @@ TEST(BiaxialTest, RestoreRefusesAForeignCheckpoint) {
 }
 
 }  // namespace
-}  // namespace lab
+}  // namespace biaxial

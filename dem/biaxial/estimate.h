@@ -4,7 +4,7 @@
 #include <limits>
 #include <vector>
 
-namespace lab {
+namespace biaxial {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -18,4 +18,4 @@ Estimate LinearSlope(const std::vector<double>& x, const std::vector<double>& y)
 // Mean and standard error of the mean.
 Estimate MeanWithError(const std::vector<double>& v);
 
-}  // namespace lab
+}  // namespace biaxial

@@ -1,11 +1,11 @@
-#include "dem/lab/rate_trend.h"
+#include "dem/biaxial/rate_trend.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-namespace lab {
+namespace biaxial {
 
 namespace {
 
@@ -164,4 +164,4 @@ RateTrend FitRateTrend(const std::vector<int>& N, const std::vector<double>& gam
   return t;
 }
 
-}  // namespace lab
+}  // namespace biaxial

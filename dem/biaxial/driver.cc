@@ -1,4 +1,4 @@
-#include "dem/lab/biaxial_test.h"
+#include "dem/biaxial/driver.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <sstream>
 #include <type_traits>
 
-#include "dem/lab/sample.h"
+#include "dem/biaxial/sample.h"
 #include "dem/state_hash.h"
 
-namespace lab {
+namespace biaxial {
 
 // Per-cycle running sums (saved in checkpoints as plain bytes).
 struct BiaxialTest::CycleAccumulator {
@@ -98,7 +98,7 @@ BiaxialTest::BiaxialTest(const BiaxialDef& def) : def_(def), acc_(new CycleAccum
   }
   mean_mass_ = rho_area * M_PI * mean_r * mean_r;
   const MaterialDef& m = def.material;
-  t_s_ = std::sqrt(mean_mass_ / m.kn);  // DESIGN §1
+  t_s_ = std::sqrt(mean_mass_ / m.kn);  // docs/design.md §1
   p0_ = def.p0_over_kn * m.kn;
 
   dem::WorldDef w;
@@ -535,7 +535,7 @@ bool BiaxialTest::RunCyclic(const StageDef& s, BiaxialObserver* obs) {
   const std::int64_t total = spc * s.cycles;
   const std::int64_t stride = std::max<std::int64_t>(1, spc / def_.output.samples_per_cycle);
   if (!cyclic_started_) {
-    // L0: the box at the start of cyclic loading (DESIGN §2).
+    // L0: the box at the start of cyclic loading (docs/design.md §2).
     l0x_ = Lx();
     l0y_ = Ly();
     cyclic_started_ = true;
@@ -708,4 +708,4 @@ std::uint64_t BiaxialTest::StateHash() const {
   return h.digest();
 }
 
-}  // namespace lab
+}  // namespace biaxial

@@ -1,10 +1,10 @@
-// One row of the time series of a biaxial run (timeseries.csv, DESIGN §8).
+// One row of the time series of a biaxial run (timeseries.csv, docs/design.md §8).
 #pragma once
 
 #include <string>
 #include <vector>
 
-namespace lab {
+namespace biaxial {
 
 struct SampleRow {
   double t = 0;                 // time since the start of the run [t_s]
@@ -29,4 +29,4 @@ inline const std::vector<std::string>& SampleRowColumns() {
   return kColumns;
 }
 
-}  // namespace lab
+}  // namespace biaxial

@@ -1,4 +1,4 @@
-// What is measured per loading cycle (paper Secs. IV-V; DESIGN §3) and the steady-state
+// What is measured per loading cycle (paper Secs. IV-V; docs/design.md §3) and the steady-state
 // analysis of the per-cycle table.
 //
 // Strains are compression-positive, eps_i = (L0_i - L_i) / L0_i, L0 the box lengths at the start
@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "dem/lab/biaxial_def.h"
-#include "dem/lab/estimate.h"
-#include "dem/lab/rate_trend.h"
+#include "dem/biaxial/definition.h"
+#include "dem/biaxial/estimate.h"
+#include "dem/biaxial/rate_trend.h"
 
-namespace lab {
+namespace biaxial {
 
 struct CycleRecord {
   int stage = 0;             // index of the cyclic stage in BiaxialDef::stages
@@ -93,4 +93,4 @@ struct SteadyState {
 //    undetermined otherwise (the trend is not resolved: more cycles are needed).
 SteadyState AnalyseSteadyState(const std::vector<CycleRecord>& cycles, const AnalysisDef& def);
 
-}  // namespace lab
+}  // namespace biaxial

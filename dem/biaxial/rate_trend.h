@@ -26,9 +26,9 @@
 #include <string>
 #include <vector>
 
-#include "dem/lab/estimate.h"
+#include "dem/biaxial/estimate.h"
 
-namespace lab {
+namespace biaxial {
 
 struct RateTrend {
   bool fitted = false;
@@ -51,4 +51,4 @@ inline constexpr double kDecayExponentMax = 6.0;
 // not finite, or no strain accumulates.
 RateTrend FitRateTrend(const std::vector<int>& N, const std::vector<double>& gamma_p);
 
-}  // namespace lab
+}  // namespace biaxial

@@ -1,4 +1,4 @@
-#include "dem/lab/biaxial_def.h"
+#include "dem/biaxial/definition.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "dem/stability.h"
 
-namespace lab {
+namespace biaxial {
 
 std::string ToString(StageKind k) {
   switch (k) {
@@ -34,7 +34,7 @@ std::string Got(const std::string& key, const std::string& rule, T value) {
 
 namespace {
 
-// The checks of a compression stage's preparation (biaxial_def.h, PreparationDef).
+// The checks of a compression stage's preparation (dem/biaxial/definition.h, PreparationDef).
 template <typename Require>
 void ValidatePreparation(const PreparationDef& pr,
                          const std::string& key,
@@ -234,4 +234,4 @@ BiaxialDef DefaultBiaxial() {
   return d;
 }
 
-}  // namespace lab
+}  // namespace biaxial

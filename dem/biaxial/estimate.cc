@@ -1,9 +1,9 @@
-#include "dem/lab/estimate.h"
+#include "dem/biaxial/estimate.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace lab {
+namespace biaxial {
 
 Estimate LinearSlope(const std::vector<double>& x, const std::vector<double>& y) {
   Estimate e;
@@ -48,4 +48,4 @@ Estimate MeanWithError(const std::vector<double>& v) {
   return e;
 }
 
-}  // namespace lab
+}  // namespace biaxial

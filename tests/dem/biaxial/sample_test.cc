@@ -1,4 +1,4 @@
-#include "dem/lab/sample.h"
+#include "dem/biaxial/sample.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-namespace lab {
+namespace biaxial {
 namespace {
 
 SampleDef Def(int n, double phi) {
@@ -190,4 +190,4 @@ TEST(ReadSampleFile, ReadsAndNamesBadCells) {
 }
 
 }  // namespace
-}  // namespace lab
+}  // namespace biaxial

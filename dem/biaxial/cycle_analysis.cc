@@ -1,10 +1,10 @@
-#include "dem/lab/cycle_analysis.h"
+#include "dem/biaxial/cycle_analysis.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-namespace lab {
+namespace biaxial {
 
 std::string ToString(Regime r) {
   switch (r) {
@@ -169,4 +169,4 @@ SteadyState AnalyseSteadyState(const std::vector<CycleRecord>& cycles, const Ana
   return s;
 }
 
-}  // namespace lab
+}  // namespace biaxial

@@ -1,5 +1,5 @@
-#include "dem/lab/cycle_analysis.h"
-#include "dem/lab/rate_trend.h"
+#include "dem/biaxial/cycle_analysis.h"
+#include "dem/biaxial/rate_trend.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-namespace lab {
+namespace biaxial {
 namespace {
 
 TEST(FillResilient, Eqs13To15) {
@@ -229,4 +229,4 @@ TEST(AnalyseSteadyState, TheToleranceDecides) {
 }
 
 }  // namespace
-}  // namespace lab
+}  // namespace biaxial

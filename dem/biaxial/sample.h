@@ -1,4 +1,4 @@
-// Sample preparation (paper Sec. III; DESIGN §2 step 1): N disks with truncated Gaussian radii,
+// Sample preparation (paper Sec. III; docs/design.md §2 step 1): N disks with truncated Gaussian radii,
 // placed at random without overlap in a loose state, in a box sized by the initial solid
 // fraction. Same definition and seed => the same sample, bit for bit (GSL's MT19937).
 #pragma once
@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "dem/lab/biaxial_def.h"
+#include "dem/biaxial/definition.h"
 
-namespace lab {
+namespace biaxial {
 
 // Largest particle file read [bytes] (about 10^7 disks).
 constexpr std::uint64_t kMaxParticleFileBytes = 1ull << 30;
@@ -37,4 +37,4 @@ Sample GenerateSample(const SampleDef& def, std::uint64_t seed);
 // box is the bounding box of the disks. Throws std::runtime_error naming file, line and column.
 Sample ReadSampleFile(const std::string& path);
 
-}  // namespace lab
+}  // namespace biaxial
