@@ -1,5 +1,6 @@
 // dem/contact_law.h
-// The contact laws, one home each (paper Sec. II, /work/shared/seed/000_c44cee002e41bd30.txt).
+// The contact laws, one home each (paper Sec. II: Garcia-Rojo, Alonso-Marroquin & Herrmann,
+// Phys. Rev. E 72, 041302 (2005)).
 //
 // A normal law is a struct of pure functions of the overlap of one touching pair (PairOverlap):
 //
