@@ -24,8 +24,8 @@ std::vector<Origin> Origins(const rio::CsvTable& t) {
 
 ResilientData ReadResilientTable(const std::string& path,
                                  std::optional<models::StressUnit> units,
-                                 const labrec::TableFormat& format) {
-  const labrec::LabTable lab = labrec::ReadLabTable(path, format);
+                                 const records::TableFormat& format) {
+  const records::LabTable lab = records::ReadLabTable(path, format);
   const rio::CsvTable& t = lab.table;
   rio::DiagnosticList d;
   if (!rio::RequireColumns(t, {"sigma3", "sigma_d", "M_R"}, &d)) d.ThrowIfAny();
@@ -33,7 +33,7 @@ ResilientData ReadResilientTable(const std::string& path,
   for (const char* c : {"theta", "tau_oct"}) {
     if (t.HasColumn(c)) stress_columns.emplace_back(c);
   }
-  const auto unit = labrec::ResolveStressUnit(lab, stress_columns, units, &d);
+  const auto unit = records::ResolveStressUnit(lab, stress_columns, units, &d);
   d.ThrowIfAny();
   const std::vector<double> s3 = rio::NumericColumn(t, "sigma3", &d, rio::Range::AtLeast(0.0));
   const std::vector<double> sd = rio::NumericColumn(t, "sigma_d", &d, rio::Range::Positive());
@@ -58,8 +58,8 @@ ResilientData ReadResilientTable(const std::string& path,
 NumericTable ReadNumericTable(const std::string& path,
                               const std::vector<std::string>& names,
                               const std::vector<bool>& positive,
-                              const labrec::TableFormat& format) {
-  const labrec::LabTable lab = labrec::ReadLabTable(path, format);
+                              const records::TableFormat& format) {
+  const records::LabTable lab = records::ReadLabTable(path, format);
   const rio::CsvTable& t = lab.table;
   rio::DiagnosticList d;
   if (!rio::RequireColumns(t, names, &d)) d.ThrowIfAny();

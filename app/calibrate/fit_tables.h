@@ -34,7 +34,7 @@ struct ResilientData {
 // M_R <= 0 throw rio::InputError naming file:line and the column, every problem at once.
 ResilientData ReadResilientTable(const std::string& path,
                                  std::optional<models::StressUnit> units,
-                                 const labrec::TableFormat& format = {});
+                                 const records::TableFormat& format = {});
 
 // A generic numeric table: the named columns (every cell finite; `positive` columns > 0).
 struct NumericTable {
@@ -44,7 +44,7 @@ struct NumericTable {
 NumericTable ReadNumericTable(const std::string& path,
                               const std::vector<std::string>& names,
                               const std::vector<bool>& positive,
-                              const labrec::TableFormat& format = {});
+                              const records::TableFormat& format = {});
 
 // The keys of a run directory's summary.yaml that calibration uses (docs/design.md §8).
 struct RunSummary {

@@ -45,9 +45,9 @@ models::StressUnit RunUnit(const RunSummary& r) {
       "loading.stress_unit: '" + r.stress_unit + "' is not one of: " + models::StressUnitChoices());
 }
 
-labrec::TableFormat TableFormatOption(const CalibrateOptions& a) {
+records::TableFormat TableFormatOption(const CalibrateOptions& a) {
   try {
-    return labrec::ParseTableFormat(a.delimiter, a.decimal);
+    return records::ParseTableFormat(a.delimiter, a.decimal);
   } catch (const std::invalid_argument& e) {
     throw CommandError(e.what());
   }

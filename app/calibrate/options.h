@@ -51,7 +51,7 @@ std::optional<models::StressUnit> UnitOption(const std::string& units);
 models::StressUnit RunUnit(const RunSummary& r);
 
 // --delimiter and --decimal; a bad one throws CommandError.
-labrec::TableFormat TableFormatOption(const CalibrateOptions& a);
+records::TableFormat TableFormatOption(const CalibrateOptions& a);
 
 // The regimes whose strain rate counts: ratcheting plus --include-regimes.
 std::set<std::string> RateRegimes(const CalibrateOptions& a);

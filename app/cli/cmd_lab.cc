@@ -68,9 +68,9 @@ void RegisterLab(CLI::App& cli) {
                 "exclude rows with bad cells (listed in lab_summary.yaml) instead of failing");
   cmd->add_flag("--no-plots", a->no_plots, "do not write PNG plots");
   cmd->callback([a, models_opt]() {
-    labrec::LabOptions o;
+    records::LabOptions o;
     try {
-      o.records.format = labrec::ParseTableFormat(a->delimiter, a->decimal);
+      o.records.format = records::ParseTableFormat(a->delimiter, a->decimal);
     } catch (const std::invalid_argument& e) {
       throw CommandError(e.what());
     }
@@ -89,7 +89,7 @@ void RegisterLab(CLI::App& cli) {
     o.plots = !a->no_plots;
     o.program_version = Version();
     o.command_line = "ratchet lab " + a->records + " --out " + a->out;
-    labrec::RunLabCommand(a->records, o);
+    records::RunLabCommand(a->records, o);
   });
 }
 

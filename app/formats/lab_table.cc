@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace labrec {
+namespace records {
 
 namespace {
 
@@ -340,4 +340,4 @@ std::optional<models::StressUnit> ResolveStressUnit(const LabTable& c,
   return std::nullopt;
 }
 
-}  // namespace labrec
+}  // namespace records

@@ -27,7 +27,7 @@
 #include "app/io/diagnostics.h"
 #include "models/units.h"
 
-namespace labrec {
+namespace records {
 
 struct TableFormat {
   char delimiter = ',';  // ',' ';' or '\t'
@@ -59,4 +59,4 @@ std::optional<models::StressUnit> ResolveStressUnit(const LabTable& t,
                                                     std::optional<models::StressUnit> given,
                                                     rio::DiagnosticList* d);
 
-}  // namespace labrec
+}  // namespace records

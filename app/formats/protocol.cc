@@ -5,7 +5,7 @@
 #include "app/io/diagnostics.h"
 #include "app/io/yaml_reader.h"
 
-namespace labrec {
+namespace records {
 
 // Defined in the generated protocols_embedded.cc (app/lab/CMakeLists.txt).
 extern const char* const kEmbeddedT307Base;
@@ -138,4 +138,4 @@ Protocol LoadProtocol(const std::string& name_or_path) {
   return ReadProtocol(name_or_path);
 }
 
-}  // namespace labrec
+}  // namespace records

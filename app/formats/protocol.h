@@ -12,7 +12,7 @@
 
 #include "models/units.h"
 
-namespace labrec {
+namespace records {
 
 struct ProtocolSequence {
   int sequence = 0;
@@ -52,4 +52,4 @@ Protocol BuiltInProtocol(const std::string& name);
 // A built-in name or a path to a protocol file.
 Protocol LoadProtocol(const std::string& name_or_path);
 
-}  // namespace labrec
+}  // namespace records

@@ -19,7 +19,7 @@
 #include "models/fit_statistics.h"
 #include "models/numbers.h"
 
-namespace labrec {
+namespace records {
 
 namespace {
 
@@ -659,4 +659,4 @@ void RunLabCommand(const std::string& records_path, const LabOptions& o) {
   }
 }
 
-}  // namespace labrec
+}  // namespace records

@@ -20,7 +20,7 @@
 
 #include "app/records/records.h"
 
-namespace labrec {
+namespace records {
 
 struct LabOptions {
   RecordOptions records;
@@ -54,4 +54,4 @@ void RunLabCommand(const std::string& records_path, const LabOptions& options);
 // detected sequences of `records` are aligned with it (AlignSequences).
 Protocol BestMatchingProtocol(LabRecords* records);
 
-}  // namespace labrec
+}  // namespace records

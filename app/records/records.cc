@@ -13,7 +13,7 @@
 #include "models/numbers.h"
 #include "models/resilient.h"
 
-namespace labrec {
+namespace records {
 
 namespace {
 
@@ -40,7 +40,7 @@ StressUnit ResolveStressUnit(const Columns& c,
                              const std::vector<std::string>& stress_columns,
                              const RecordOptions& o,
                              rio::DiagnosticList* d) {
-  const auto u = labrec::ResolveStressUnit(c, stress_columns, o.units, d);
+  const auto u = records::ResolveStressUnit(c, stress_columns, o.units, d);
   return u.value_or(StressUnit::kKPa);  // only read when d is empty, i.e. u is set
 }
 
@@ -1019,4 +1019,4 @@ Reduction Reduce(const LabRecords& records, const Protocol& protocol) {
   return red;
 }
 
-}  // namespace labrec
+}  // namespace records

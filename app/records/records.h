@@ -36,7 +36,7 @@
 #include "models/permanent.h"
 #include "models/units.h"
 
-namespace labrec {
+namespace records {
 
 using models::kNaN;  // "not recorded" (models/numbers.h)
 
@@ -146,4 +146,4 @@ std::optional<ShakedownResult> ShakedownFromSeries(const std::vector<double>& cy
 // Words for the criteria ("Werkmeister ...; to be checked against EN 13286-7").
 std::string DescribeCriteria(const models::ShakedownCriteria& c);
 
-}  // namespace labrec
+}  // namespace records

@@ -22,7 +22,7 @@ constexpr double kRoundTrip = 1e-10;  // relative, the issue's tolerance
 std::vector<std::pair<double, double>> T307States(StressUnit unit) {
   std::vector<std::pair<double, double>> s;
   for (const char* name : {"t307-base", "t307-subgrade"}) {
-    for (const labrec::ProtocolSequence& q : labrec::BuiltInProtocol(name).TestSequences(unit)) {
+    for (const records::ProtocolSequence& q : records::BuiltInProtocol(name).TestSequences(unit)) {
       s.emplace_back(q.sigma3, q.sigma_cyclic);
       s.emplace_back(q.sigma3, q.sigma_max);
     }

@@ -198,7 +198,7 @@ std::pair<std::vector<std::pair<double, double>>, std::string> ErrorStates(
     if (!s.empty()) return {s, "a 5 x 5 grid over the fitted stress range"};
   }
   for (const char* name : {"t307-base", "t307-subgrade"}) {
-    for (const auto& q : labrec::BuiltInProtocol(name).TestSequences(unit)) {
+    for (const auto& q : records::BuiltInProtocol(name).TestSequences(unit)) {
       s.emplace_back(q.sigma3, q.sigma_cyclic);
     }
   }

@@ -72,7 +72,7 @@ exporter::ExportOptions Options(exporter::Format f) {
 std::vector<std::pair<double, double>> T307(StressUnit u) {
   std::vector<std::pair<double, double>> s;
   for (const char* n : {"t307-base", "t307-subgrade"}) {
-    for (const auto& q : labrec::BuiltInProtocol(n).TestSequences(u)) s.emplace_back(q.sigma3, q.sigma_cyclic);
+    for (const auto& q : records::BuiltInProtocol(n).TestSequences(u)) s.emplace_back(q.sigma3, q.sigma_cyclic);
   }
   return s;
 }

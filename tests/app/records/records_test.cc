@@ -21,8 +21,8 @@
 namespace {
 
 using ::testing::HasSubstr;
-using labrec::ParseRecords;
-using labrec::RecordOptions;
+using records::ParseRecords;
+using records::RecordOptions;
 
 std::string ErrorOf(const std::string& text, RecordOptions o = {}) {
   try {
@@ -39,9 +39,9 @@ TEST(Protocol, BuiltInTablesEqualTheFilesAndTheirPsiColumnsAgree) {
   for (const auto& [name, file] : {std::pair{"t307-base", "aashto_t307_base.yaml"},
                                    std::pair{"t307-subgrade", "aashto_t307_subgrade.yaml"}}) {
     SCOPED_TRACE(name);
-    const labrec::Protocol p = labrec::BuiltInProtocol(name);
-    const labrec::Protocol f =
-        labrec::ReadProtocol(std::string(RATCHET_SOURCE_DIR) + "/data/protocols/" + file);
+    const records::Protocol p = records::BuiltInProtocol(name);
+    const records::Protocol f =
+        records::ReadProtocol(std::string(RATCHET_SOURCE_DIR) + "/data/protocols/" + file);
     ASSERT_EQ(p.sequences.size(), 16u);
     ASSERT_EQ(p.psi_sequences.size(), 16u);
     EXPECT_EQ(p.last_cycles_averaged, 5);
@@ -72,13 +72,13 @@ TEST(Protocol, BuiltInTablesEqualTheFilesAndTheirPsiColumnsAgree) {
 
 TEST(Protocol, BadProtocolFileIsReportedWithLineAndKey) {
   try {
-    labrec::ParseProtocol("protocol:\n  name: x\n  sequences:\n    - [0, 1, 2]\n  colour: red\n", "p.yaml");
+    records::ParseProtocol("protocol:\n  name: x\n  sequences:\n    - [0, 1, 2]\n  colour: red\n", "p.yaml");
     FAIL();
   } catch (const rio::InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("p.yaml:4:7: protocol.sequences[0]: expected [sequence, sigma3"));
     EXPECT_THAT(e.what(), HasSubstr("unknown key 'colour'"));
   }
-  EXPECT_THROW(labrec::LoadProtocol("t307-bse"), rio::InputError);
+  EXPECT_THROW(records::LoadProtocol("t307-bse"), rio::InputError);
 }
 
 // --- Per-cycle records -------------------------------------------------------------------------
@@ -94,11 +94,11 @@ const char* kSmall = R"(sequence,cycle,sigma3 [kPa],sigma_d [kPa],eps_r,eps_p
 )";
 
 TEST(LabReduction, MrIsTheMeanOfTheLastFiveCyclesAndShortSequencesAreFlagged) {
-  const labrec::LabRecords r = ParseRecords(kSmall, "r.csv", {});
+  const records::LabRecords r = ParseRecords(kSmall, "r.csv", {});
   ASSERT_EQ(r.cycles.size(), 6u);
-  const labrec::Reduction red = labrec::Reduce(r, labrec::BuiltInProtocol("t307-base"));
+  const records::Reduction red = records::Reduce(r, records::BuiltInProtocol("t307-base"));
   ASSERT_EQ(red.sequences.size(), 1u);
-  const labrec::SequenceResult& s = red.sequences[0];
+  const records::SequenceResult& s = red.sequences[0];
   // last five: 18.6 / {2, 1, 1.25, 1.5, 2} e-4
   const double mr[] = {93000.0, 186000.0, 148800.0, 124000.0, 93000.0};
   const double mean = (mr[0] + mr[1] + mr[2] + mr[3] + mr[4]) / 5.0;
@@ -165,7 +165,7 @@ TEST(LabRecords, RaggedTruncatedLastLineIsAnError) {
 // A full T 307 base record at the protocol stresses with a known k-theta law; `last` cycles in
 // the last sequence and `scale` applied to sequence 7's stresses.
 std::string FullRecord(int last_cycles, double scale7 = 1.0) {
-  const labrec::Protocol p = labrec::BuiltInProtocol("t307-base");
+  const records::Protocol p = records::BuiltInProtocol("t307-base");
   std::ostringstream o;
   o << "sequence,cycle,sigma3 [kPa],sigma_d [kPa],eps_r\n";
   for (const auto& s : p.sequences) {
@@ -183,7 +183,7 @@ std::string FullRecord(int last_cycles, double scale7 = 1.0) {
 
 TEST(LabReduction, TruncatedLastSequenceIsFlaggedAndExcludedButReported) {
   const auto r = ParseRecords(FullRecord(63), "r.csv", {});
-  const auto red = labrec::Reduce(r, labrec::BuiltInProtocol("t307-base"));
+  const auto red = records::Reduce(r, records::BuiltInProtocol("t307-base"));
   ASSERT_EQ(red.sequences.size(), 16u);
   const auto& last = red.sequences.back();
   EXPECT_EQ(last.sequence, 15);
@@ -201,7 +201,7 @@ TEST(LabReduction, TruncatedLastSequenceIsFlaggedAndExcludedButReported) {
 
 TEST(LabReduction, DeviationFromTheProtocolIsFlaggedAndAPsiKPaMixUpRecognised) {
   const auto r = ParseRecords(FullRecord(100, 1.0 / models::kKPaPerPsi), "r.csv", {});
-  const auto red = labrec::Reduce(r, labrec::BuiltInProtocol("t307-base"));
+  const auto red = records::Reduce(r, records::BuiltInProtocol("t307-base"));
   const auto& s7 = red.sequences[7];
   ASSERT_EQ(s7.sequence, 7);
   ASSERT_EQ(s7.flags.size(), 2u);
@@ -212,8 +212,8 @@ TEST(LabReduction, DeviationFromTheProtocolIsFlaggedAndAPsiKPaMixUpRecognised) {
 }
 
 TEST(LabReduction, AutoProtocolPicksTheMatchingTable) {
-  labrec::LabRecords r = ParseRecords(FullRecord(100), "r.csv", {});
-  EXPECT_EQ(labrec::BestMatchingProtocol(&r).name, "AASHTO T 307 Table 1, base/subbase materials");
+  records::LabRecords r = ParseRecords(FullRecord(100), "r.csv", {});
+  EXPECT_EQ(records::BestMatchingProtocol(&r).name, "AASHTO T 307 Table 1, base/subbase materials");
 }
 
 // --- Time series -------------------------------------------------------------------------------
@@ -230,7 +230,7 @@ struct Signal {
 Signal TimeSeries(bool by_load, double tail = 1.0) {
   std::mt19937 rng(5);
   std::normal_distribution<double> noise(0.0, 1.0);
-  const labrec::Protocol p = labrec::BuiltInProtocol("t307-base");
+  const records::Protocol p = records::BuiltInProtocol("t307-base");
   std::ostringstream o;
   o << (by_load ? "time,confining_pressure [kPa],load [N],area [mm2],deformation [mm],length [mm]\n"
                 : "time,confining_pressure [kPa],axial_stress [kPa],axial_strain\n");
@@ -269,19 +269,19 @@ TEST(LabTimeSeries, DetectsEveryCycleAndSequenceAndRecoversTheModulus) {
   for (bool by_load : {false, true}) {
     SCOPED_TRACE(by_load ? "load and deformation" : "stress and strain");
     const Signal sig = TimeSeries(by_load);
-    labrec::LabRecords r = ParseRecords(sig.csv, "ts.csv", {});
-    EXPECT_EQ(r.kind, labrec::RecordKind::kTimeSeries);
+    records::LabRecords r = ParseRecords(sig.csv, "ts.csv", {});
+    EXPECT_EQ(r.kind, records::RecordKind::kTimeSeries);
     ASSERT_EQ(r.cycles.size(), 36u);
     EXPECT_TRUE(r.skipped.empty());
-    EXPECT_EQ(labrec::AlignSequences(&r, labrec::BuiltInProtocol("t307-base")), 1);
-    const auto red = labrec::Reduce(r, labrec::BuiltInProtocol("t307-base"));
+    EXPECT_EQ(records::AlignSequences(&r, records::BuiltInProtocol("t307-base")), 1);
+    const auto red = records::Reduce(r, records::BuiltInProtocol("t307-base"));
     ASSERT_EQ(red.sequences.size(), 3u);
     for (int i = 0; i < 3; ++i) {
       EXPECT_EQ(red.sequences[i].sequence, i + 1);
       EXPECT_EQ(red.sequences[i].cycles, 12);
       // Sampling at 200/s hits the haversine peak exactly; noise 0.03 kPa, 2e-8 strain.
       EXPECT_NEAR(red.sequences[i].M_R / sig.true_mr[i], 1.0, 5e-3) << "sequence " << i + 1;
-      EXPECT_NEAR(red.sequences[i].sigma_d, labrec::BuiltInProtocol("t307-base").Find(i + 1)->sigma_cyclic, 0.1);
+      EXPECT_NEAR(red.sequences[i].sigma_d, records::BuiltInProtocol("t307-base").Find(i + 1)->sigma_cyclic, 0.1);
     }
     // Permanent strain accumulates 1e-6 per cycle.
     EXPECT_NEAR(r.cycles[20].eps_p - r.cycles[10].eps_p, 1e-5, 5e-8);
@@ -290,7 +290,7 @@ TEST(LabTimeSeries, DetectsEveryCycleAndSequenceAndRecoversTheModulus) {
 
 TEST(LabTimeSeries, IncompleteLastCycleIsListedNotLost) {
   const Signal sig = TimeSeries(false, 0.3);
-  const labrec::LabRecords r = ParseRecords(sig.csv, "ts.csv", {});
+  const records::LabRecords r = ParseRecords(sig.csv, "ts.csv", {});
   EXPECT_EQ(r.cycles.size(), 35u);
   ASSERT_EQ(r.skipped.size(), 1u);
   EXPECT_THAT(r.skipped[0], HasSubstr("last load cycle incomplete"));
@@ -313,18 +313,18 @@ TEST(Shakedown, RangeFromASeriesWithInterpolation) {
   }
   const models::ShakedownCriteria crit;
   std::string why;
-  EXPECT_EQ(labrec::ShakedownFromSeries(n, a, crit, &why)->range, models::ShakedownRange::kA);
-  EXPECT_EQ(labrec::ShakedownFromSeries(n, b, crit, &why)->range, models::ShakedownRange::kB);
-  const auto rc = labrec::ShakedownFromSeries(n, c, crit, &why);
+  EXPECT_EQ(records::ShakedownFromSeries(n, a, crit, &why)->range, models::ShakedownRange::kA);
+  EXPECT_EQ(records::ShakedownFromSeries(n, b, crit, &why)->range, models::ShakedownRange::kB);
+  const auto rc = records::ShakedownFromSeries(n, c, crit, &why);
   EXPECT_EQ(rc->range, models::ShakedownRange::kC);
   EXPECT_NEAR(rc->eps_p_first, 1e-3 + 9e-4, 1e-15);
   EXPECT_NEAR(rc->eps_p_last, 1e-3 + 1.5e-3, 1e-15);
   // Interpolated between logged cycles: move the samples off 3000 and 5000.
   std::vector<double> n2 = {2900, 3100, 4900, 5100}, e2 = {0.0, 2e-4, 2e-4, 4e-4};
-  const auto r2 = labrec::ShakedownFromSeries(n2, e2, crit, &why);
+  const auto r2 = records::ShakedownFromSeries(n2, e2, crit, &why);
   EXPECT_NEAR(r2->eps_p_first, 1e-4, 1e-16);
   EXPECT_NEAR(r2->eps_p_last, 3e-4, 1e-16);
-  EXPECT_FALSE(labrec::ShakedownFromSeries({1, 2, 4000}, {0, 0, 0}, crit, &why).has_value());
+  EXPECT_FALSE(records::ShakedownFromSeries({1, 2, 4000}, {0, 0, 0}, crit, &why).has_value());
   EXPECT_THAT(why, HasSubstr("recorded up to cycle 4000"));
   EXPECT_THAT(r2->criterion, HasSubstr("to be checked"));
 }
@@ -338,13 +338,13 @@ TEST(Shakedown, FromALongLabSequenceAndFromADemCyclesTable) {
     lab << "1," << c << ",20.7,18.6,1e-4," << 1e-3 * (1.0 - std::exp(-c / 500.0)) << '\n';
     dem << c << ',' << 1.5e-4 * c / 1000.0 << ",300\n";  // 3e-4 over 3000-5000: range B
   }
-  const auto red = labrec::Reduce(ParseRecords(lab.str(), "long.csv", {}), labrec::BuiltInProtocol("t307-base"));
+  const auto red = records::Reduce(ParseRecords(lab.str(), "long.csv", {}), records::BuiltInProtocol("t307-base"));
   ASSERT_EQ(red.shakedown.size(), 1u);
   EXPECT_EQ(red.shakedown[0].range, models::ShakedownRange::kA);
   EXPECT_EQ(red.shakedown[0].sequence, 1);
   const auto d = ParseRecords(dem.str(), "cycles.csv", {});
-  EXPECT_EQ(d.kind, labrec::RecordKind::kDemCycles);
-  const auto dred = labrec::Reduce(d, labrec::BuiltInProtocol("t307-base"));
+  EXPECT_EQ(d.kind, records::RecordKind::kDemCycles);
+  const auto dred = records::Reduce(d, records::BuiltInProtocol("t307-base"));
   ASSERT_EQ(dred.shakedown.size(), 1u);
   EXPECT_EQ(dred.shakedown[0].range, models::ShakedownRange::kB);
 }
@@ -354,11 +354,11 @@ TEST(Shakedown, FromALongLabSequenceAndFromADemCyclesTable) {
 TEST(LabRun, ExampleRecordsRecoverTheGeneratingMepdgLaw) {
   const std::string dir = ::testing::TempDir() + "/lab_run_example";
   std::filesystem::remove_all(dir);
-  labrec::LabOptions o;
+  records::LabOptions o;
   o.out_dir = dir;
   o.plots = false;
   o.program_version = "test";
-  const auto out = labrec::RunLab(std::string(RATCHET_SOURCE_DIR) + "/data/lab/t307_base_example.csv", o);
+  const auto out = records::RunLab(std::string(RATCHET_SOURCE_DIR) + "/data/lab/t307_base_example.csv", o);
   EXPECT_EQ(out.accepted_fits, 3);
   EXPECT_EQ(out.flagged_sequences, 0);
   const material::MaterialFile m = material::ReadMaterialFile(dir + "/material.yaml");
@@ -407,13 +407,13 @@ TEST(LabRun, TheSameTestInPsiGivesTheSameDimensionlessCoefficients) {
         << std::stod(f[3]) / models::kKPaPerPsi << ',' << f[4] << ',' << f[5] << '\n';
   }
   out.close();
-  labrec::LabOptions o;
+  records::LabOptions o;
   o.plots = false;
   o.out_dir = ::testing::TempDir() + "/lab_kpa";
-  labrec::RunLab(std::string(RATCHET_SOURCE_DIR) + "/data/lab/t307_base_example.csv", o);
+  records::RunLab(std::string(RATCHET_SOURCE_DIR) + "/data/lab/t307_base_example.csv", o);
   o.out_dir = ::testing::TempDir() + "/lab_psi";
   o.records.units = models::StressUnit::kPsi;
-  labrec::RunLab(psi_path, o);
+  records::RunLab(psi_path, o);
   const auto kpa = material::ReadMaterialFile(::testing::TempDir() + "/lab_kpa/material.yaml");
   const auto psi = material::ReadMaterialFile(::testing::TempDir() + "/lab_psi/material.yaml");
   EXPECT_EQ(psi.Find("mepdg")->units->ToString(), "psi");
@@ -480,8 +480,8 @@ TEST(LabFiles, UnitlessStressesAreRefusedWithHowToGiveTheUnit) {
 TEST(LabFiles, BomMetadataBlockAndSpelledOutColumnsInPsi) {
   // data/lab/variants/bom_metadata_psi.csv: the base example in psi, BOM, CRLF, 4 metadata lines,
   // "Seq No, Cycle Number, Confining Pressure (psi), Cyclic Stress (psi), ...".
-  const auto r = labrec::ReadRecords(Source("data/lab/variants/bom_metadata_psi.csv"), {});
-  const auto k = labrec::ReadRecords(Source("data/lab/t307_base_example.csv"), {});
+  const auto r = records::ReadRecords(Source("data/lab/variants/bom_metadata_psi.csv"), {});
+  const auto k = records::ReadRecords(Source("data/lab/t307_base_example.csv"), {});
   EXPECT_EQ(r.unit, models::StressUnit::kPsi);
   ASSERT_EQ(r.cycles.size(), k.cycles.size());
   for (std::size_t i = 0; i < r.cycles.size(); i += 97) {
@@ -495,13 +495,13 @@ TEST(LabFiles, BomMetadataBlockAndSpelledOutColumnsInPsi) {
   EXPECT_THAT(r.notes, ::testing::Contains(HasSubstr("byte-order mark")));
   EXPECT_THAT(r.notes, ::testing::Contains(HasSubstr("'Confining Pressure (psi)' read as sigma3")));
   // End to end: the metadata is kept in lab_summary.yaml, the k's equal the kPa file's.
-  labrec::LabOptions o;
+  records::LabOptions o;
   o.plots = false;
   o.out_dir = ::testing::TempDir() + "/lab_bom";
-  labrec::RunLab(Source("data/lab/variants/bom_metadata_psi.csv"), o);
+  records::RunLab(Source("data/lab/variants/bom_metadata_psi.csv"), o);
   EXPECT_THAT(Slurp(o.out_dir + "/lab_summary.yaml"), HasSubstr("- \"Test standard: AASHTO T 307\""));
   o.out_dir = ::testing::TempDir() + "/lab_bom_kpa";
-  labrec::RunLab(Source("data/lab/t307_base_example.csv"), o);
+  records::RunLab(Source("data/lab/t307_base_example.csv"), o);
   const auto a = material::ReadMaterialFile(::testing::TempDir() + "/lab_bom/material.yaml");
   const auto b = material::ReadMaterialFile(o.out_dir + "/material.yaml");
   for (const char* c : {"k1", "k2", "k3"}) {
@@ -513,7 +513,7 @@ TEST(LabFiles, BomMetadataBlockAndSpelledOutColumnsInPsi) {
 TEST(LabFiles, SemicolonsAndDecimalCommasWithAHintWhenNotAskedFor) {
   const std::string path = Source("data/lab/variants/semicolon_decimal_comma.csv");
   try {
-    labrec::ReadRecords(path, {});
+    records::ReadRecords(path, {});
     FAIL() << "read a ';' file as ','";
   } catch (const rio::InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr(":2: the header row is separated by ';'"));
@@ -521,11 +521,11 @@ TEST(LabFiles, SemicolonsAndDecimalCommasWithAHintWhenNotAskedFor) {
     EXPECT_THAT(e.what(), HasSubstr("--decimal ','"));
   }
   RecordOptions semi;
-  semi.format = labrec::ParseTableFormat(";", ".");
+  semi.format = records::ParseTableFormat(";", ".");
   EXPECT_THAT(ErrorOf(Slurp(path), semi), HasSubstr("'103,2866' has a decimal comma: give --decimal ','"));
-  semi.format = labrec::ParseTableFormat(";", ",");
-  const auto r = labrec::ReadRecords(path, semi);
-  const auto k = labrec::ReadRecords(Source("data/lab/t307_base_example.csv"), {});
+  semi.format = records::ParseTableFormat(";", ",");
+  const auto r = records::ReadRecords(path, semi);
+  const auto k = records::ReadRecords(Source("data/lab/t307_base_example.csv"), {});
   ASSERT_EQ(r.cycles.size(), k.cycles.size());
   for (std::size_t i = 0; i < r.cycles.size(); ++i) {  // the same text, the same numbers
     ASSERT_EQ(r.cycles[i].sigma3, k.cycles[i].sigma3);
@@ -534,14 +534,14 @@ TEST(LabFiles, SemicolonsAndDecimalCommasWithAHintWhenNotAskedFor) {
     ASSERT_EQ(r.cycles[i].eps_p, k.cycles[i].eps_p);
   }
   EXPECT_EQ(r.metadata, std::vector<std::string>{"Pruefung;T 307"});
-  EXPECT_THROW(labrec::ParseTableFormat(",", ","), std::invalid_argument);
-  EXPECT_THROW(labrec::ParseTableFormat("|", "."), std::invalid_argument);
+  EXPECT_THROW(records::ParseTableFormat(",", ","), std::invalid_argument);
+  EXPECT_THROW(records::ParseTableFormat("|", "."), std::invalid_argument);
 }
 
 TEST(LabFiles, TwoLvdtsAreAveragedAndFlaggedWhenTheyDisagree) {
   const std::string path = Source("data/lab/variants/two_lvdt_timeseries.csv");
-  const auto r = labrec::ReadRecords(path, {});
-  const auto k = labrec::ReadRecords(Source("data/lab/t307_timeseries_example.csv"), {});
+  const auto r = records::ReadRecords(path, {});
+  const auto k = records::ReadRecords(Source("data/lab/t307_timeseries_example.csv"), {});
   ASSERT_EQ(r.cycles.size(), k.cycles.size());
   for (std::size_t i = 0; i < r.cycles.size(); ++i) {  // 1.04 and 0.96 of the strain: the mean
     EXPECT_NEAR(r.cycles[i].eps_r, k.cycles[i].eps_r, 1e-8 * k.cycles[i].eps_r);
@@ -565,18 +565,18 @@ TEST(LabFiles, TwoLvdtsAreAveragedAndFlaggedWhenTheyDisagree) {
     std::snprintf(buf, sizeof buf, "%.9e", std::stod(f[4]) * 0.85);
     tilted += f[0] + "," + f[1] + "," + f[2] + "," + f[3] + "," + buf + "," + f[5] + "\n";
   }
-  const auto t = labrec::ParseRecords(tilted, "tilted.csv", {});
+  const auto t = records::ParseRecords(tilted, "tilted.csv", {});
   ASSERT_EQ(t.flags.size(), 1u);
   EXPECT_THAT(t.flags[0], HasSubstr("LVDTs disagree"));
 }
 
 TEST(LabFiles, CanonicalColumnsAndAliases) {
-  EXPECT_EQ(labrec::CanonicalColumn("Confining Pressure (kPa)"), "sigma3");
-  EXPECT_EQ(labrec::CanonicalColumn("  DEVIATOR-STRESS [psi]"), "sigma_d");
-  EXPECT_EQ(labrec::CanonicalColumn("Resilient Modulus (MPa)"), "M_R");
-  EXPECT_EQ(labrec::CanonicalColumn("Max. Axial Stress"), "sigma_max");
-  EXPECT_EQ(labrec::CanonicalColumn("LVDT 2 [mm]"), "deformation_2");
-  EXPECT_EQ(labrec::CanonicalColumn("Remarks"), "Remarks");  // unknown: kept as written
+  EXPECT_EQ(records::CanonicalColumn("Confining Pressure (kPa)"), "sigma3");
+  EXPECT_EQ(records::CanonicalColumn("  DEVIATOR-STRESS [psi]"), "sigma_d");
+  EXPECT_EQ(records::CanonicalColumn("Resilient Modulus (MPa)"), "M_R");
+  EXPECT_EQ(records::CanonicalColumn("Max. Axial Stress"), "sigma_max");
+  EXPECT_EQ(records::CanonicalColumn("LVDT 2 [mm]"), "deformation_2");
+  EXPECT_EQ(records::CanonicalColumn("Remarks"), "Remarks");  // unknown: kept as written
 }
 
 // Writes the base example under its original headers with sigma3 -> s3(sigma3) and sigma_d ->
@@ -609,10 +609,10 @@ std::string Scaled(const std::string& name, double s3_factor, double sd_factor) 
 TEST(LabFiles, APsiKPaMixUpTravelsIntoTheMaterialAndStopsTheExport) {
   // psi numbers under kPa headers: every sequence deviates by 6.895.
   const std::string path = Scaled("mixup.csv", 1.0 / models::kKPaPerPsi, 1.0 / models::kKPaPerPsi);
-  labrec::LabOptions o;
+  records::LabOptions o;
   o.plots = false;
   o.out_dir = ::testing::TempDir() + "/lab_mixup";
-  labrec::RunLab(path, o);
+  records::RunLab(path, o);
   const auto m = material::ReadMaterialFile(o.out_dir + "/material.yaml");
   for (const auto& e : m.models) {
     ASSERT_EQ(e.warnings.size(), 1u) << e.model;
@@ -629,9 +629,9 @@ TEST(LabFiles, APsiKPaMixUpTravelsIntoTheMaterialAndStopsTheExport) {
 
 TEST(LabFiles, SigmaMaxGivenAsTheCyclicDeviatorIsRecognised) {
   const std::string path = Scaled("sigma_max.csv", 1.0, 1.0 / 0.9);
-  labrec::LabRecords rec = labrec::ReadRecords(path, {});
-  const labrec::Protocol p = labrec::BestMatchingProtocol(&rec);
-  const labrec::Reduction red = labrec::Reduce(rec, p);
+  records::LabRecords rec = records::ReadRecords(path, {});
+  const records::Protocol p = records::BestMatchingProtocol(&rec);
+  const records::Reduction red = records::Reduce(rec, p);
   int recognised = 0;
   for (const auto& s : red.sequences) {
     for (const auto& f : s.flags) recognised += f.find("the maximum axial stress given as the cyclic deviator?") != std::string::npos;
@@ -653,17 +653,17 @@ TEST(LabCommand, EmptyModelListAndEveryFitRefusedExitNonZero) {
 TEST(LabFiles, APerSequenceSummaryGivesTheFitsOfItsPerCycleRecord) {
   // data/lab/variants/per_sequence_summary.csv: the base example reduced by hand (mean of the
   // last 5 cycles), "Sequence No, Confining Pressure (kPa), ..., MR Std (kPa), Number of Cycles".
-  const auto r = labrec::ReadRecords(Source("data/lab/variants/per_sequence_summary.csv"), {});
-  EXPECT_EQ(r.kind, labrec::RecordKind::kPerSequence);
+  const auto r = records::ReadRecords(Source("data/lab/variants/per_sequence_summary.csv"), {});
+  EXPECT_EQ(r.kind, records::RecordKind::kPerSequence);
   ASSERT_EQ(r.summaries.size(), 16u);
-  labrec::LabOptions o;
+  records::LabOptions o;
   o.plots = false;
   o.out_dir = ::testing::TempDir() + "/lab_summary_kind";
-  const auto out = labrec::RunLab(Source("data/lab/variants/per_sequence_summary.csv"), o);
+  const auto out = records::RunLab(Source("data/lab/variants/per_sequence_summary.csv"), o);
   EXPECT_EQ(out.accepted_fits, 3);
   EXPECT_EQ(out.flagged_sequences, 0);
   o.out_dir = ::testing::TempDir() + "/lab_summary_kind_cycles";
-  labrec::RunLab(Source("data/lab/t307_base_example.csv"), o);
+  records::RunLab(Source("data/lab/t307_base_example.csv"), o);
   const auto a = material::ReadMaterialFile(::testing::TempDir() + "/lab_summary_kind/material.yaml");
   const auto b = material::ReadMaterialFile(o.out_dir + "/material.yaml");
   for (const char* c : {"k1", "k2", "k3"}) {
