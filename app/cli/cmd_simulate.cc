@@ -5,6 +5,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/flag_number.h"
+#include "app/formats/scene_file.h"
 #include "app/run/simulate_command.h"
 #include "app/study/tolerance.h"
 
@@ -40,7 +41,7 @@ void RegisterSimulate(CLI::App& cli) {
       ->needs(tol)
       ->check(FlagNumber<int>(rio::Range::AtLeast(0)));
   cmd->callback([args, tol]() {
-    biaxial::BiaxialDef scene = LoadScene(args->scene);
+    biaxial::BiaxialDef scene = ReadSceneOrDefault(args->scene);
     std::optional<ToleranceChoice> choice;
     if (tol->count() > 0) {
       choice = ChooseWithinTolerance(

@@ -2,16 +2,10 @@
 
 #include <iostream>
 
-#include "app/formats/scene_file.h"
 #include "app/io/command_error.h"
 #include "app/run/stop_signals.h"
 
 namespace app {
-
-biaxial::BiaxialDef LoadScene(const std::string& scene_arg) {
-  return scene_arg == "default" ? ParseScene(DefaultSceneYaml(), "default scene")
-                                : ReadScene(scene_arg);
-}
 
 void RunSimulateCommand(const biaxial::BiaxialDef& scene, const SimulateCommand& c,
                         const std::function<void()>& on_finished) {

@@ -17,9 +17,6 @@ struct SimulateCommand {
   bool resume = false, quiet = false;
 };
 
-// The scene a `simulate` argument names: "default" is the built-in scene, else a scene file.
-biaxial::BiaxialDef LoadScene(const std::string& scene_arg);
-
 // Runs `scene` into c.out and reports. `on_finished` runs once the run is complete (before the
 // incomplete-results check), e.g. to write files beside it.
 void RunSimulateCommand(const biaxial::BiaxialDef& scene, const SimulateCommand& c,
