@@ -511,6 +511,7 @@ std::vector<SweepPlan> RunSweeps(const std::vector<std::string>& files,
       const SweepResult res = RunSweep(p.def, so);
       budget_s -= p.estimate_s;
       p.status = res.failed.empty() ? "done" : std::to_string(res.failed.size()) + " failed";
+      if (res.failed.empty()) p.estimate_s = 0.0;  // the report's "left" is after the runs
     }
     plans.push_back(p);
   }

@@ -82,6 +82,10 @@ TEST_F(StudyPaper, RunsFitsAndResumes) {
   EXPECT_FALSE(t.rows[0][3].empty());
   EXPECT_FALSE(t.rows[0][4].empty());
   EXPECT_TRUE(fs::exists(out / "report.md"));
+  // The sweep it ran is done, with nothing left to run (not the estimate made before the runs).
+  const std::string report = rio::ReadWholeFile((out / "report.md").string());
+  EXPECT_NE(report.find("| ds | 3 | done | "), std::string::npos) << report;
+  EXPECT_NE(report.find(" | 0 |\n"), std::string::npos) << report;
   EXPECT_TRUE(fs::exists(out / "study.yaml"));
   // One preparation for the sweep; every member compressed at the friction it found.
   ASSERT_TRUE(fs::exists(out / "ds/preparation/summary.yaml"));
