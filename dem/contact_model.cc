@@ -26,6 +26,15 @@ void ContactModel::Validate(std::vector<std::string>* d) const {
     d->push_back("ContactModel::normal_law = " + std::to_string(static_cast<int>(normal_law)) +
                  ", violated constraint: one of: " + names);
   }
+  if (ToString(tangential_law) == "?") {
+    std::string names;
+    for (const std::string& n : NamesOf(kTangentialLawNames)) {
+      names += (names.empty() ? "" : ", ") + n;
+    }
+    d->push_back(
+        "ContactModel::tangential_law = " + std::to_string(static_cast<int>(tangential_law)) +
+        ", violated constraint: one of: " + names);
+  }
   Check(std::isfinite(normal_stiffness) && normal_stiffness > 0,
         "normal_stiffness",
         normal_stiffness,

@@ -25,12 +25,23 @@ namespace dem {
 enum class TangentialLaw {
   kNone,           // frictionless: no tangential history stored or computed
   kCundallStrack,  // scalar spring f_t = -k_t xi with the Coulomb cap |f_t| <= mu f_n (Eqs. 4-5)
+  // The same spring and cap, with xi advanced so that it is a function of the configuration
+  // while the contact sticks (McNamara, Garcia-Rojo & Herrmann, PRE 77, 031304 (2008));
+  // tangential_law.h.
+  kPathIndependent,
 };
 
 // The string table of TangentialLaw.
-inline constexpr std::array<EnumName<TangentialLaw>, 2> kTangentialLawNames{{
+inline constexpr std::array<EnumName<TangentialLaw>, 3> kTangentialLawNames{{
     {TangentialLaw::kNone, "none"},
     {TangentialLaw::kCundallStrack, "cundall-strack"},
+    {TangentialLaw::kPathIndependent, "path-independent"},
+}};
+// The laws of a frictional material (what a scene's material.tangential_law may name; a
+// frictionless material is friction: 0).
+inline constexpr std::array<EnumName<TangentialLaw>, 2> kFrictionalTangentialLawNames{{
+    kTangentialLawNames[1],
+    kTangentialLawNames[2],
 }};
 constexpr std::string_view ToString(TangentialLaw law) { return NameOf(kTangentialLawNames, law); }
 constexpr std::optional<TangentialLaw> TangentialLawFromString(std::string_view s) {

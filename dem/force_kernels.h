@@ -1,9 +1,10 @@
 // dem/force_kernels.h  (internal to dem/)
 // The hot loops: contact forces for pairs (Eqs. 1-8) and disk-wall contacts (Eq. 9), templated on
-// the normal law (a struct of contact_law.h) and the configuration so that a scene pays only for
+// the normal law (a struct of contact_law.h), the tangential law (tangential_law.h: the arms of
+// the spring) and the configuration so that a scene pays only for
 // what it uses: without friction the tangential history is neither stored nor touched, without
 // damping no velocity is read. The World picks one instantiation at construction ("dispatch
-// once": WithNormalLaw, then WithFlags below).
+// once": WithNormalLaw, WithTangentialLaw, then WithFlags below).
 //
 // Forces are accumulated in contact-list order (sorted keys): a fixed order, hence bit-for-bit
 // deterministic, and independent of how many non-touching candidates the skin admits (adding
@@ -19,6 +20,7 @@
 #include "dem/contact_law.h"
 #include "dem/contact_list.h"
 #include "dem/contact_model.h"
+#include "dem/tangential_law.h"
 #include "dem/walls.h"
 
 namespace dem::internal {
@@ -61,7 +63,17 @@ auto WithFlags(bool a, bool b, F&& f) {
   return a ? with_a(std::true_type{}) : with_a(std::false_type{});
 }
 
-template <typename Law, bool kFriction, bool kDamping>
+// alpha x for a law that scales the relative translation (tangential_law.h), x otherwise.
+template <typename TLaw>
+inline double Scaled(double alpha, double x) {
+  if constexpr (TLaw::kScaled) {
+    return alpha * x;
+  } else {
+    return x;
+  }
+}
+
+template <typename Law, typename TLaw, bool kFriction, bool kDamping>
 void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
   // Everything in locals so that the compiler keeps pointers in registers (stores of doubles
   // through fx could otherwise be assumed to alias the KernelInput fields).
@@ -125,28 +137,36 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
       visc -= (f_n - f_el) * v_n;
     }
     const double tx = -ny, ty = nx;
+    // The spring's arms (tangential_law.h): Cundall-Strack l_i, l_j and alpha = 1.
+    const TangentialArms arm = TLaw::Pair(r_i, r_j, l_i, l_j, inv_d);
     std::uint8_t sliding = 0;
     if constexpr (kFriction) {  // Eqs. 4-6 in displacement form
       const double du =
-          u_scale * ((ux[i] - ux[j]) * tx + (uy[i] - uy[j]) * ty - (l_i * uphi[i] + l_j * uphi[j]));
-      f_t = CundallStrack(du, mu * f_el, k_t, &xi[c], &fric, &sliding);
+          u_scale * (Scaled<TLaw>(arm.alpha, (ux[i] - ux[j]) * tx + (uy[i] - uy[j]) * ty) -
+                     (arm.a_i * uphi[i] + arm.a_j * uphi[j]));
+      // Eq. 5 on the force the contact transmits, alpha f_t.
+      const double cap = TLaw::kScaled ? mu * f_el / arm.alpha : mu * f_el;
+      f_t = CundallStrack(du, cap, k_t, &xi[c], &fric, &sliding);
     }
     if (tangential_damping) {  // Eq. 8, tangential part (not capped: Eq. 5 caps f_t^e only)
-      const double v_t = rvx * tx + rvy * ty - (l_i * omega[i] + l_j * omega[j]);
+      const double v_t =
+          Scaled<TLaw>(arm.alpha, rvx * tx + rvy * ty) - (arm.a_i * omega[i] + arm.a_j * omega[j]);
       f_t -= m_eff * g_t * v_t;
       visc += m_eff * g_t * v_t * v_t;
     }
-    const double fcx = f_n * nx + f_t * tx, fcy = f_n * ny + f_t * ty;
+    const double f_tc = Scaled<TLaw>(arm.alpha, f_t);  // along t on the centres
+    const double fcx = f_n * nx + f_tc * tx, fcy = f_n * ny + f_tc * ty;
     fx[i] += fcx;
     fy[i] += fcy;
     fx[j] -= fcx;
     fy[j] -= fcy;
-    if (kFriction || tangential_damping) {  // Eq. 10: R_i x f = -l_i f_t, R_j x (-f) = -l_j f_t
-      torque[i] -= l_i * f_t;
-      torque[j] -= l_j * f_t;
+    // Eq. 10: R_i x f = -a_i f_t, R_j x (-f) = -a_j f_t (a = l for Cundall-Strack).
+    if (kFriction || tangential_damping) {
+      torque[i] -= arm.a_i * f_t;
+      torque[j] -= arm.a_j * f_t;
     }
     fn_out[c] = f_n;
-    ft_out[c] = f_t;
+    ft_out[c] = f_tc;
     sl_out[c] = sliding;
   }
   out->viscous_power += visc;
@@ -154,7 +174,7 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
 }
 
 // Disk-wall contacts, Eq. 9 (+ optional wall friction). Adds each wall's F_particles.
-template <bool kFriction, bool kDamping>
+template <typename TLaw, bool kFriction, bool kDamping>
 void WallForces(const KernelInput& in,
                 std::vector<Wall>* walls,
                 ContactList* cl,
@@ -189,9 +209,10 @@ void WallForces(const KernelInput& in,
     std::uint8_t sliding = 0;
     const double tx = -ny, ty = nx;
     if constexpr (kFriction) {  // walls move along n only: no tangential wall displacement
-      const double du = in.u_scale * (in.ux[i] * tx + in.uy[i] * ty - gap * in.uphi[i]);
+      const double arm = TLaw::WallArm(in.radius[i], gap);  // tangential_law.h
+      const double du = in.u_scale * (in.ux[i] * tx + in.uy[i] * ty - arm * in.uphi[i]);
       f_t = CundallStrack(du, in.mu_wall * f_el, in.k_t, &cl->xi[c], &fric, &sliding);
-      in.torque[i] -= gap * f_t;
+      in.torque[i] -= arm * f_t;
     }
     in.fx[i] += f_n * nx + f_t * tx;
     in.fy[i] += f_n * ny + f_t * ty;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "dem/contact_law.h"
+#include "dem/tangential_law.h"
 #include "dem/world.h"
 
 namespace dem {
@@ -47,9 +48,16 @@ StabilityEstimate EstimateStability(const World& world) {
     double k_row = k_tan;
     if (friction) {
       const double ii_i = p.inv_inertia[ci.i], ii_j = ci.with_wall ? 0.0 : p.inv_inertia[ci.j];
-      const double l_i = Length(ci.branch_i), l_j = Length(ci.branch_j);
+      // The spring's arms and factor (tangential_law.h): the contact point is at a / alpha.
+      const double b_i = Length(ci.branch_i), b_j = Length(ci.branch_j);
+      const TangentialArms arm =
+          ci.with_wall
+              ? TangentialArms{b_i, 0.0, 1.0}
+              : PairArms(c.tangential_law, p.radius[ci.i], p.radius[ci.j], b_i, b_j, b_i + b_j);
+      const double l_i = arm.a_i, l_j = arm.a_j, a2 = arm.alpha * arm.alpha;
       w2_contact = std::max(
-          w2_contact, c.tangential_stiffness * (im_i + im_j + l_i * l_i * ii_i + l_j * l_j * ii_j));
+          w2_contact,
+          c.tangential_stiffness * (a2 * (im_i + im_j) + l_i * l_i * ii_i + l_j * l_j * ii_j));
       k_row += c.tangential_stiffness;
     }
     row[ci.i] += k_row * (im_i + std::sqrt(im_i * im_j));

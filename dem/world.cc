@@ -10,6 +10,7 @@
 #include "dem/contact_law.h"
 #include "dem/force_kernels.h"
 #include "dem/input_error.h"
+#include "dem/tangential_law.h"
 
 namespace dem {
 
@@ -132,17 +133,23 @@ World::World(const WorldDef& def,
   x_old_.resize(n);
   y_old_.resize(n);
 
-  // Pick the kernels once: one instantiation per normal law, friction and damping.
+  // Pick the kernels once: one instantiation per normal law, tangential law, friction and
+  // damping.
   const ContactModel& c = def_.contact;
   const bool fr = c.HasFriction(), dm = c.HasDamping();
   pair_kernel_ = WithNormalLaw(c.normal_law, [&](auto law) {
-    return internal::WithFlags(fr, dm, [](auto f, auto d) -> PairKernel {
-      return &PairKernelImpl<decltype(law), decltype(f)::value, decltype(d)::value>;
+    return WithTangentialLaw(c.tangential_law, [&](auto tlaw) {
+      return internal::WithFlags(fr, dm, [](auto f, auto d) -> PairKernel {
+        return &PairKernelImpl<decltype(law), decltype(tlaw), decltype(f)::value,
+                               decltype(d)::value>;
+      });
     });
   });
   const bool wfr = c.HasWallFriction(), wdm = c.wall_damping > 0;
-  wall_kernel_ = internal::WithFlags(wfr, wdm, [](auto f, auto d) -> PairKernel {
-    return &WallKernelImpl<decltype(f)::value, decltype(d)::value>;
+  wall_kernel_ = WithTangentialLaw(c.tangential_law, [&](auto tlaw) {
+    return internal::WithFlags(wfr, wdm, [](auto f, auto d) -> PairKernel {
+      return &WallKernelImpl<decltype(tlaw), decltype(f)::value, decltype(d)::value>;
+    });
   });
 
   neighbors_.Rebuild(particles_, walls_, fr, wfr, &pairs_, &wall_contacts_);
@@ -183,20 +190,20 @@ internal::KernelInput MakeKernelInput(const WorldDef& def, Particles* p, const I
 }
 }  // namespace
 
-template <typename Law, bool F, bool D>
+template <typename Law, typename TLaw, bool F, bool D>
 void World::PairKernelImpl(World* w, double* visc, double* fric) {
   const internal::KernelInput in = MakeKernelInput(w->def_, &w->particles_, w->integrator_);
   internal::KernelOutput out;
-  internal::PairForces<Law, F, D>(in, &w->pairs_, &out);
+  internal::PairForces<Law, TLaw, F, D>(in, &w->pairs_, &out);
   *visc = out.viscous_power;
   *fric = out.friction;
 }
 
-template <bool F, bool D>
+template <typename TLaw, bool F, bool D>
 void World::WallKernelImpl(World* w, double* visc, double* fric) {
   const internal::KernelInput in = MakeKernelInput(w->def_, &w->particles_, w->integrator_);
   internal::KernelOutput out;
-  internal::WallForces<F, D>(in, &w->walls_, &w->wall_contacts_, &out);
+  internal::WallForces<TLaw, F, D>(in, &w->walls_, &w->wall_contacts_, &out);
   *visc = out.viscous_power;
   *fric = out.friction;
 }
@@ -427,21 +434,27 @@ StoredEnergy World::Stored() const {
 }
 
 namespace {
-// |f_t^e| / (mu f_n^e) in [0, 1]; 1 for a contact at the cap.
-double Mobilised(const ContactInfo& info, double k_t, double mu) {
+// |f_t^e| / (mu f_n^e) in [0, 1], f_t^e = alpha k_t xi the elastic force the contact transmits
+// (tangential_law.h); 1 for a contact at the cap.
+double Mobilised(const ContactInfo& info, double k_t, double mu, double alpha) {
   if (info.sliding) return 1.0;
-  return std::min(1.0,
-                  k_t * std::abs(info.tangential_displacement) / (mu * info.elastic_normal_force));
+  return std::min(1.0, alpha * k_t * std::abs(info.tangential_displacement) /
+                           (mu * info.elastic_normal_force));
 }
 
 // Forces and spring of the last evaluation, from the contact record q.
-void CopyRecord(const ContactList& cl, std::size_t q, double k_t, double mu, ContactInfo* info) {
+void CopyRecord(const ContactList& cl,
+                std::size_t q,
+                double k_t,
+                double mu,
+                double alpha,
+                ContactInfo* info) {
   info->normal_force = cl.normal_force[q];
   info->tangential_force = cl.tangential_force[q];
   info->sliding = cl.sliding[q] != 0;
   if (!cl.xi.empty()) {
     info->tangential_displacement = cl.xi[q];
-    info->mobilised = Mobilised(*info, k_t, mu);
+    info->mobilised = Mobilised(*info, k_t, mu, alpha);
   }
 }
 }  // namespace
@@ -463,12 +476,15 @@ void World::ForEachContact(const std::function<void(const ContactInfo&)>& visit)
     info.normal = {dx / d, dy / d};
     const PairOverlap o = KernelOverlap(p, pairs_, q, delta, d);
     const double l_i = r_i - o.s_i, l_j = r_j - o.s_j;
-    info.branch_i = -l_i * info.normal;
-    info.branch_j = l_j * info.normal;
+    const TangentialArms arm = PairArms(c.tangential_law, r_i, r_j, l_i, l_j, d);
+    // The point where the contact force f_n n + alpha f_t t gives the kernel's torques -a f_t:
+    // at a / alpha from each centre (the chord midpoint for Cundall-Strack).
+    info.branch_i = -(arm.a_i / arm.alpha) * info.normal;
+    info.branch_j = (arm.a_j / arm.alpha) * info.normal;
     info.point = Vec2{p.x[i], p.y[i]} + info.branch_i;
     info.overlap = delta;
     info.elastic_normal_force = ElasticForce(c.normal_law, c.normal_stiffness, o);
-    CopyRecord(pairs_, q, c.tangential_stiffness, c.friction_coefficient, &info);
+    CopyRecord(pairs_, q, c.tangential_stiffness, c.friction_coefficient, arm.alpha, &info);
     visit(info);
   }
   for (std::size_t q = 0; q < wall_contacts_.size(); ++q) {
@@ -484,11 +500,12 @@ void World::ForEachContact(const std::function<void(const ContactInfo&)>& visit)
     info.id_i = p.id[i];
     info.id_j = info.j;
     info.normal = w.normal;
-    info.branch_i = -gap * w.normal;
+    // Where the tangential force acts (tangential_law.h): on the wall plane for Cundall-Strack.
+    info.branch_i = -WallArm(c.tangential_law, p.radius[i], gap) * w.normal;
     info.point = Vec2{p.x[i], p.y[i]} + info.branch_i;
     info.overlap = delta;
     info.elastic_normal_force = LinearSpring::Force(c.normal_stiffness, delta);  // Eq. 9
-    CopyRecord(wall_contacts_, q, c.tangential_stiffness, c.wall_friction_coefficient, &info);
+    CopyRecord(wall_contacts_, q, c.tangential_stiffness, c.wall_friction_coefficient, 1.0, &info);
     visit(info);
   }
 }

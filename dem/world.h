@@ -186,9 +186,10 @@ class World {
   using PairKernel = void (*)(World*, double* visc, double* fric);
   PairKernel pair_kernel_ = nullptr;
   PairKernel wall_kernel_ = nullptr;
-  template <typename Law, bool F, bool D>  // Law: a normal law of contact_law.h
+  // Law: a normal law of contact_law.h; TLaw: a tangential law of tangential_law.h.
+  template <typename Law, typename TLaw, bool F, bool D>
   static void PairKernelImpl(World* w, double* visc, double* fric);
-  template <bool F, bool D>
+  template <typename TLaw, bool F, bool D>
   static void WallKernelImpl(World* w, double* visc, double* fric);
 };
 

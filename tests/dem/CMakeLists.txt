@@ -12,3 +12,5 @@ ratchet_add_test(NAME dem_checkpoint_test SOURCES checkpoint_test.cc LIBS dem LA
 ratchet_add_test(NAME dem_particle_file_test SOURCES particle_file_test.cc LIBS dem LABELS unit)
 ratchet_add_test(NAME dem_measurements_test SOURCES measurements_test.cc LIBS dem
                  LABELS verification)
+ratchet_add_test(NAME dem_tangential_law_test SOURCES tangential_law_test.cc LIBS dem
+                 LABELS unit verification)

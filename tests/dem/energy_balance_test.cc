@@ -1,12 +1,14 @@
 // tests/dem/energy_balance_test.cc
 // Energy accounting (energy.h) on a small packing compressed by two stress-controlled walls
 // (mobile, F_applied = P x current wall length, set every step), with friction, Eq. 8 and Eq. 9
-// damping, wall dashpots and global drag all on:
+// damping, wall dashpots and global drag all on, for every normal law and both tangential laws
+// (dem/tangential_law.h):
 //   boundary work = (stored(t) - stored(0)) + dissipated
 // holds to the integrators' accuracy, and the residual shrinks with dt.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "dem/world.h"
 #include "tests/dem/dem_test_util.h"
@@ -18,13 +20,15 @@ struct Balance {
   double boundary_work, stored_change, dissipated, friction, residual;
 };
 
-Balance Compress(IntegratorType it, double dt, double duration, NormalLaw law) {
+Balance Compress(
+    IntegratorType it, double dt, double duration, NormalLaw law, TangentialLaw tangential) {
   testing::PackingScene s = testing::MakeLatticePacking(36, 3, 0.2);
   s.walls[1].motion = s.walls[3].motion = WallMotion::kMobile;  // right and top
   s.walls[1].mass = s.walls[3].mass = 5.0;
   s.walls[1].damping = s.walls[3].damping = 50.0;
   WorldDef def = testing::FrictionalDef(it, dt);
   def.contact.normal_law = law;
+  def.contact.tangential_law = tangential;
   def.global_damping = 0.5;
   World w(def, s.particles, s.walls);
   const double e0 = w.Stored().Total();
@@ -45,11 +49,15 @@ Balance Compress(IntegratorType it, double dt, double duration, NormalLaw law) {
 }
 
 TEST(EnergyBalance, BoundaryWorkEqualsStoredChangePlusDissipation) {
-  for (NormalLaw law : {NormalLaw::kOverlapArea, NormalLaw::kHooke}) {
+  for (const auto& [law, tangential] :
+       {std::pair{NormalLaw::kOverlapArea, TangentialLaw::kCundallStrack},
+        std::pair{NormalLaw::kHooke, TangentialLaw::kCundallStrack},
+        std::pair{NormalLaw::kOverlapArea, TangentialLaw::kPathIndependent}}) {
     for (IntegratorType it : {IntegratorType::kGear5, IntegratorType::kVelocityVerlet}) {
-      const Balance coarse = Compress(it, 4e-4, 1.0, law);
-      const Balance fine = Compress(it, 2e-4, 1.0, law);
-      const std::string what = std::string(ToString(it)) + "/" + std::string(ToString(law));
+      const Balance coarse = Compress(it, 4e-4, 1.0, law, tangential);
+      const Balance fine = Compress(it, 2e-4, 1.0, law, tangential);
+      const std::string what = std::string(ToString(it)) + "/" + std::string(ToString(law)) + "/" +
+                               std::string(ToString(tangential));
       // All channels are active, so a missing or double-counted term would show.
       EXPECT_GT(fine.boundary_work, 0.0) << what;
       EXPECT_GT(fine.friction, 0.01 * fine.dissipated) << what;

@@ -4,10 +4,13 @@
 //  * stick-slip: rotation locked, a slowly increasing push F; the disk sticks while F < mu m g,
 //    slides with |f_t| = mu f_n exactly and accelerates at (F - mu m g)/m.
 //  * slip-to-roll: launched at u0 without spin; ends rolling at 2 u0 / 3 (disk, I = m R^2/2;
-//    STYLE 4b), with the angular momentum about the contact point conserved throughout.
+//    STYLE 4b), with the angular momentum about the contact point conserved throughout; for
+//    both tangential laws, whose lever arms on a wall differ (dem/tangential_law.h: the gap
+//    R - delta for Cundall-Strack, the radius R for the path-independent law).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "dem/world.h"
 #include "tests/dem/dem_test_util.h"
@@ -17,8 +20,9 @@ namespace {
 
 constexpr double kR = 0.5, kM = 1.0, kG = 10.0, kKn = 1.0e5, kKt = 1.0e5;
 
-WorldDef FloorDef(IntegratorType it, double mu) {
+WorldDef FloorDef(IntegratorType it, double mu, TangentialLaw law = TangentialLaw::kCundallStrack) {
   WorldDef def;
+  def.contact.tangential_law = law;
   def.integrator = it;
   def.time_step = 1e-5;
   def.skin = 0.05;
@@ -99,48 +103,56 @@ TEST(StickSlip, SlidesAtExactlyMuTimesTheNormalForce) {
 
 TEST(SlipToRoll, EndsRollingAtTwoThirdsOfTheLaunchSpeed) {
   const double mu = 0.3, u0 = 1.0;
-  for (IntegratorType it : {IntegratorType::kGear5, IntegratorType::kVelocityVerlet}) {
-    ParticleDef p = DiskAtRest(false);
-    p.velocity = {u0, 0};
-    World w(FloorDef(it, mu), {p}, Floor());
-    const double inertia = 0.5 * kM * kR * kR;
-    const auto contact_angular_momentum = [&] {  // about the contact point below the centre
-      const Particles& q = w.particles();
-      return -kM * q.y[0] * q.vx[0] + inertia * q.omega[0];
-    };
-    const double l0 = contact_angular_momentum();
-    // Two finite-stiffness corrections to the rigid closed forms, both checked here:
-    //  * the lever arm is the distance to the wall plane, R_e = R - delta, delta = m g / k_n;
-    //  * the spring first loads to the cap in t_load = mu m g / (k_t u0) (3 steps), which delays
-    //    the full friction force by t_load / 2.
-    const double r_e = kR - kM * kG / kKn, t_load = mu * kM * kG / (kKt * u0);
-    // Sliding phase: v decreases at mu g, omega at -mu m g R_e / I, until v + omega R_e = 0.
-    w.Run(5000);
-    const double t_eff = w.time() - 0.5 * t_load;
-    testing::ExpectRelativeError(u0 - mu * kG * t_eff, w.particles().vx[0], 1e-6, "sliding v");
-    testing::ExpectRelativeError(
-        -mu * kM * kG * r_e / inertia * t_eff, w.particles().omega[0], 1e-6, "sliding omega");
-    EXPECT_TRUE(w.Contacts()[0].sliding);
-    w.Run(20000);
-    // Rolling. Angular momentum about the contact point is conserved, so
-    //   v = u0 / (1 + I / (m R_e^2))  (= 2 u0 / 3 for R_e = R).
-    // The released spring oscillates (no tangential damping on walls; period
-    // 2 pi sqrt(m_t / k_t), m_t = 1 / (1/m + R_e^2 / I) ~ m / 3), and at the far end of each swing
-    // it touches the cap again (undamped Cundall-Strack spring): average v over exactly ten
-    // oscillation periods.
-    const double m_t = 1.0 / (1.0 / kM + r_e * r_e / inertia);
-    const int n = static_cast<int>(std::lround(10 * 2 * M_PI * std::sqrt(m_t / kKt) / 1e-5));
-    double v_mean = 0, slip_max = 0;
-    for (int s = 0; s < n; ++s) {
-      w.Step();
-      v_mean += w.particles().vx[0] / n;
-      slip_max = std::max(slip_max, std::abs(w.particles().vx[0] + w.particles().omega[0] * r_e));
+  for (TangentialLaw law : {TangentialLaw::kCundallStrack, TangentialLaw::kPathIndependent}) {
+    for (IntegratorType it : {IntegratorType::kGear5, IntegratorType::kVelocityVerlet}) {
+      SCOPED_TRACE(std::string(ToString(law)) + "/" + std::string(ToString(it)));
+      ParticleDef p = DiskAtRest(false);
+      p.velocity = {u0, 0};
+      World w(FloorDef(it, mu, law), {p}, Floor());
+      const double inertia = 0.5 * kM * kR * kR;
+      // The tangential force acts at depth y_f: on the wall plane (Cundall-Strack) or one radius
+      // below the centre (path-independent), y_f = -delta.
+      const bool radius_arm = law == TangentialLaw::kPathIndependent;
+      const double y_f = radius_arm ? -kM * kG / kKn : 0.0;
+      const auto contact_angular_momentum = [&] {  // about the point where f_t acts
+        const Particles& q = w.particles();
+        return -kM * (q.y[0] - y_f) * q.vx[0] + inertia * q.omega[0];
+      };
+      const double l0 = contact_angular_momentum();
+      // Two finite-stiffness corrections to the rigid closed forms, both checked here:
+      //  * the lever arm is the distance to the wall plane, R_e = R - delta, delta = m g / k_n
+      //    (path-independent: R_e = R);
+      //  * the spring first loads to the cap in t_load = mu m g / (k_t u0) (3 steps), which delays
+      //    the full friction force by t_load / 2.
+      const double r_e = radius_arm ? kR : kR - kM * kG / kKn, t_load = mu * kM * kG / (kKt * u0);
+      // Sliding phase: v decreases at mu g, omega at -mu m g R_e / I, until v + omega R_e = 0.
+      w.Run(5000);
+      const double t_eff = w.time() - 0.5 * t_load;
+      testing::ExpectRelativeError(u0 - mu * kG * t_eff, w.particles().vx[0], 1e-6, "sliding v");
+      testing::ExpectRelativeError(
+          -mu * kM * kG * r_e / inertia * t_eff, w.particles().omega[0], 1e-6, "sliding omega");
+      EXPECT_TRUE(w.Contacts()[0].sliding);
+      w.Run(20000);
+      // Rolling. Angular momentum about the contact point is conserved, so
+      //   v = u0 / (1 + I / (m R_e^2))  (= 2 u0 / 3 for R_e = R).
+      // The released spring oscillates (no tangential damping on walls; period
+      // 2 pi sqrt(m_t / k_t), m_t = 1 / (1/m + R_e^2 / I) ~ m / 3), and at the far end of each
+      // swing it touches the cap again (undamped Cundall-Strack spring): average v over exactly ten
+      // oscillation periods.
+      const double m_t = 1.0 / (1.0 / kM + r_e * r_e / inertia);
+      const int n = static_cast<int>(std::lround(10 * 2 * M_PI * std::sqrt(m_t / kKt) / 1e-5));
+      double v_mean = 0, slip_max = 0;
+      for (int s = 0; s < n; ++s) {
+        w.Step();
+        v_mean += w.particles().vx[0] / n;
+        slip_max = std::max(slip_max, std::abs(w.particles().vx[0] + w.particles().omega[0] * r_e));
+      }
+      const double v_roll = u0 / (1.0 + inertia / (kM * r_e * r_e));
+      EXPECT_NEAR(v_roll / (2.0 * u0 / 3.0), 1.0, 2e-4);  // the correction is small
+      testing::ExpectRelativeError(v_roll, v_mean, 2e-5, "rolling speed");
+      EXPECT_LT(slip_max, 0.05 * u0);
+      testing::ExpectRelativeError(l0, contact_angular_momentum(), 1e-6, "L about contact");
     }
-    const double v_roll = u0 / (1.0 + inertia / (kM * r_e * r_e));
-    EXPECT_NEAR(v_roll / (2.0 * u0 / 3.0), 1.0, 2e-4);  // the correction is small
-    testing::ExpectRelativeError(v_roll, v_mean, 2e-5, "rolling speed");
-    EXPECT_LT(slip_max, 0.05 * u0);
-    testing::ExpectRelativeError(l0, contact_angular_momentum(), 1e-6, "L about contact");
   }
 }
 
