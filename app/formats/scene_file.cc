@@ -116,6 +116,8 @@ void ReadSample(const YamlNode& root, const std::string& base_dir, biaxial::Samp
 void ReadMaterial(const YamlNode& root, biaxial::MaterialDef* m) {
   const YamlNode mt = root.Child("material");
   m->normal_law = EnumKey(mt, "normal_law", m->normal_law, dem::kNormalLawNames);
+  m->tangential_law =
+      EnumKey(mt, "tangential_law", m->tangential_law, dem::kFrictionalTangentialLawNames);
   ReadKeys(mt, schema::MaterialKeys(), m);
   mt.Finish();
 }
@@ -289,6 +291,12 @@ std::string ResolvedSceneYaml(const biaxial::BiaxialDef& d) {
   WriteSample(e, d.sample);
   e << YAML::Key << "material" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "normal_law" << YAML::Value << std::string(dem::ToString(d.material.normal_law));
+  // Written when it is not the default, so that the resolved scene of every existing run (its
+  // checkpoints' scene hash, a sweep's resume check) is unchanged by the key's arrival.
+  if (d.material.tangential_law != biaxial::MaterialDef{}.tangential_law) {
+    e << YAML::Key << "tangential_law" << YAML::Value
+      << std::string(dem::ToString(d.material.tangential_law));
+  }
   WriteKeys(e, schema::MaterialKeys(), d.material);
   e << YAML::EndMap;
   e << YAML::Key << "numerics" << YAML::Value << YAML::BeginMap;

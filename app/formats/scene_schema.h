@@ -8,7 +8,7 @@
 //
 // The keys that are not a number or a flag are read and written by hand in scene_file.cc and
 // listed in kHandWrittenKeys: the label, the seed, the particle file (a path resolved against
-// the scene's directory), the two enums (their spellings are the engine's string tables), the
+// the scene's directory), the three enums (their spellings are the engine's string tables), the
 // stage list and its common keys (type, name, dt), and the program block. A test
 // (tests/app/formats/scene_file_test.cc) checks that the writer emits exactly the keys of the
 // tables and of that list, that the reader reads them back, and that docs/scenes.md names each.
@@ -67,7 +67,7 @@ inline const std::vector<Key<SampleDef>>& SampleKeys() {
   return k;
 }
 
-// material: (after `normal_law`, by hand)
+// material: (after `normal_law` and `tangential_law`, by hand)
 inline const std::vector<Key<MaterialDef>>& MaterialKeys() {
   static const std::vector<Key<MaterialDef>> k = {
       {"kn", &MaterialDef::kn, Range::Positive(), "[N/m] normal stiffness k_n"},
@@ -217,7 +217,8 @@ inline const std::vector<Key<AnalysisDef>>& AnalysisKeys() {
 // ("loading.stages[].type" for a key of every stage).
 inline const std::vector<std::string>& HandWrittenKeys() {
   static const std::vector<std::string> k = {
-      "name", "seed", "sample.file", "material.normal_law", "numerics.integrator",
+      "name", "seed", "sample.file", "material.normal_law", "material.tangential_law",
+      "numerics.integrator",
       "loading.stages", "loading.stages[].type", "loading.stages[].name", "loading.stages[].dt",
       "loading.stages[].until", "loading.stages[].preparation", "program.name",
       "program.version"};

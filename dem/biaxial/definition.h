@@ -14,8 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "dem/contact_law.h"  // dem::NormalLaw and its names
-#include "dem/integrator.h"   // dem::IntegratorType and its names
+#include "dem/contact_law.h"    // dem::NormalLaw and its names
+#include "dem/contact_model.h"  // dem::TangentialLaw and its names
+#include "dem/integrator.h"     // dem::IntegratorType and its names
 
 namespace biaxial {
 
@@ -40,6 +41,9 @@ struct SampleDef {
 
 struct MaterialDef {
   dem::NormalLaw normal_law = dem::NormalLaw::kOverlapArea;  // Eq. 3 ("area") or "hooke"
+  // Eqs. 4-6 ("cundall-strack") or McNamara et al. 2008 ("path-independent"), dem/tangential_law.h;
+  // not used when friction or kt_over_kn is 0.
+  dem::TangentialLaw tangential_law = dem::TangentialLaw::kCundallStrack;
   double kn = 2.0e6;                     // normal stiffness k_n [N/m] (Eq. 3)
   double kt_over_kn = 0.33;              // tangential stiffness ratio k_t / k_n (Eq. 4)
   double friction = 0.1;                 // Coulomb coefficient mu (Eq. 5)

@@ -107,7 +107,7 @@ BiaxialTest::BiaxialTest(const BiaxialDef& def) : def_(def), acc_(new CycleAccum
   w.contact.tangential_stiffness = m.kt_over_kn * m.kn;
   w.contact.friction_coefficient = m.friction;
   w.contact.tangential_law = (m.friction > 0 && m.kt_over_kn > 0)
-                                 ? dem::TangentialLaw::kCundallStrack
+                                 ? m.tangential_law
                                  : dem::TangentialLaw::kNone;
   // Eq. 8 / Eq. 9 damping rates from the damping times in units of t_s (0 = none).
   auto rate = [&](double time_ts) { return time_ts > 0 ? 1.0 / (time_ts * t_s_) : 0.0; };

@@ -94,6 +94,24 @@ TEST(SceneYaml, AllProblemsAreReportedTogether) {
   EXPECT_THAT(e, HasSubstr("scene.yaml:7:7: loading.stages[0]: missing required key 'period'"));
 }
 
+TEST(SceneYaml, TangentialLawIsReadWrittenWhenNotTheDefaultAndRefusedWithItsLine) {
+  EXPECT_EQ(ParseScene(DefaultSceneYaml(), "default").material.tangential_law,
+            dem::TangentialLaw::kCundallStrack);
+  const biaxial::BiaxialDef d =
+      ParseScene("material:\n  tangential_law: path-independent\n", "scene.yaml");
+  EXPECT_EQ(d.material.tangential_law, dem::TangentialLaw::kPathIndependent);
+  const std::string y = ResolvedSceneYaml(d);
+  EXPECT_THAT(y, HasSubstr("tangential_law: path-independent"));
+  EXPECT_EQ(ParseScene(y, "resolved").material.tangential_law,
+            dem::TangentialLaw::kPathIndependent);
+  // "none" is not a material's law: a frictionless material is friction: 0.
+  EXPECT_THAT(ErrorOf("material:\n  kn: 1e6\n  tangential_law: none\n"),
+              HasSubstr("scene.yaml:3:19: material.tangential_law: 'none' is not one of: "
+                        "cundall-strack, path-independent"));
+  EXPECT_THAT(ErrorOf("material: {tangential_law: mindlin}\n"),
+              HasSubstr("material.tangential_law: 'mindlin' is not one of"));
+}
+
 TEST(SceneYaml, WrongTypeNamesTheValue) {
   EXPECT_THAT(ErrorOf("material: {kn: stiff}\n"),
               HasSubstr("material.kn: expected a number, got 'stiff'"));
@@ -119,6 +137,7 @@ TEST(SceneYaml, PhysicsChecksPointAtTheKey) {
 biaxial::BiaxialDef EveryPart() {
   biaxial::BiaxialDef d = biaxial::DefaultBiaxial();
   d.sample.particle_file = "/tmp/particles.csv";
+  d.material.tangential_law = dem::TangentialLaw::kPathIndependent;  // written when not default
   d.stages[0].preparation.solid_fraction = 0.8;
   biaxial::StageDef given = d.stages[0];
   given.preparation = biaxial::PreparationDef{};
@@ -174,6 +193,7 @@ TEST(SceneSchema, TheWriterWritesExactlyTheSchemasKeys) {
   for (const std::string& k : plain) EXPECT_EQ(SchemaLeaves().count(k), 1u) << k;
   EXPECT_EQ(plain.count("sample.file"), 0u);
   EXPECT_EQ(plain.count("loading.stages[].ramp_time"), 0u);  // only when a stage ramps
+  EXPECT_EQ(plain.count("material.tangential_law"), 0u);     // only when not cundall-strack
   EXPECT_EQ(plain.count("loading.stages[].preparation.solid_fraction"), 0u);
 }
 
