@@ -31,6 +31,8 @@ ratchet_add_test(NAME calibrate_test SOURCES calibrate/calibrate_test.cc LIBS ra
 # app/sweep
 ratchet_add_program_test(NAME sweep_test SOURCES sweep/sweep_test.cc LIBS ratchet_app
                          LABELS verification)
+ratchet_add_test(NAME tangential_law_slow_test SOURCES sweep/tangential_law_slow_test.cc
+                 LIBS ratchet_app LABELS slow)
 # app/study
 ratchet_add_program_test(NAME stability_test SOURCES study/stability_test.cc LIBS ratchet_app
                          LABELS verification)
