@@ -257,6 +257,19 @@ void World::SetFrictionCoefficient(double mu) {
   def_.contact.friction_coefficient = mu;
 }
 
+void World::SetWallMotion(std::size_t k, WallMotion motion) {
+  if (k >= walls_.size() || motion == WallMotion::kFixed || !(walls_[k].mass > 0)) {
+    throw InputError({"World::SetWallMotion: wall " + std::to_string(k) +
+                      " cannot be switched (only a wall built mobile switches between mobile "
+                      "and prescribed)"});
+  }
+  Wall& w = walls_[k];
+  if (w.motion == motion) return;
+  w.motion = motion;
+  for (double& d : w.deriv) d = 0.0;
+  w.v_half = w.v;
+}
+
 void World::Step() {
   const double dt = def_.time_step;
   // Boundary-work bookkeeping needs the wall state at the start of the step.

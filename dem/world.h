@@ -131,6 +131,13 @@ class World {
   void SetAppliedForce(std::size_t k, double force) { walls_[k].applied_force = force; }
   // Velocity of a prescribed wall [m/s].
   void SetWallVelocity(std::size_t k, double velocity) { walls_[k].v = velocity; }
+  // Switches wall k between kMobile and kPrescribed from the next step on (a strain-controlled
+  // stage holds a stress-controlled wall at a velocity, then lets it go). The wall must have
+  // been built mobile (it keeps its mass and dashpot). Its position and velocity carry over; the
+  // higher derivatives (Gear) and the acceleration (Verlet) are zeroed, and the first corrector
+  // of a mobile wall recomputes its acceleration from the forces. The motion is part of the
+  // checkpoint's fingerprint: set it as at Save() before Restore(). Throws InputError otherwise.
+  void SetWallMotion(std::size_t k, WallMotion motion);
   // Length of the segment of wall k inside the box formed by the other walls of BoxWalls()
   // (axis-aligned walls only; for walls 0..3 in BoxWalls order) [m].
   double WallLength(std::size_t k) const;

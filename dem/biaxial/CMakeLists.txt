@@ -6,6 +6,7 @@ add_library(dem_biaxial
   estimate.cc
   rate_trend.cc
   cycle_analysis.cc
+  monotonic_analysis.cc
   driver.cc)
 target_include_directories(dem_biaxial PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dem_biaxial PUBLIC dem GSL::gsl)

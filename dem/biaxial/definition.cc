@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "dem/biaxial/monotonic_analysis.h"
 #include "dem/stability.h"
 
 namespace biaxial {
@@ -13,6 +14,7 @@ std::string ToString(StageKind k) {
     case StageKind::kCompression: return "compression";
     case StageKind::kCyclic: return "cyclic";
     case StageKind::kHold: return "hold";
+    case StageKind::kMonotonic: return "monotonic";
   }
   return "compression";
 }
@@ -61,6 +63,42 @@ void ValidatePreparation(const PreparationDef& pr,
             "must be above friction_min and <= 100", pr.friction_max);
     require(pr.max_trials >= 3 && pr.max_trials <= 100, key + ".max_trials",
             "must be in [3, 100]", pr.max_trials);
+  }
+}
+
+// The checks of a monotonic stage (docs/scenes.md, "Monotonic loading"): a compression to a
+// positive strain below 1, at least one step per sample, and a quasi-static rate. The inertial
+// number is largest where the mean stress is lowest, at the start (p = P0), and does not depend
+// on the radius or the density there (monotonic_analysis.h), so it is checked here, before
+// the sample exists.
+template <typename Require>
+void ValidateMonotonic(const StageDef& s,
+                       const std::string& key,
+                       double p0_over_kn,
+                       double dt,
+                       const Require& require,
+                       std::vector<std::string>* problems) {
+  require(s.strain_rate > 0 && std::isfinite(s.strain_rate), key + ".strain_rate",
+          "must be > 0 [1/t_s]", s.strain_rate);
+  require(s.axial_strain > 0 && s.axial_strain < 1, key + ".axial_strain", "must be in (0, 1)",
+          s.axial_strain);
+  require(s.samples >= 20, key + ".samples", "must be >= 20", s.samples);
+  require(s.max_inertial_number > 0 && s.max_inertial_number <= 1, key + ".max_inertial_number",
+          "must be in (0, 1]", s.max_inertial_number);
+  if (!(s.strain_rate > 0 && s.axial_strain > 0 && dt > 0 && p0_over_kn > 0)) return;
+  if (s.samples >= 20 && !(s.axial_strain / (s.strain_rate * dt) >= s.samples)) {
+    std::ostringstream rule;
+    rule << "gives " << s.axial_strain / (s.strain_rate * dt) << " time steps, fewer than the "
+         << s.samples << " samples: lower strain_rate or samples";
+    problems->push_back(Got(key + ".samples", rule.str(), s.samples));
+  }
+  const double i0 = InertialNumber(s.strain_rate, p0_over_kn);
+  if (s.max_inertial_number > 0 && !(i0 <= s.max_inertial_number)) {
+    std::ostringstream rule;
+    rule << "is not quasi-static: its inertial number at P0 is " << i0 << ", above "
+         << "max_inertial_number " << s.max_inertial_number << "; at most "
+         << s.strain_rate * s.max_inertial_number / i0 << " [1/t_s] at this P0_over_kn";
+    problems->push_back(Got(key + ".strain_rate", rule.str(), s.strain_rate));
   }
 }
 
@@ -181,6 +219,11 @@ std::vector<std::string> BiaxialDef::Validate() const {
       budget(s.period * std::max(1, s.cycles), key + ".period", "period x cycles", s.period);
     } else if (s.kind == StageKind::kHold) {
       budget(s.duration, key + ".duration", "the duration", s.duration);
+    } else if (s.kind == StageKind::kMonotonic) {
+      if (s.strain_rate > 0) {
+        budget(s.axial_strain / s.strain_rate, key + ".strain_rate",
+               "axial_strain / strain_rate", s.strain_rate);
+      }
     } else {
       budget(s.until.max_time, key + ".until.max_time", "max_time", s.until.max_time);
       budget(s.until.check_every, key + ".until.check_every", "check_every", s.until.check_every);
@@ -192,6 +235,8 @@ std::vector<std::string> BiaxialDef::Validate() const {
       require(s.cycles >= 1, key + ".cycles", "must be >= 1", s.cycles);
     } else if (s.kind == StageKind::kHold) {
       require(s.duration > 0, key + ".duration", "must be > 0", s.duration);
+    } else if (s.kind == StageKind::kMonotonic) {
+      ValidateMonotonic(s, key, p0_over_kn, dt, require, &p);
     } else {
       require(s.until.max_time > 0, key + ".until.max_time", "must be > 0", s.until.max_time);
       require(s.until.check_every >= dt, key + ".until.check_every",

@@ -96,7 +96,7 @@ struct PreparationDef {
   bool active() const { return friction > 0.0 || solid_fraction > 0.0; }
 };
 
-enum class StageKind { kCompression, kCyclic, kHold };
+enum class StageKind { kCompression, kCyclic, kHold, kMonotonic };
 std::string ToString(StageKind k);
 
 // One stage of the protocol: an ordered list of these is the test (STYLE Part 2 §2).
@@ -116,6 +116,16 @@ struct StageDef {
   double period = 2000.0;    // cyclic: t0 [t_s] of Eq. 11
   int cycles = 40;           // cyclic: number of cycles
   double duration = 100.0;   // hold: sigma_1 = sigma_2 = P0 for this long [t_s]
+  // monotonic: the top wall moves at a constant velocity, eps_a' = strain_rate of the box
+  // height at the stage start, until the axial strain reaches axial_strain; sigma_1 = P0 by the
+  // servo (docs/scenes.md, "Monotonic loading").
+  double strain_rate = 1.0e-6;  // axial strain rate eps_a' [1/t_s]
+  double axial_strain = 0.1;    // compression-positive axial strain at the end of the stage [-]
+  int samples = 1000;           // rows of timeseries.csv (and points analysed) over the stage
+  // The stage is quasi-static when the inertial number I = eps_a' d sqrt(rho / P) stays below
+  // this (dem/biaxial/monotonic_analysis.h): a rate whose I at P0 exceeds it is refused, and a
+  // run whose measured I exceeds it is warned about.
+  double max_inertial_number = 1.0e-3;
   // Time step of this stage [t_s]; 0 = numerics.dt. The state carries over unchanged (both
   // integrators keep unscaled derivatives), so a compression at one dt can be cycled at
   // another: `ratchet study convergence` uses it to give every dt rung the same packing.

@@ -31,8 +31,12 @@ static_assert(std::is_trivially_copyable_v<dem::EnergyLedger>);
 
 namespace {
 
-// Version 2: stage ends carry the preparation (friction, solid fraction, trials).
+// Version 2: stage ends carry the preparation (friction, solid fraction, trials). The monotonic
+// stages' state follows the world's, behind kMonotonicTag; a checkpoint written before they
+// existed ends with the world (and has none), so it still resumes.
 constexpr char kCheckpointMagic[8] = {'R', 'C', 'H', 'K', 'L', 'A', 'B', '2'};
+constexpr std::uint32_t kMonotonicTag = 0x4f4e4f4d;  // "MONO"
+static_assert(std::is_trivially_copyable_v<MonotonicPoint>);
 // A wall that has moved this far (relative to the initial box) has run away.
 constexpr double kRunawayShrink = 0.2;
 constexpr double kRunawayGrow = 5.0;
@@ -164,6 +168,7 @@ std::int64_t BiaxialTest::steps_remaining() const {
     const double dt = def_.StageDt(static_cast<std::size_t>(k));
     if (s.kind == StageKind::kCyclic) total = Steps(s.period, dt) * s.cycles;
     if (s.kind == StageKind::kHold) total = Steps(s.duration, dt);
+    if (s.kind == StageKind::kMonotonic) total = Steps(s.axial_strain / s.strain_rate, dt);
     n += k == stage_ ? std::max<std::int64_t>(0, total - stage_step_) : total;
   }
   return n;
@@ -195,6 +200,18 @@ SampleRow BiaxialTest::Measure() const {
   r.coordination = 2.0 * static_cast<double>(pairs) / static_cast<double>(world_->num_particles());
   r.solid_fraction = solid_area_ / (lx * ly);
   r.kinetic_energy = world_->Stored().Kinetic();
+  if (!done() && def_.stages[static_cast<std::size_t>(stage_)].kind == StageKind::kMonotonic &&
+      mono_h0_ > 0) {
+    // monotonic_analysis.h: strains from the stage start, 2D q and p, phi, I.
+    const StageDef& s = def_.stages[static_cast<std::size_t>(stage_)];
+    r.monotonic = true;
+    r.eps_a = (mono_h0_ - ly) / mono_h0_;
+    r.eps_v = r.eps_a + (mono_w0_ - lx) / mono_w0_;
+    r.q = r.sigma2 - r.sigma1;
+    r.p = 0.5 * (r.sigma1 + r.sigma2);
+    r.friction_angle = r.p > 0 ? std::asin(r.q / (2.0 * r.p)) * 180.0 / M_PI : kNaN;
+    r.inertial_number = InertialNumber(s.strain_rate, r.p * def_.p0_over_kn);
+  }
   return r;
 }
 
@@ -274,8 +291,14 @@ void BiaxialTest::CheckKineticGrowth() {
 void BiaxialTest::TakeSample(BiaxialObserver* obs) {
   CheckHealth();
   CheckKineticGrowth();
-  if (!obs) return;
+  const StageKind kind = def_.stages[static_cast<std::size_t>(stage_)].kind;
+  if (!obs && kind != StageKind::kMonotonic) return;
   SampleRow r = Measure();
+  if (r.monotonic) {
+    monotonic_.push_back({stage_, r.eps_a, r.eps_v, r.sigma1, r.q, r.p, r.friction_angle,
+                          r.inertial_number});
+  }
+  if (!obs) return;
   const StageDef& s = def_.stages[static_cast<std::size_t>(stage_)];
   if (s.kind == StageKind::kCyclic && stage_step_ > 0) {
     const std::int64_t spc = Steps(s.period, StageDt());
@@ -327,6 +350,7 @@ void BiaxialTest::EndStage(const std::string& how, BiaxialObserver* obs, const S
   stage_step_ = 0;
   stage_start_step_ = world_->step_count();
   if (!done()) UseStageDt();  // before the checkpoint below: it records the next stage's dt
+  UseStageWalls();
   if (obs) {
     obs->OnStageEnd(*this, e);
     obs->OnCheckpoint(*this);
@@ -536,6 +560,43 @@ bool BiaxialTest::RunHold(const StageDef& s, BiaxialObserver* obs) {
   return true;
 }
 
+bool BiaxialTest::RunMonotonic(const StageDef& s, BiaxialObserver* obs) {
+  const std::int64_t total = Steps(s.axial_strain / s.strain_rate, StageDt());
+  const std::int64_t stride = std::max<std::int64_t>(1, total / s.samples);
+  const std::int64_t every =
+      def_.output.checkpoint_every_cycles > 0 ? std::max<std::int64_t>(stride, total / 10) : 0;
+  if (stage_step_ == 0) {
+    mono_h0_ = Ly();
+    mono_w0_ = Lx();
+    // The top wall (s = -y_top, walls.h) moves inwards at eps_a' H0: s' > 0 compresses.
+    world_->SetWallVelocity(3, s.strain_rate / t_s_ * mono_h0_);
+    TakeSample(obs);
+  }
+  while (stage_step_ < total) {
+    ApplyTargets(1.0, 1.0);  // sigma_1 = P0; the top wall's applied force is not used
+    world_->Step();
+    ++stage_step_;
+    if (stage_step_ % stride == 0 || stage_step_ == total) {
+      TakeSample(obs);
+      if (obs && !obs->KeepGoing()) return false;
+      if (obs && every > 0 && stage_step_ % every == 0 && stage_step_ < total) {
+        obs->OnCheckpoint(*this);
+      }
+    }
+  }
+  std::ostringstream how;
+  how << "axial strain " << (mono_h0_ - Ly()) / mono_h0_ << " reached";
+  EndStage(how.str(), obs);
+  return true;
+}
+
+void BiaxialTest::UseStageWalls() {
+  const bool strain_controlled =
+      !done() && def_.stages[static_cast<std::size_t>(stage_)].kind == StageKind::kMonotonic;
+  world_->SetWallMotion(3, strain_controlled ? dem::WallMotion::kPrescribed
+                                             : dem::WallMotion::kMobile);
+}
+
 bool BiaxialTest::RunCyclic(const StageDef& s, BiaxialObserver* obs) {
   const std::int64_t spc = Steps(s.period, StageDt());  // steps per cycle (t0)
   const std::int64_t total = spc * s.cycles;
@@ -635,11 +696,13 @@ bool BiaxialTest::Run(BiaxialObserver* obs) {
   while (!done()) {
     const StageDef& s = def_.stages[static_cast<std::size_t>(stage_)];
     UseStageDt();
+    UseStageWalls();
     bool finished = false;
     switch (s.kind) {
       case StageKind::kCompression: finished = RunCompression(s, obs); break;
       case StageKind::kCyclic: finished = RunCyclic(s, obs); break;
       case StageKind::kHold: finished = RunHold(s, obs); break;
+      case StageKind::kMonotonic: finished = RunMonotonic(s, obs); break;
     }
     if (!finished) return false;
   }
@@ -668,6 +731,11 @@ void BiaxialTest::Save(std::ostream& out) const {
   }
   Put(out, *acc_);
   world_->Save(out);
+  Put(out, kMonotonicTag);
+  Put(out, mono_h0_);
+  Put(out, mono_w0_);
+  Put(out, static_cast<std::uint64_t>(monotonic_.size()));
+  for (const MonotonicPoint& m : monotonic_) Put(out, m);
 }
 
 void BiaxialTest::Restore(std::istream& in) {
@@ -699,7 +767,21 @@ void BiaxialTest::Restore(std::istream& in) {
   }
   Get(in, acc_.get());
   UseStageDt();  // the world was saved running the stage under way, at its dt
+  UseStageWalls();  // ... and with its wall motion
   world_->Restore(in);
+  mono_h0_ = mono_w0_ = 0;
+  monotonic_.clear();
+  if (in.peek() != std::char_traits<char>::eof()) {  // (none in an older checkpoint)
+    std::uint32_t tag = 0;
+    Get(in, &tag);
+    if (tag != kMonotonicTag) throw std::runtime_error("checkpoint: corrupt monotonic block");
+    Get(in, &mono_h0_);
+    Get(in, &mono_w0_);
+    Get(in, &n);
+    if (n > (std::uint64_t{1} << 32)) throw std::runtime_error("checkpoint: corrupt monotonic block");
+    monotonic_.resize(n);
+    for (MonotonicPoint& m : monotonic_) Get(in, &m);
+  }
   ke_ref_valid_ = false;
 }
 
@@ -711,6 +793,7 @@ std::uint64_t BiaxialTest::StateHash() const {
   h.Value(static_cast<std::uint64_t>(stage_));
   h.Value(static_cast<std::uint64_t>(stage_step_));
   h.Value(static_cast<std::uint64_t>(cycles_.size()));
+  h.Value(static_cast<std::uint64_t>(monotonic_.size()));
   return h.digest();
 }
 

@@ -1,7 +1,7 @@
 // The virtual biaxial test (paper Secs. III-IV; docs/design.md §§2-3): a sample of disks between four
 // walls, the right (sigma_1) and top (sigma_2) walls stress-controlled, run through an ordered
-// list of stages (isotropic compression to equilibrium, cyclic loading by Eq. 11, holds), with
-// the per-cycle measurements of docs/design.md §3.
+// list of stages (isotropic compression to equilibrium, cyclic loading by Eq. 11, holds,
+// strain-controlled monotonic loading), with the per-cycle measurements of docs/design.md §3.
 //
 // All times count in whole steps, so that stage ends, samples, the peak of sigma_2 and cycle
 // ends fall on the same steps in an interrupted-and-resumed run as in a straight one: the
@@ -22,6 +22,7 @@
 
 #include "dem/biaxial/definition.h"
 #include "dem/biaxial/cycle_analysis.h"
+#include "dem/biaxial/monotonic_analysis.h"
 #include "dem/biaxial/timeseries.h"
 #include "dem/world.h"
 
@@ -78,6 +79,8 @@ class BiaxialTest {
   const dem::World& world() const { return *world_; }
   const std::vector<CycleRecord>& cycles() const { return cycles_; }
   const std::vector<StageEnd>& stage_ends() const { return stage_ends_; }
+  // The samples of every monotonic stage so far, in order (monotonic_analysis.h).
+  const std::vector<MonotonicPoint>& monotonic_points() const { return monotonic_; }
   int current_stage() const { return stage_; }
   double time() const;  // [t_s] since the start of the run
   // Fraction of the protocol's steps done, with compression counted by its elapsed time.
@@ -133,6 +136,16 @@ class BiaxialTest {
   double SolidFraction() const;  // Phi now: disk area over box area [-]
   bool RunCyclic(const StageDef& s, BiaxialObserver* obs);
   bool RunHold(const StageDef& s, BiaxialObserver* obs);
+  // Strain-controlled loading: the top wall is prescribed (dem::WallMotion::kPrescribed) at the
+  // velocity eps_a' H0, H0 the box height at the stage start, for round(axial_strain /
+  // (strain_rate dt)) steps; sigma_1 = P0 by the servo. A sample every 1/samples of the steps,
+  // recorded as a MonotonicPoint; a checkpoint every tenth of the stage (unless
+  // output.checkpoint_every_cycles = 0: only at its end).
+  bool RunMonotonic(const StageDef& s, BiaxialObserver* obs);
+  // The top wall's motion for the stage under way: prescribed in a monotonic stage, else mobile
+  // (stress-controlled). Set whenever the stage changes and before a restore (the motion is
+  // part of the world's checkpoint fingerprint).
+  void UseStageWalls();
   // Ends the stage under way; `prep` carries a compression's preparation fields.
   void EndStage(const std::string& how, BiaxialObserver* obs, const StageEnd* prep = nullptr);
   void TakeSample(BiaxialObserver* obs);
@@ -159,6 +172,8 @@ class BiaxialTest {
   std::vector<CycleRecord> cycles_;
   std::vector<StageEnd> stage_ends_;
   std::unique_ptr<CycleAccumulator> acc_;
+  double mono_h0_ = 0, mono_w0_ = 0;  // the box at the start of the monotonic stage [m]
+  std::vector<MonotonicPoint> monotonic_;
   // --- not saved: the kinetic-growth guard's last check (re-taken after a restore)
   bool ke_ref_valid_ = false;
   double ke_ref_kinetic_ = 0, ke_ref_elastic_ = 0, ke_ref_work_ = 0, ke_ref_t_ = 0;

@@ -19,13 +19,23 @@ struct SampleRow {
   double kinetic_energy = 0;    // [J]
   double coordination = 0;      // mean contacts per grain (grain-grain)
   double solid_fraction = 0;    // grain area / box area
+  // The columns of a monotonic stage (dem/biaxial/monotonic_analysis.h); written empty in the
+  // rows of other stages (monotonic = false).
+  bool monotonic = false;
+  double eps_a = 0;             // axial strain since the stage start
+  double eps_v = 0;             // volumetric strain eps_a + eps_l since the stage start
+  double q = 0;                 // sigma2 - sigma1 [P0]
+  double p = 0;                 // (sigma1 + sigma2) / 2 [P0]
+  double friction_angle = 0;    // mobilised friction angle, sin phi = q / (2 p) [deg]
+  double inertial_number = 0;   // I = eps_a' d sqrt(rho / P) [-]
 };
 
 // Column names in the order of SampleRow's fields.
 inline const std::vector<std::string>& SampleRowColumns() {
   static const std::vector<std::string> kColumns = {
       "t", "stage", "cycle", "sigma1", "sigma2", "eps1", "eps2", "gamma", "sliding_fraction",
-      "kinetic_energy", "coordination", "solid_fraction"};
+      "kinetic_energy", "coordination", "solid_fraction", "eps_a", "eps_v", "q", "p",
+      "friction_angle", "inertial_number"};
   return kColumns;
 }
 
