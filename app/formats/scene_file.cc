@@ -83,8 +83,10 @@ biaxial::PreparationDef ReadPreparation(const YamlNode& n, biaxial::PreparationD
 
 biaxial::StageDef ReadStage(const YamlNode& n) {
   biaxial::StageDef s;
-  const std::string type = n.Enum("type", "", {"compression", "cyclic", "hold"});
-  if (!n.Has("type")) n.Error("missing required key 'type' (compression, cyclic or hold)");
+  const std::string type = n.Enum("type", "", {"compression", "cyclic", "hold", "monotonic"});
+  if (!n.Has("type")) {
+    n.Error("missing required key 'type' (compression, cyclic, hold or monotonic)");
+  }
   s.name = n.String("name", type);
   s.dt = n.Double("dt", 0.0, Range::AtLeast(0.0));  // [t_s]; 0 = numerics.dt
   if (type == "compression") {
@@ -98,6 +100,9 @@ biaxial::StageDef ReadStage(const YamlNode& n) {
   } else if (type == "hold") {
     s.kind = biaxial::StageKind::kHold;
     ReadKeys(n, schema::HoldKeys(), &s);
+  } else if (type == "monotonic") {
+    s.kind = biaxial::StageKind::kMonotonic;
+    ReadKeys(n, schema::MonotonicKeys(), &s);
   }
   n.Finish();
   return s;
@@ -258,6 +263,8 @@ void WriteStage(YAML::Emitter& e, const biaxial::StageDef& s) {
     }
   } else if (s.kind == biaxial::StageKind::kCyclic) {
     WriteKeys(e, schema::CyclicKeys(), s);
+  } else if (s.kind == biaxial::StageKind::kMonotonic) {
+    WriteKeys(e, schema::MonotonicKeys(), s);
   } else {
     WriteKeys(e, schema::HoldKeys(), s);
   }

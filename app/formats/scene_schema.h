@@ -178,6 +178,20 @@ inline const std::vector<Key<StageDef>>& HoldKeys() {
   return k;
 }
 
+// loading.stages[i] of type monotonic: (strain-controlled; docs/scenes.md, "Monotonic loading")
+inline const std::vector<Key<StageDef>>& MonotonicKeys() {
+  static const std::vector<Key<StageDef>> k = {
+      {"strain_rate", &StageDef::strain_rate, Range::Above(0.0),
+       "[1/t_s] axial strain rate of the top wall", true},
+      {"axial_strain", &StageDef::axial_strain, Range{0.0, 1.0, true, true},
+       "axial strain at the end of the stage", true},
+      {"samples", &StageDef::samples, Range::Between(20, 1e7), "rows of timeseries.csv over the stage"},
+      {"max_inertial_number", &StageDef::max_inertial_number, Range{0.0, 1.0, true, false},
+       "quasi-static bound on I = eps_a' d sqrt(rho / P)"},
+  };
+  return k;
+}
+
 // output:
 inline const std::vector<Key<OutputDef>>& OutputKeys() {
   static const std::vector<Key<OutputDef>> k = {
@@ -241,6 +255,7 @@ inline std::vector<std::string> TableKeyPaths() {
   add("loading.stages[].", CompressionKeys());
   add("loading.stages[].", CyclicKeys());
   add("loading.stages[].", HoldKeys());
+  add("loading.stages[].", MonotonicKeys());
   add("output.", OutputKeys());
   add("analysis.", AnalysisKeys());
   return out;

@@ -7,6 +7,7 @@ add_library(ratchet_run
   checkpoint_file.cc
   stop_signals.cc
   summary.cc
+  monotonic_summary.cc
   plots.cc
   field_outputs.cc
   vtk_series.cc

@@ -79,4 +79,33 @@ bool WriteRunPlots(const std::string& run_dir) {
   return true;
 }
 
+bool WriteMonotonicPlot(const std::string& run_dir,
+                        const std::vector<biaxial::MonotonicPoint>& points) {
+  if (!rio::GnuplotAvailable()) {
+    std::cerr << "ratchet: warning: gnuplot not found; no plots written\n";
+    return false;
+  }
+  try {
+    rio::PlotSeries q{"q = sigma_2 - sigma_1", {}, {}, "lines", false};
+    rio::PlotSeries v{"eps_v (right axis)", {}, {}, "lines", true};
+    for (const biaxial::MonotonicPoint& p : points) {
+      q.x.push_back(p.eps_a);
+      q.y.push_back(p.q);
+      v.x.push_back(p.eps_a);
+      v.y.push_back(p.eps_v);
+    }
+    rio::PlotSpec spec;
+    spec.title = "Monotonic loading: deviator and volumetric strain";
+    spec.x_label = "axial strain eps_a";
+    spec.y_label = "q / P_0";
+    spec.y2_label = "eps_v = eps_a + eps_l (compression positive)";
+    spec.series = {q, v};
+    rio::WritePlot(spec, (fs::path(run_dir) / "monotonic.png").string());
+  } catch (const std::exception& e) {
+    std::cerr << "ratchet: warning: plots not written: " << e.what() << '\n';
+    return false;
+  }
+  return true;
+}
+
 }  // namespace app

@@ -68,13 +68,17 @@ TimeseriesWriter::~TimeseriesWriter() {
 }
 
 void TimeseriesWriter::Append(const biaxial::SampleRow& r) {
-  const std::string line =
-      rio::CsvLine({FormatDouble(r.t), std::to_string(r.stage), std::to_string(r.cycle),
-                    FormatDouble(r.sigma1), FormatDouble(r.sigma2), FormatDouble(r.eps1),
-                    FormatDouble(r.eps2), FormatDouble(r.gamma), FormatDouble(r.sliding_fraction),
-                    FormatDouble(r.kinetic_energy), FormatDouble(r.coordination),
-                    FormatDouble(r.solid_fraction)}) +
-      "\n";
+  std::vector<std::string> cells = {
+      FormatDouble(r.t), std::to_string(r.stage), std::to_string(r.cycle),
+      FormatDouble(r.sigma1), FormatDouble(r.sigma2), FormatDouble(r.eps1),
+      FormatDouble(r.eps2), FormatDouble(r.gamma), FormatDouble(r.sliding_fraction),
+      FormatDouble(r.kinetic_energy), FormatDouble(r.coordination),
+      FormatDouble(r.solid_fraction)};
+  // The monotonic stage's columns: empty in the rows of other stages (not applicable there).
+  for (double x : {r.eps_a, r.eps_v, r.q, r.p, r.friction_angle, r.inertial_number}) {
+    cells.push_back(r.monotonic ? FormatDouble(x) : std::string());
+  }
+  const std::string line = rio::CsvLine(cells) + "\n";
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0) {
     throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
   }

@@ -26,6 +26,7 @@
 #include "app/run/run_lock.h"
 #include "app/run/plots.h"
 #include "app/run/summary.h"
+#include "app/run/monotonic_summary.h"
 #include "app/formats/scene_file.h"
 #include "app/run/stop_signals.h"
 #include "dem/biaxial/driver.h"
@@ -290,6 +291,7 @@ RunFacts FactsOf(const biaxial::BiaxialTest& test, const RunWriter& writer, cons
   facts.wall_time_s = writer.WallTime();
   facts.particles = static_cast<int>(test.world().num_particles());
   facts.solid_fraction_start = test.CyclingStartSolidFraction();
+  facts.monotonic = biaxial::AnalyseMonotonic(biaxial::LastMonotonicStage(test.monotonic_points()));
   const auto& ends = test.stage_ends();
   for (std::size_t i = 0; i < ends.size(); ++i) {
     const biaxial::StageEnd& e = ends[i];
@@ -313,6 +315,11 @@ RunFacts FactsOf(const biaxial::BiaxialTest& test, const RunWriter& writer, cons
       std::cerr << "ratchet: warning: " << out_dir << ": " << w << '\n';
     }
   }
+  const std::string inertial = InertialWarning(def, facts.monotonic);
+  if (!inertial.empty()) {
+    facts.warnings.push_back(inertial);
+    std::cerr << "ratchet: warning: " << out_dir << ": " << inertial << '\n';
+  }
   return facts;
 }
 
@@ -324,6 +331,9 @@ void WriteResults(const biaxial::BiaxialDef& def, const biaxial::BiaxialTest& te
   rio::WriteFileAtomically((dir / "cycles.csv").string(), CyclesCsv(test.cycles()));
   std::string summary = SummaryYaml(def, test.cycles(), facts, &outcome->unmeasured);
   if (def.output.plots) WriteRunPlots(opt.out_dir);
+  if (def.output.plots && facts.monotonic.stage >= 0) {
+    WriteMonotonicPlot(opt.out_dir, biaxial::LastMonotonicStage(test.monotonic_points()));
+  }
   if (!test.cycles().empty()) {
     std::string failure;
     summary = FitOwnRun(opt.out_dir, summary, &failure);

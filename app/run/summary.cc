@@ -7,6 +7,7 @@
 
 #include "app/io/version.h"
 #include "app/io/csv.h"
+#include "app/run/monotonic_summary.h"
 
 namespace app {
 
@@ -211,14 +212,20 @@ std::string SummaryYaml(const biaxial::BiaxialDef& def,
   const biaxial::StageDef* cyclic = nullptr;
   if (!sc.empty()) cyclic = &def.stages[static_cast<std::size_t>(sc.front().stage)];
 
+  // The cyclic results of a scene without a cyclic stage are null with their reason, but the run
+  // is not incomplete for them: it was not asked to cycle.
+  const bool asked_to_cycle =
+      std::any_of(def.stages.begin(), def.stages.end(),
+                  [](const biaxial::StageDef& s) { return s.kind == biaxial::StageKind::kCyclic; });
   YAML::Emitter e;
-  Emit emit(e, WhyUnmeasured(ss, cyclic != nullptr), unmeasured);
+  Emit emit(e, WhyUnmeasured(ss, cyclic != nullptr), asked_to_cycle ? unmeasured : nullptr);
   e << YAML::BeginMap;
   RunBlock(e, def, cycles.size(), facts);
   LoadingBlock(e, emit, def, cyclic, facts);
   ResultBlocks(e, emit, ss, def.P0Pascal() / 1000.0);
   e << YAML::Key << "hysteresis" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::EndMap;
   CheckBlocks(e, emit, ss, sc);
+  if (facts.monotonic.stage >= 0) WriteMonotonicBlock(e, def, facts.monotonic, unmeasured);
   e << YAML::Key << "stages" << YAML::Value << YAML::BeginSeq;
   for (const auto& s : facts.stage_lines) e << s;
   e << YAML::EndSeq;

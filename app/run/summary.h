@@ -9,6 +9,7 @@
 
 #include "dem/biaxial/definition.h"
 #include "dem/biaxial/cycle_analysis.h"
+#include "dem/biaxial/monotonic_analysis.h"
 
 namespace app {
 
@@ -21,6 +22,8 @@ struct RunFacts {
   double solid_fraction_start = biaxial::kNaN;  // Phi at the start of cyclic loading [-]
   double preparation_friction = 0.0;        // mu_p of a prepared compression; 0 = none
   int preparation_trials = 0;               // trial compressions of a solid-fraction search
+  // The last monotonic stage's results (stage < 0: none ran): the `monotonic` block.
+  biaxial::MonotonicResult monotonic;
 };
 
 // The steady-state analysis of the last cyclic stage of `cycles` (empty when none ran).

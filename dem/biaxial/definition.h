@@ -121,7 +121,9 @@ struct StageDef {
   // servo (docs/scenes.md, "Monotonic loading").
   double strain_rate = 1.0e-6;  // axial strain rate eps_a' [1/t_s]
   double axial_strain = 0.1;    // compression-positive axial strain at the end of the stage [-]
-  int samples = 1000;           // rows of timeseries.csv (and points analysed) over the stage
+  // rows of timeseries.csv (and points analysed) over the stage, evenly spaced, plus samples/10
+  // over its first hundredth (for the initial tangent modulus)
+  int samples = 1000;
   // The stage is quasi-static when the inertial number I = eps_a' d sqrt(rho / P) stays below
   // this (dem/biaxial/monotonic_analysis.h): a rate whose I at P0 exceeds it is refused, and a
   // run whose measured I exceeds it is warned about.

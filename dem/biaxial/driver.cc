@@ -61,6 +61,20 @@ std::int64_t Steps(double duration_ts, double dt_ts) {
   return std::max<std::int64_t>(1, std::llround(n));
 }
 
+// The steps of a monotonic stage: the wall's velocity rises linearly from 0 over `ramp` steps (a
+// hundredth of the stage, even), and the stage lasts ramp / 2 steps longer than
+// axial_strain / (strain_rate dt), so that the displacement is the same.
+struct MonotonicSteps {
+  std::int64_t ramp = 0, total = 0;
+};
+MonotonicSteps StepsOf(const StageDef& s, double dt) {
+  const std::int64_t plain = Steps(s.axial_strain / s.strain_rate, dt);
+  MonotonicSteps m;
+  m.ramp = 2 * (plain / 200);
+  m.total = plain + m.ramp / 2;
+  return m;
+}
+
 template <typename T>
 void Put(std::ostream& out, const T& v) {
   static_assert(std::is_trivially_copyable_v<T>);
@@ -168,7 +182,7 @@ std::int64_t BiaxialTest::steps_remaining() const {
     const double dt = def_.StageDt(static_cast<std::size_t>(k));
     if (s.kind == StageKind::kCyclic) total = Steps(s.period, dt) * s.cycles;
     if (s.kind == StageKind::kHold) total = Steps(s.duration, dt);
-    if (s.kind == StageKind::kMonotonic) total = Steps(s.axial_strain / s.strain_rate, dt);
+    if (s.kind == StageKind::kMonotonic) total = StepsOf(s, dt).total;
     n += k == stage_ ? std::max<std::int64_t>(0, total - stage_step_) : total;
   }
   return n;
@@ -561,22 +575,33 @@ bool BiaxialTest::RunHold(const StageDef& s, BiaxialObserver* obs) {
 }
 
 bool BiaxialTest::RunMonotonic(const StageDef& s, BiaxialObserver* obs) {
-  const std::int64_t total = Steps(s.axial_strain / s.strain_rate, StageDt());
+  const MonotonicSteps steps = StepsOf(s, StageDt());
+  const std::int64_t total = steps.total;
   const std::int64_t stride = std::max<std::int64_t>(1, total / s.samples);
+  // Ten times denser over the first hundredth of the stage: the initial tangent modulus is read
+  // where q has risen by 20 % of its largest value, often within a few evenly spaced samples.
+  const std::int64_t fine = std::max<std::int64_t>(1, stride / 10), fine_end = total / 100;
   const std::int64_t every =
       def_.output.checkpoint_every_cycles > 0 ? std::max<std::int64_t>(stride, total / 10) : 0;
   if (stage_step_ == 0) {
     mono_h0_ = Ly();
     mono_w0_ = Lx();
-    // The top wall (s = -y_top, walls.h) moves inwards at eps_a' H0: s' > 0 compresses.
-    world_->SetWallVelocity(3, s.strain_rate / t_s_ * mono_h0_);
     TakeSample(obs);
   }
+  // The top wall (s = -y_top, walls.h) moves inwards at eps_a' H0 (s' > 0 compresses), reached
+  // linearly over the ramp: a velocity step would hit the packing (a stress wave of ~0.2 P0 at
+  // I = 1e-3 on 64 disks) and spoil the initial modulus.
+  const double velocity = s.strain_rate / t_s_ * mono_h0_;
   while (stage_step_ < total) {
+    const double f = stage_step_ < steps.ramp
+                         ? (static_cast<double>(stage_step_) + 0.5) / static_cast<double>(steps.ramp)
+                         : 1.0;
+    world_->SetWallVelocity(3, f * velocity);
     ApplyTargets(1.0, 1.0);  // sigma_1 = P0; the top wall's applied force is not used
     world_->Step();
     ++stage_step_;
-    if (stage_step_ % stride == 0 || stage_step_ == total) {
+    if (stage_step_ % stride == 0 || stage_step_ == total ||
+        (stage_step_ <= fine_end && stage_step_ % fine == 0)) {
       TakeSample(obs);
       if (obs && !obs->KeepGoing()) return false;
       if (obs && every > 0 && stage_step_ % every == 0 && stage_step_ < total) {

@@ -137,9 +137,10 @@ class BiaxialTest {
   bool RunCyclic(const StageDef& s, BiaxialObserver* obs);
   bool RunHold(const StageDef& s, BiaxialObserver* obs);
   // Strain-controlled loading: the top wall is prescribed (dem::WallMotion::kPrescribed) at the
-  // velocity eps_a' H0, H0 the box height at the stage start, for round(axial_strain /
-  // (strain_rate dt)) steps; sigma_1 = P0 by the servo. A sample every 1/samples of the steps,
-  // recorded as a MonotonicPoint; a checkpoint every tenth of the stage (unless
+  // velocity eps_a' H0, H0 the box height at the stage start, reached linearly over the first
+  // hundredth of the stage, until the axial strain is axial_strain; sigma_1 = P0 by the servo. A sample every 1/samples of the steps
+  // (ten times denser over the first hundredth), recorded as a MonotonicPoint; a checkpoint
+  // every tenth of the stage (unless
   // output.checkpoint_every_cycles = 0: only at its end).
   bool RunMonotonic(const StageDef& s, BiaxialObserver* obs);
   // The top wall's motion for the stage under way: prescribed in a monotonic stage, else mobile

@@ -13,6 +13,8 @@ constexpr double kFinalWindow = 0.2;     // the last fifth of the axial strain
 constexpr double kPeakHalfWindow = 0.05;  // +- 5 % of the stage's axial strain about the peak
 constexpr double kInitialFraction = 0.2;  // initial modulus: up to 20 % of the largest q - q0
 constexpr double kSteadyRelative = 0.02;  // a change below 2 % of the mean is no change
+constexpr double kSmoothHalfWidth = 0.025;  // running mean over +- 2.5 % of the axial strain
+constexpr int kBlocks = 5;                 // the final window's trend from 5 block means
 
 std::string Num(double x) {
   std::ostringstream s;
@@ -80,18 +82,30 @@ MonotonicResult AnalyseMonotonic(const std::vector<MonotonicPoint>& pts) {
     r.sigma1_error_max = std::max(r.sigma1_error_max, std::fabs(p.sigma1 - 1.0));
   }
 
-  // The final window and whether phi still changes across it.
+  // The final window and whether phi still changes across it: the least-squares slope of the
+  // means of kBlocks consecutive blocks of its samples, so that its error reflects fluctuations
+  // that last many samples (a small sample's rearrangements), not only sample-to-sample noise.
   r.final_window_from = (1.0 - kFinalWindow) * r.axial_strain;
   std::size_t window_first = pts.size() - 1;
   while (window_first > 0 && pts[window_first - 1].eps_a >= r.final_window_from) --window_first;
-  std::vector<double> we, wphi;
-  for (std::size_t k = window_first; k < pts.size(); ++k) {
-    we.push_back(pts[k].eps_a);
-    wphi.push_back(pts[k].friction_angle);
+  const std::size_t in_window = pts.size() - window_first;
+  std::vector<double> we, wphi;  // block means
+  if (in_window >= 3 * static_cast<std::size_t>(kBlocks)) {
+    for (int b = 0; b < kBlocks; ++b) {
+      const std::size_t from = window_first + in_window * static_cast<std::size_t>(b) / kBlocks;
+      const std::size_t to = window_first + in_window * static_cast<std::size_t>(b + 1) / kBlocks;
+      double e = 0, f = 0;
+      for (std::size_t k = from; k < to; ++k) {
+        e += pts[k].eps_a;
+        f += pts[k].friction_angle;
+      }
+      we.push_back(e / static_cast<double>(to - from));
+      wphi.push_back(f / static_cast<double>(to - from));
+    }
   }
   const Estimate slope = LinearSlope(we, wphi);
   const Estimate mean = MeanWithError(wphi);
-  const double width = we.back() - we.front();
+  const double width = pts.back().eps_a - pts[window_first].eps_a;
   r.final_window_change = {slope.value * width, slope.stderr_ * width};
   const double change = r.final_window_change.value;
   r.final_window_steady =
@@ -99,9 +113,11 @@ MonotonicResult AnalyseMonotonic(const std::vector<MonotonicPoint>& pts) {
       std::fabs(change) <= std::max(2.0 * r.final_window_change.stderr_,
                                     kSteadyRelative * std::fabs(mean.value));
   const std::string window_text = "over the last fifth of the axial strain (eps_a " +
-                                  Num(we.front()) + " to " + Num(we.back()) + ")";
+                                  Num(pts[window_first].eps_a) + " to " +
+                                  Num(pts.back().eps_a) + ")";
   if (!std::isfinite(change)) {
-    r.residual_reason = "fewer than 3 samples " + window_text + ": raise samples";
+    r.residual_reason = "fewer than " + std::to_string(3 * kBlocks) + " samples " + window_text +
+                        ": raise samples";
   } else if (!r.final_window_steady) {
     r.residual_reason = "phi still " + std::string(change > 0 ? "rises" : "falls") + " by " +
                         Num(change) + " deg " + window_text +
@@ -110,10 +126,32 @@ MonotonicResult AnalyseMonotonic(const std::vector<MonotonicPoint>& pts) {
     r.friction_angle_residual = mean;
   }
 
-  // The peak: the largest phi, unless it lies in a final window that still rises.
+  // The peak: the largest phi of the running mean over +- kSmoothHalfWidth of the axial strain
+  // (a laboratory curve is smooth; a few hundred grains fluctuate), unless it lies in a final
+  // window that still rises.
+  const double half_width = kSmoothHalfWidth * r.axial_strain;
+  std::vector<double> phi_smooth(pts.size()), q_smooth(pts.size());
+  {
+    std::size_t lo = 0, hi = 0;
+    double sum_phi = 0, sum_q = 0;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      while (hi < pts.size() && pts[hi].eps_a <= pts[k].eps_a + half_width) {
+        sum_phi += pts[hi].friction_angle;
+        sum_q += pts[hi].q;
+        ++hi;
+      }
+      while (pts[lo].eps_a < pts[k].eps_a - half_width) {
+        sum_phi -= pts[lo].friction_angle;
+        sum_q -= pts[lo].q;
+        ++lo;
+      }
+      phi_smooth[k] = sum_phi / static_cast<double>(hi - lo);
+      q_smooth[k] = sum_q / static_cast<double>(hi - lo);
+    }
+  }
   std::size_t kp = 0;
   for (std::size_t k = 1; k < pts.size(); ++k) {
-    if (pts[k].friction_angle > pts[kp].friction_angle) kp = k;
+    if (phi_smooth[k] > phi_smooth[kp]) kp = k;
   }
   const bool still_rising = std::isfinite(change) && change > 0 && !r.final_window_steady;
   if (kp >= window_first && (still_rising || !std::isfinite(change))) {
@@ -123,9 +161,9 @@ MonotonicResult AnalyseMonotonic(const std::vector<MonotonicPoint>& pts) {
                                   : ", in the last fifth of the axial strain") +
                     "; raise axial_strain";
   } else {
-    r.friction_angle_peak = pts[kp].friction_angle;
+    r.friction_angle_peak = phi_smooth[kp];
     r.axial_strain_at_peak = pts[kp].eps_a;
-    r.q_peak = pts[kp].q;
+    r.q_peak = q_smooth[kp];
   }
 
   // E50: the secant to half the peak deviator increment.
@@ -136,7 +174,7 @@ MonotonicResult AnalyseMonotonic(const std::vector<MonotonicPoint>& pts) {
     r.E50_reason = "the deviator did not rise above its value at the stage start";
   } else {
     const double half = 0.5 * (r.q_peak - q0);
-    for (std::size_t k = 1; k <= kp; ++k) {
+    for (std::size_t k = 1; k < pts.size(); ++k) {
       const double a = pts[k - 1].q - q0, b = pts[k].q - q0;
       if (b < half) continue;
       const double f = b > a ? (half - a) / (b - a) : 1.0;

@@ -50,16 +50,19 @@ struct MonotonicResult {
   double axial_strain = kNaN;          // reached at the end of the stage [-]
   // The final window: the samples of the last fifth of the axial strain, eps_a >= 0.8 eps_end.
   double final_window_from = kNaN;     // eps_a where it starts [-]
-  // Change of phi across the final window by least squares [deg] (its slope x its width), and
-  // whether that change is significant: |change| > max(2 standard errors, 2 % of the mean).
+  // Change of phi across the final window [deg]: the least-squares slope of the means of five
+  // consecutive blocks of its samples times its width, and whether the window is steady:
+  // |change| <= max(2 standard errors, 2 % of the mean).
   Estimate final_window_change;
   bool final_window_steady = false;
-  // Peak: the largest phi of the samples; none when it lies in a final window that still rises.
+  // Peak: the largest phi of the running mean of phi over eps_a +- 2.5 % of the stage's axial
+  // strain (the first, if several); none when it lies in a final window that still rises.
   double friction_angle_peak = kNaN;   // [deg]
   double axial_strain_at_peak = kNaN;  // [-]
-  double q_peak = kNaN;                // deviator at the peak [P0]
+  double q_peak = kNaN;                // running mean of q there [P0]
   std::string peak_reason;
-  // Residual: the mean phi over a steady final window, standard error of the mean.
+  // Residual: the mean phi over a steady final window, with the standard error of its five
+  // block means.
   Estimate friction_angle_residual;    // [deg]
   std::string residual_reason;
   // Secant modulus to half the peak deviator increment: E50 = (dq_peak / 2) / eps_50 [P0].

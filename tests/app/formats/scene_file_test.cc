@@ -130,6 +130,37 @@ TEST(SceneYaml, PhysicsChecksPointAtTheKey) {
               HasSubstr("scene.yaml:3:31: loading.stages[0].dt: must be >= 0, got -1"));
 }
 
+TEST(SceneYaml, AMonotonicStageIsReadAndItsBadKeysNamed) {
+  const biaxial::BiaxialDef d = ParseScene(
+      "loading:\n  stages:\n    - type: compression\n    - type: monotonic\n"
+      "      strain_rate: 2e-6\n      axial_strain: 0.05\n      samples: 500\n",
+      "scene.yaml");
+  ASSERT_EQ(d.stages.size(), 2u);
+  EXPECT_EQ(d.stages[1].kind, biaxial::StageKind::kMonotonic);
+  EXPECT_EQ(d.stages[1].name, "monotonic");
+  EXPECT_EQ(d.stages[1].strain_rate, 2e-6);
+  EXPECT_EQ(d.stages[1].axial_strain, 0.05);
+  EXPECT_EQ(d.stages[1].samples, 500);
+  EXPECT_EQ(d.stages[1].max_inertial_number, 1e-3);  // the default
+  EXPECT_EQ(ResolvedSceneYaml(ParseScene(ResolvedSceneYaml(d), "resolved")), ResolvedSceneYaml(d));
+  // A misspelt key, a missing required one, a value out of range, each at its line.
+  EXPECT_THAT(ErrorOf("loading:\n  stages:\n    - {type: monotonic, strain_rat: 1e-6, "
+                      "axial_strain: 0.1}\n"),
+              HasSubstr("loading.stages[0]: missing required key 'strain_rate'"));
+  EXPECT_THAT(ErrorOf("loading:\n  stages:\n    - {type: monotonic, strain_rat: 1e-6, "
+                      "axial_strain: 0.1}\n"),
+              HasSubstr("scene.yaml:3:25: loading.stages[0]: unknown key 'strain_rat' (did you mean "
+                        "'strain_rate'?)"));
+  EXPECT_THAT(ErrorOf("loading:\n  stages:\n    - type: monotonic\n      strain_rate: 1e-6\n"
+                      "      axial_strain: 1.5\n"),
+              HasSubstr("scene.yaml:5:21: loading.stages[0].axial_strain: must be in (0, 1), got 1.5"));
+  // A rate that is not quasi-static is refused at its key (docs/scenes.md, Monotonic loading).
+  EXPECT_THAT(ErrorOf("loading:\n  stages:\n    - type: compression\n    - type: monotonic\n"
+                      "      strain_rate: 1e-4\n      axial_strain: 0.1\n"),
+              HasSubstr("scene.yaml:5:20: loading.stages[1].strain_rate: is not quasi-static: its "
+                        "inertial number at P0 is 0.0112838"));
+}
+
 // --- the schema (app/formats/scene_schema.h): reader, writer and docs against one list ---
 
 // A scene that has every optional part: a particle file, a compression that searches a solid
@@ -149,6 +180,10 @@ biaxial::BiaxialDef EveryPart() {
   hold.name = "rest";
   hold.dt = 0.025;
   d.stages.push_back(hold);
+  biaxial::StageDef monotonic;
+  monotonic.kind = biaxial::StageKind::kMonotonic;
+  monotonic.name = "shear";
+  d.stages.push_back(monotonic);
   return d;
 }
 
@@ -252,6 +287,8 @@ TEST(SceneSchema, EveryTableKeyIsReadIntoItsOwnField) {
                           "cyclic");
   ExpectEachKeyRoundTrips(s::HoldKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.stages[3]; },
                           "hold");
+  ExpectEachKeyRoundTrips(
+      s::MonotonicKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.stages[4]; }, "monotonic");
   ExpectEachKeyRoundTrips(s::OutputKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.output; },
                           "output");
   ExpectEachKeyRoundTrips(s::AnalysisKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.analysis; },

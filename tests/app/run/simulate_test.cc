@@ -5,6 +5,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -131,6 +132,76 @@ TEST(Simulate, ResumeAfterAStopIsIdenticalToAStraightRun) {
   ExpectSameResults(StraightRun(), d);
   // Resuming a finished run does nothing.
   EXPECT_TRUE(Simulate(ParseScene(kScene, "scene"), o).already_done);
+}
+
+// A monotonic stage (docs/scenes.md, "Monotonic loading"): its columns in timeseries.csv (empty
+// in the compression's rows), the `monotonic` block of summary.yaml with a value or a reason for
+// every result, monotonic.png, and a resume from inside the stage identical to a straight run.
+constexpr char kMonotonicScene[] = R"(
+name: monotonic-test
+sample: {particles: 64}
+loading:
+  stages:
+    - type: compression
+    - {type: monotonic, strain_rate: 8e-6, axial_strain: 0.02, samples: 200}
+output: {plots: false}
+)";
+
+TEST(Simulate, AMonotonicRunWritesItsColumnsAndSummaryAndResumesIdentically) {
+  SimulateOptions o;
+  o.out_dir = Dir("monotonic_straight");
+  o.quiet = true;
+  const SimulateOutcome straight = Simulate(ParseScene(kMonotonicScene, "scene"), o);
+  ASSERT_TRUE(straight.completed);
+  std::istringstream ts(Read(o.out_dir + "/timeseries.csv"));
+  std::string header, first, line, last;
+  std::getline(ts, header);
+  std::getline(ts, first);
+  while (std::getline(ts, line)) last = line;
+  EXPECT_THAT(header, HasSubstr("solid_fraction,eps_a,eps_v,q,p,friction_angle,inertial_number"));
+  EXPECT_THAT(first, ::testing::EndsWith(",,,,,,"));  // a compression row
+  EXPECT_EQ(std::count(last.begin(), last.end(), ','), 17);
+  EXPECT_THAT(last, ::testing::Not(::testing::EndsWith(",")));
+  const std::string summary = Read(o.out_dir + "/summary.yaml");
+  const YAML::Node root = YAML::Load(summary);
+  const YAML::Node m = root["monotonic"];
+  ASSERT_TRUE(m.IsMap()) << summary;
+  EXPECT_NEAR(m["axial_strain"].as<double>(), 0.02, 1e-9);
+  // 50,250 steps (a ramp of 500 adds 250): every 251 steps, the end, and every 25 up to 502.
+  EXPECT_EQ(m["samples"].as<int>(), 1 + 200 + 1 + 20);
+  EXPECT_LT(m["inertial_number_max"].as<double>(), 1e-3);
+  EXPECT_EQ(m["max_inertial_number"].as<double>(), 1e-3);
+  for (const char* key : {"friction_angle_peak", "axial_strain_at_peak", "q_peak", "E50"}) {
+    ASSERT_TRUE(m[key].IsDefined()) << key;
+    if (m[key].IsNull()) {
+      EXPECT_TRUE(m[std::string(key) + "_reason"].IsDefined()) << key;
+    }
+  }
+  for (const char* key : {"friction_angle_residual", "initial_modulus", "dilatancy_angle_peak",
+                          "dilatancy_angle_residual"}) {
+    ASSERT_TRUE(m[key].IsMap()) << key;
+    if (m[key]["value"].IsNull()) {
+      EXPECT_TRUE(m[key]["reason"].IsDefined()) << key;
+    }
+  }
+  // A random packing at mu = 0.1: a friction angle of the order of 15 deg (docs/scenes.md).
+  if (!m["friction_angle_peak"].IsNull()) {
+    EXPECT_GT(m["friction_angle_peak"].as<double>(), 5.0);
+    EXPECT_LT(m["friction_angle_peak"].as<double>(), 35.0);
+  }
+  EXPECT_GT(m["initial_modulus"]["value"].as<double>(), 0.0);
+  // The scene does not cycle: the cyclic results are null, but not counted as unmeasured.
+  for (const std::string& u : straight.unmeasured) EXPECT_EQ(u.rfind("monotonic.", 0), 0u) << u;
+
+  // Stopped inside the stage (compression end, then two tenths of it) and resumed.
+  SimulateOptions r = o;
+  r.out_dir = Dir("monotonic_resumed");
+  r.stop_after_checkpoints = 3;
+  EXPECT_FALSE(Simulate(ParseScene(kMonotonicScene, "scene"), r).completed);
+  r.stop_after_checkpoints = 0;
+  r.resume = true;
+  EXPECT_TRUE(Simulate(ParseScene(kMonotonicScene, "scene"), r).completed);
+  ExpectSameResults(o.out_dir, r.out_dir);
 }
 
 TEST(Simulate, ResumeRefusesADifferentScene) {

@@ -35,20 +35,23 @@ std::vector<MonotonicPoint> Curve(const std::function<double(double)>& q,
 double AngleOf(double q) { return std::asin(q / (2.0 + q)) * kDeg; }
 
 TEST(MonotonicAnalysis, APeakThenSofteningToAResidualStateIsMeasuredExactly) {
-  // q rises linearly (E = 100 P0) to 2 P0 at eps_a = 0.02, falls linearly to 1.2 P0 at 0.05,
-  // then stays; eps_v = -s gamma (sin psi = s) up to 0.05, then constant (critical state).
+  // q rises linearly (E = 100 P0) to 2 P0 at eps_a = 0.02, stays there to 0.03 (wider than the
+  // running mean's +- 0.0025, so the smoothed peak is exact), falls linearly to 1.2 P0 at 0.06,
+  // then stays; eps_v = -s gamma (sin psi = s) up to 0.06, then constant (critical state).
   const double E = 100, s = 0.3;
   auto q = [&](double e) {
     if (e <= 0.02) return E * e;
-    if (e <= 0.05) return 2.0 - 0.8 * (e - 0.02) / 0.03;
+    if (e <= 0.03) return 2.0;
+    if (e <= 0.06) return 2.0 - 0.8 * (e - 0.03) / 0.03;
     return 1.2;
   };
   // gamma = 2 eps_a - eps_v and eps_v = -s gamma give eps_v = -2 s eps_a / (1 - s).
-  auto ev = [&](double e) { return -2.0 * s * std::min(e, 0.05) / (1.0 - s); };
+  auto ev = [&](double e) { return -2.0 * s * std::min(e, 0.06) / (1.0 - s); };
   const MonotonicResult r = AnalyseMonotonic(Curve(q, ev));
   EXPECT_EQ(r.stage, 1);
   EXPECT_NEAR(r.friction_angle_peak, AngleOf(2.0), 1e-9) << r.peak_reason;
-  EXPECT_NEAR(r.axial_strain_at_peak, 0.02, 1e-12);
+  EXPECT_GE(r.axial_strain_at_peak, 0.0225 - 1e-12);  // on the plateau, inside the smoothing
+  EXPECT_LE(r.axial_strain_at_peak, 0.0275 + 1e-12);
   EXPECT_NEAR(r.q_peak, 2.0, 1e-9);
   EXPECT_TRUE(r.final_window_steady);
   EXPECT_NEAR(r.friction_angle_residual.value, AngleOf(1.2), 1e-9) << r.residual_reason;
@@ -88,17 +91,20 @@ TEST(MonotonicAnalysis, ACurveStillRisingAtTheEndHasNoPeakAndNoResidual) {
 }
 
 TEST(MonotonicAnalysis, ANoisyPlateauHasAPeakAndAResidual) {
-  // Fast hardening to 1.5 P0, then fluctuations of +- 0.01 P0 (as a small sample gives).
+  // Fast hardening to 1.5 P0, then fluctuations of +- 0.01 P0 from sample to sample and of
+  // +- 0.05 P0 over a few per mille of strain (as a small sample's rearrangements give): the
+  // running mean and the block means see through both.
   auto q = [](double e) {
-    return 1.5 * (1.0 - std::exp(-e / 0.004)) + 0.01 * std::sin(e * 1.7e4);
+    return 1.5 * (1.0 - std::exp(-e / 0.004)) + 0.01 * std::sin(e * 1.7e4) +
+           0.05 * std::sin(e * 2.3e3);
   };
   auto ev = [](double) { return 0.0; };
   const MonotonicResult r = AnalyseMonotonic(Curve(q, ev));
   ASSERT_TRUE(std::isfinite(r.friction_angle_peak)) << r.peak_reason;
-  EXPECT_NEAR(r.friction_angle_peak, AngleOf(1.51), 0.05);
+  EXPECT_NEAR(r.friction_angle_peak, AngleOf(1.5), 0.3);
   EXPECT_TRUE(r.final_window_steady);
-  EXPECT_NEAR(r.friction_angle_residual.value, AngleOf(1.5), 0.05) << r.residual_reason;
-  EXPECT_LT(r.friction_angle_residual.stderr_, 0.05);
+  EXPECT_NEAR(r.friction_angle_residual.value, AngleOf(1.5), 0.3) << r.residual_reason;
+  EXPECT_LT(r.friction_angle_residual.stderr_, 0.3);
   EXPECT_NEAR(r.dilatancy_angle_residual.value, 0.0, 1e-9);
 }
 
