@@ -582,7 +582,9 @@ bool BiaxialTest::RunMonotonic(const StageDef& s, BiaxialObserver* obs) {
   // where q has risen by 20 % of its largest value, often within a few evenly spaced samples.
   const std::int64_t fine = std::max<std::int64_t>(1, stride / 10), fine_end = total / 100;
   const std::int64_t every =
-      def_.output.checkpoint_every_cycles > 0 ? std::max<std::int64_t>(stride, total / 10) : 0;
+      def_.output.checkpoint_every_cycles > 0  // a whole number of strides (samples)
+          ? stride * std::max<std::int64_t>(1, total / 10 / stride)
+          : 0;
   if (stage_step_ == 0) {
     mono_h0_ = Ly();
     mono_w0_ = Lx();
