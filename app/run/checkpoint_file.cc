@@ -63,20 +63,21 @@ std::string EncodeRunCheckpoint(const RunCheckpoint& c) {
   return out;
 }
 
-RunCheckpoint DecodeRunCheckpoint(const std::string& data, const std::string& path) {
+std::string DecodeRunCheckpointOrWhy(const std::string& data, RunCheckpoint* out) {
   if (data.compare(0, sizeof(kMagicV1) - 1, kMagicV1) == 0) {
-    Refuse(path, "a checkpoint of format 1 (an older ratchet, without checksum); this ratchet "
-                 "reads format " + std::to_string(kRunCheckpointVersion));
+    return "a checkpoint of format 1 (an older ratchet, without checksum); this ratchet reads "
+           "format " + std::to_string(kRunCheckpointVersion);
   }
   if (data.size() < kMagicSize || data.compare(0, kMagicSize, kMagic) != 0) {
-    Refuse(path, "not a ratchet run checkpoint");
+    return "not a ratchet run checkpoint";
   }
-  if (data.size() < kFixedSize + 4) Refuse(path, "truncated checkpoint (" +
-                                                     std::to_string(data.size()) + " bytes)");
+  if (data.size() < kFixedSize + 4) {
+    return "truncated checkpoint (" + std::to_string(data.size()) + " bytes)";
+  }
   const auto version = Get<std::uint32_t>(data, kMagicSize);
   if (version != kRunCheckpointVersion) {
-    Refuse(path, "checkpoint format " + std::to_string(version) + "; this ratchet reads format " +
-                     std::to_string(kRunCheckpointVersion));
+    return "checkpoint format " + std::to_string(version) + "; this ratchet reads format " +
+           std::to_string(kRunCheckpointVersion);
   }
   RunCheckpoint c;
   std::size_t at = kMagicSize + 4;
@@ -90,15 +91,22 @@ RunCheckpoint DecodeRunCheckpoint(const std::string& data, const std::string& pa
   at += 8;
   const std::uint64_t expected = kFixedSize + body_size + 4;
   if (body_size > data.size() || data.size() != expected) {
-    Refuse(path, std::string(data.size() < expected ? "truncated" : "damaged") +
-                     " checkpoint: " + std::to_string(data.size()) + " bytes, the header says " +
-                     std::to_string(expected));
+    return std::string(data.size() < expected ? "truncated" : "damaged") + " checkpoint: " +
+           std::to_string(data.size()) + " bytes, the header says " + std::to_string(expected);
   }
   const auto stored = Get<std::uint32_t>(data, data.size() - 4);
   if (Crc32(data.data(), data.size() - 4) != stored) {
-    Refuse(path, "corrupt checkpoint: the CRC-32 checksum does not match its content");
+    return "corrupt checkpoint: the CRC-32 checksum does not match its content";
   }
   c.body = data.substr(at, body_size);
+  *out = std::move(c);
+  return "";
+}
+
+RunCheckpoint DecodeRunCheckpoint(const std::string& data, const std::string& path) {
+  RunCheckpoint c;
+  const std::string why = DecodeRunCheckpointOrWhy(data, &c);
+  if (!why.empty()) Refuse(path, why);
   return c;
 }
 

@@ -35,5 +35,7 @@ std::string EncodeRunCheckpoint(const RunCheckpoint& c);
 // Throws CommandError naming `path` and what is wrong (not a checkpoint, format version,
 // truncated, checksum mismatch).
 RunCheckpoint DecodeRunCheckpoint(const std::string& data, const std::string& path);
+// The same without throwing: "" and *out filled, or what is wrong with `data`.
+std::string DecodeRunCheckpointOrWhy(const std::string& data, RunCheckpoint* out);
 
 }  // namespace app

@@ -42,6 +42,17 @@ std::string StagesCsv(const std::vector<StageEvent>& events) {
   return out;
 }
 
+std::string TimeseriesHeader() { return rio::CsvLine(biaxial::SampleRowColumns()) + "\n"; }
+
+std::string TimeseriesLine(const biaxial::SampleRow& r) {
+  return rio::CsvLine({FormatDouble(r.t), std::to_string(r.stage), std::to_string(r.cycle),
+                       FormatDouble(r.sigma1), FormatDouble(r.sigma2), FormatDouble(r.eps1),
+                       FormatDouble(r.eps2), FormatDouble(r.gamma), FormatDouble(r.sliding_fraction),
+                       FormatDouble(r.kinetic_energy), FormatDouble(r.coordination),
+                       FormatDouble(r.solid_fraction)}) +
+         "\n";
+}
+
 TimeseriesWriter::TimeseriesWriter(const std::string& path, bool resume, std::uint64_t keep_bytes)
     : path_(path) {
   if (resume) {
@@ -56,7 +67,7 @@ TimeseriesWriter::TimeseriesWriter(const std::string& path, bool resume, std::ui
   }
   if (!file_) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
   if (!resume) {
-    const std::string header = rio::CsvLine(biaxial::SampleRowColumns()) + "\n";
+    const std::string header = TimeseriesHeader();
     std::fwrite(header.data(), 1, header.size(), file_);
     std::fflush(file_);
     bytes_ = header.size();
@@ -68,13 +79,7 @@ TimeseriesWriter::~TimeseriesWriter() {
 }
 
 void TimeseriesWriter::Append(const biaxial::SampleRow& r) {
-  const std::string line =
-      rio::CsvLine({FormatDouble(r.t), std::to_string(r.stage), std::to_string(r.cycle),
-                    FormatDouble(r.sigma1), FormatDouble(r.sigma2), FormatDouble(r.eps1),
-                    FormatDouble(r.eps2), FormatDouble(r.gamma), FormatDouble(r.sliding_fraction),
-                    FormatDouble(r.kinetic_energy), FormatDouble(r.coordination),
-                    FormatDouble(r.solid_fraction)}) +
-      "\n";
+  const std::string line = TimeseriesLine(r);
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0) {
     throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
   }

@@ -34,6 +34,10 @@ struct StageEvent {
 std::string CyclesCsv(const std::vector<biaxial::CycleRecord>& cycles);
 std::string StagesCsv(const std::vector<StageEvent>& events);
 
+// timeseries.csv's header line and one row, each with its newline (what TimeseriesWriter writes).
+std::string TimeseriesHeader();
+std::string TimeseriesLine(const biaxial::SampleRow& row);
+
 // Appends time-series rows. Each row is written with one fwrite and flushed, so a kill leaves
 // only whole rows; Bytes() is the file length after the last flush, stored in checkpoints.
 class TimeseriesWriter {

@@ -670,7 +670,13 @@ void BiaxialTest::Save(std::ostream& out) const {
   world_->Save(out);
 }
 
-void BiaxialTest::Restore(std::istream& in) {
+void BiaxialTest::Restore(std::istream& in) { RestoreImpl(in, 0.0); }
+
+void BiaxialTest::RestoreSavedAt(std::istream& in, double saved_dt) {
+  RestoreImpl(in, saved_dt);
+}
+
+void BiaxialTest::RestoreImpl(std::istream& in, double saved_dt) {
   char magic[sizeof(kCheckpointMagic)];
   in.read(magic, sizeof(magic));
   if (!in || !std::equal(magic, magic + sizeof(magic), kCheckpointMagic)) {
@@ -698,8 +704,14 @@ void BiaxialTest::Restore(std::istream& in) {
     Get(in, &e.preparation_trials);
   }
   Get(in, acc_.get());
-  UseStageDt();  // the world was saved running the stage under way, at its dt
+  // The world was saved running the stage under way, at its dt (or at the writer's saved_dt).
+  if (saved_dt > 0) {
+    world_->SetTimeStep(saved_dt * t_s_);
+  } else {
+    UseStageDt();
+  }
   world_->Restore(in);
+  UseStageDt();
   ke_ref_valid_ = false;
 }
 

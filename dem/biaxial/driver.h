@@ -103,6 +103,13 @@ class BiaxialTest {
   // records). Restore requires a test built from the same definition.
   void Save(std::ostream& out) const;
   void Restore(std::istream& in);
+  // Restore() of a checkpoint that a test of another time step for the stage under way wrote
+  // (the engine's checkpoint records the time step in force; Restore() expects this test's):
+  // `saved_dt` [t_s] is the writer's, and the stage continues at this test's own. Nothing of the
+  // state depends on the time step in force (the integrators hold unscaled derivatives), so a
+  // packing saved at the start of a stage serves every time step of that stage (shared
+  // compressions, app/run/compression_cache.h).
+  void RestoreSavedAt(std::istream& in, double saved_dt);
   // Whether Save() here gives a checkpoint a resume can continue from: everywhere but inside a
   // compression with a preparation (its phase, its trial and the friction in force are not in
   // the checkpoint; such a stage restarts from its beginning).
@@ -145,6 +152,7 @@ class BiaxialTest {
   // into the world.
   double StageDt() const;
   void UseStageDt();
+  void RestoreImpl(std::istream& in, double saved_dt);  // saved_dt [t_s]; 0 = the stage's own
 
   BiaxialDef def_;
   std::unique_ptr<dem::World> world_;
