@@ -12,6 +12,7 @@ add_library(ratchet_run
   vtk_series.cc
   fit_loops.cc
   fit_run.cc
+  compression_cache.cc
   simulate.cc
   simulate_command.cc)
 target_include_directories(ratchet_run PUBLIC ${PROJECT_SOURCE_DIR})

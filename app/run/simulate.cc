@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "app/run/checkpoint_file.h"
+#include "app/run/compression_cache.h"
 #include "app/io/command_error.h"
 #include "app/run/field_outputs.h"
 #include "app/run/vtk_series.h"
@@ -380,17 +381,43 @@ SimulateOutcome Simulate(const biaxial::BiaxialDef& def, const SimulateOptions& 
   biaxial::BiaxialTest test(def);
   if (have_checkpoint) RestoreOrRefuse(checkpoint, ckpt_path, &test);
   else rio::WriteFileAtomically((dir / "scene.resolved.yaml").string(), resolved);
-  SimulateOptions o = opt;
-  o.resume = have_checkpoint;
   std::optional<StopSignals> signals;
   if (opt.handle_signals && !StopSignalsInstalled()) signals.emplace();  // (a sweep has them)
-  RunWriter writer(def, o, scene_hash, have_checkpoint ? checkpoint.wall_time_s : 0.0,
-                   have_checkpoint ? checkpoint.timeseries_bytes : 0);
+  // A fresh run may start at its first loading stage from a shared compression.
+  std::optional<CompressionKey> key;
+  std::optional<SharedCompression> shared;
+  if (!have_checkpoint && !opt.compression_cache.empty()) key = SharedCompressionKey(def);
+  if (key) {
+    shared = StartFromSharedCompression(def, *key, opt.compression_cache, opt.handle_signals, &test);
+    if (!shared) {  // a stop signal while waiting for it or computing it: nothing to keep
+      outcome.signal = StopRequested();
+      return outcome;
+    }
+    rio::WriteFileAtomically((dir / "timeseries.csv").string(), shared->timeseries);
+  }
+  SimulateOptions o = opt;
+  o.resume = have_checkpoint || shared.has_value();  // timeseries.csv is continued
+  RunWriter writer(def, o, scene_hash,
+                   have_checkpoint ? checkpoint.wall_time_s : shared ? shared->wall_time_s : 0.0,
+                   have_checkpoint ? checkpoint.timeseries_bytes
+                   : shared        ? shared->timeseries.size()
+                                   : 0);
   writer.Attach(&test);
   if (have_checkpoint) {
     // Tables are rewritten from the restored records so they match the checkpoint exactly.
     rio::WriteFileAtomically((dir / "cycles.csv").string(), CyclesCsv(test.cycles()));
     rio::WriteFileAtomically((dir / "stages.csv").string(), StagesCsv(writer.Events(test)));
+  }
+  if (shared) {
+    // Where the run would have written them at the end of its compression.
+    rio::WriteFileAtomically((dir / "stages.csv").string(), StagesCsv(writer.Events(test)));
+    rio::WriteFileAtomically((dir / "compression_cache.yaml").string(),
+                             CompressionRecordYaml(*key, *shared));
+    writer.OnCheckpoint(test);
+    if (!opt.quiet && ::isatty(STDERR_FILENO)) {
+      std::fprintf(stderr, "stages 1-%zu: the shared compression %s (%s)\n", key->stages,
+                   key->hex.c_str(), shared->computed ? "computed" : "from the cache");
+    }
   }
   bool finished = false;
   try {

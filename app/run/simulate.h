@@ -20,6 +20,11 @@ struct SimulateOptions {
   // (SimulateOutcome::signal). Installs the handlers (StopSignals) unless they are installed
   // already, as `sweep` does once for all its members.
   bool handle_signals = false;
+  // A directory of shared compressions (app/run/compression_cache.h), or "" for none: a fresh
+  // run whose scene has a compression before its first loading stage starts from the packing
+  // kept there under the key of its scene (computing it first when missing), and records that
+  // in DIR/compression_cache.yaml. The results are those of the run done alone.
+  std::string compression_cache;
 };
 
 struct SimulateOutcome {

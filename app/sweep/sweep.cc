@@ -91,7 +91,7 @@ std::string Reason(const std::exception& e) {
 // Runs one member into its run directory; never throws.
 // `skipped`: the member was complete already (--resume), so it took no time now.
 SweepRow RunMember(const SweepMember& m, const std::string& dir, bool resume, bool handle_signals,
-                   bool* skipped) {
+                   const std::string& compression_cache, bool* skipped) {
   *skipped = false;
   if (!m.def) return StatusRow("failed: " + OneLine(m.error));
   try {
@@ -100,6 +100,7 @@ SweepRow RunMember(const SweepMember& m, const std::string& dir, bool resume, bo
     o.resume = resume;
     o.quiet = true;
     o.handle_signals = handle_signals;
+    o.compression_cache = compression_cache;
     const SimulateOutcome r = Simulate(*m.def, o);
     if (r.signal != 0) return StatusRow("interrupted");  // not final: --resume continues it
     if (!r.completed) return StatusRow("failed: the run stopped before its end");
@@ -324,6 +325,11 @@ class SweepRun {
     return true;
   }
 
+  // The shared compressions of the members (DIR/compressions), or "" when not shared.
+  std::string CompressionCacheDir() const {
+    return opt_.share_compressions ? (dir_ / "compressions").string() : std::string();
+  }
+
   // A worker thread: takes this process's members in order until none is left (or a signal).
   void Work() {
     struct Leave {
@@ -342,7 +348,7 @@ class SweepRun {
       Post({i, StatusRow("running"), false});
       bool skipped = false;
       SweepRow row = RunMember(def_.members[i], result_.members[i].dir, opt_.resume,
-                               opt_.handle_signals, &skipped);
+                               opt_.handle_signals, CompressionCacheDir(), &skipped);
       Post({i, std::move(row), skipped});
     }
   }

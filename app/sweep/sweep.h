@@ -30,6 +30,10 @@ struct SweepOptions {
   // SIGINT/SIGTERM (with StopSignals installed by the caller) stop the sweep: running members
   // checkpoint and stop, no new member starts.
   bool handle_signals = false;
+  // Members whose scenes agree up to their first loading stage start from one shared
+  // compression kept in DIR/compressions/ (app/run/compression_cache.h; docs/sweeps.md); their
+  // results are those of each member run alone. false: every member compresses its own sample.
+  bool share_compressions = true;
 };
 
 // index.csv columns after `id` and the axis keys (one column per axis, named by its key path).
