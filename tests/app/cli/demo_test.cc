@@ -61,6 +61,13 @@ TEST(Demo, RunsTheWholeJobOnASweep) {
   // Every finished run carries its hysteresis fit in summary.yaml (simulate fits its loops).
   const std::string summary = rio::ReadWholeFile((fs::path(out) / "sweep/members/m0000/summary.yaml").string());
   EXPECT_THAT(summary, HasSubstr("hysteresis:"));
+  // The members of one P0 share their compression (issue 14): 2 packings for the 4 runs.
+  int packings = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(out) / "sweep" / "compressions")) {
+    packings += e.path().extension() == ".bin";
+  }
+  EXPECT_EQ(packings, 2);
+  EXPECT_TRUE(fs::exists(fs::path(out) / "sweep/members/m0001/compression_cache.yaml"));
   // Running it again continues from what is there.
   ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << rio::ReadWholeFile(log);
 }
