@@ -12,7 +12,11 @@
 # Ladders: Gear-5 and velocity Verlet at 0.8, 0.4, 0.2, 0.1 of each one's dt limit (the stages
 # after the compression), t0 x 1, 2, 4, 8 (Gear-5 at the scene's dt), no N ladder (x 1 is the
 # scene's own run), 2 replicas (the least the study takes; the seed-to-seed spread is measured on
-# the default scene already, docs/numerics.md). 15 runs per scene, 60 in all.
+# the default scene already, docs/numerics.md). 13 runs per scene, 52 in all, of which 3 per scene
+# compress (the Gear-5 rungs share one packing, the Verlet rungs another, the replica has its
+# own); about 4 CPU-hours in all (docs/numerics.md, "The integrator study").
+# (tests/app/study/convergence_test.cc checks that every case of these ladders is valid.)
+ladders="--tolerance 0.01 --integrators gear5,verlet --dt-fractions 0.8,0.4,0.2,0.1 --t0-factors 1,2,4,8 --n-factors 1 --replicas 2"
 set -eu
 if [ $# -lt 2 ]; then
   echo "usage: $0 RATCHET OUT [JOBS]" >&2
@@ -23,9 +27,9 @@ out=$2
 jobs=${3:-2}
 here=$(cd "$(dirname "$0")" && pwd)
 for scene in default high_p0 high_kt large_dsigma; do
+  # shellcheck disable=SC2086 # $ladders is a list of flags
   "$ratchet" study convergence "$here/$scene.yaml" --out "$out/$scene" --jobs "$jobs" --resume \
-    --quiet --tolerance 0.01 --integrators gear5,verlet --dt-fractions 0.8,0.4,0.2,0.1 \
-    --t0-factors 1,2,4,8 --n-factors 1 --replicas 2
+    --quiet $ladders
 done
 for scene in default high_p0 high_kt large_dsigma; do
   echo "== $scene: $out/$scene/recommended.yaml"

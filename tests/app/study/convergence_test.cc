@@ -9,11 +9,13 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 
 #include "app/io/atomic_file.h"
 #include "app/io/csv.h"
 #include "app/io/plot.h"
 #include "app/formats/scene_file.h"
+#include "app/run/compression_cache.h"
 #include "app/study/stability.h"
 #include "tests/app/process_util.h"
 
@@ -347,6 +349,35 @@ output: {samples_per_cycle: 40, plots: false}
   EXPECT_EQ(ran.stages[1].period, 300.0 * study.plan.entries[any.t0.entry].setting);
   EXPECT_NE(rio::ReadWholeFile(run + "/tolerance.yaml").find("chosen: "), std::string::npos);
   EXPECT_TRUE(fs::exists(run + "/summary.yaml"));
+}
+
+// The integrator study of issue 14 (data/scenes/integrator/run_study.sh, docs/numerics.md): its
+// ladders over its four scenes give only valid cases, 13 per scene, of which 3 compress (the
+// Gear-5 rungs share one packing, the Verlet rungs another, the replica its own).
+TEST(StudyConvergence, TheIntegratorStudyIsFourValidStudiesOfThreeCompressionsEach) {
+  const std::string dir = std::string(RATCHET_SOURCE_DIR) + "/data/scenes/integrator/";
+  const std::string script = rio::ReadWholeFile(dir + "run_study.sh");
+  EXPECT_NE(script.find("\nladders=\"--tolerance 0.01 --integrators gear5,verlet --dt-fractions "
+                        "0.8,0.4,0.2,0.1 --t0-factors 1,2,4,8 --n-factors 1 --replicas 2\"\n"),
+            std::string::npos)
+      << "the ladders below are those of run_study.sh";
+  ConvergenceLadders ladders;
+  ladders.dt_fractions = {0.8, 0.4, 0.2, 0.1};
+  ladders.t0_factors = {1, 2, 4, 8};
+  ladders.n_factors = {1};
+  ladders.replicas = 2;
+  for (const char* scene : {"default", "high_p0", "high_kt", "large_dsigma"}) {
+    const std::string path = dir + scene + ".yaml";
+    EXPECT_NE(script.find(std::string(" ") + scene), std::string::npos) << scene;
+    const ConvergencePlan plan = PlanConvergence(ReadScene(path), ladders);
+    EXPECT_EQ(plan.cases.size(), 13u) << scene;
+    std::set<std::string> keys;
+    for (const ConvergenceCase& c : plan.cases) {
+      EXPECT_EQ(c.refused, "") << path << ": " << c.id;
+      keys.insert(SharedCompressionKey(c.def).value().hex);
+    }
+    EXPECT_EQ(keys.size(), 3u) << scene;
+  }
 }
 
 TEST(StudyConvergence, BadArgumentsAreRefusedBeforeAnyRun) {
