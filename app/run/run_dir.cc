@@ -42,6 +42,22 @@ std::string StagesCsv(const std::vector<StageEvent>& events) {
   return out;
 }
 
+std::string TimeseriesHeader() { return rio::CsvLine(biaxial::SampleRowColumns()) + "\n"; }
+
+std::string TimeseriesLine(const biaxial::SampleRow& r) {
+  std::vector<std::string> cells = {
+      FormatDouble(r.t), std::to_string(r.stage), std::to_string(r.cycle),
+      FormatDouble(r.sigma1), FormatDouble(r.sigma2), FormatDouble(r.eps1),
+      FormatDouble(r.eps2), FormatDouble(r.gamma), FormatDouble(r.sliding_fraction),
+      FormatDouble(r.kinetic_energy), FormatDouble(r.coordination),
+      FormatDouble(r.solid_fraction)};
+  // The monotonic stage's columns: empty in the rows of other stages (not applicable there).
+  for (double x : {r.eps_a, r.eps_v, r.q, r.p, r.friction_angle, r.inertial_number}) {
+    cells.push_back(r.monotonic ? FormatDouble(x) : std::string());
+  }
+  return rio::CsvLine(cells) + "\n";
+}
+
 TimeseriesWriter::TimeseriesWriter(const std::string& path, bool resume, std::uint64_t keep_bytes)
     : path_(path) {
   if (resume) {
@@ -56,7 +72,7 @@ TimeseriesWriter::TimeseriesWriter(const std::string& path, bool resume, std::ui
   }
   if (!file_) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
   if (!resume) {
-    const std::string header = rio::CsvLine(biaxial::SampleRowColumns()) + "\n";
+    const std::string header = TimeseriesHeader();
     std::fwrite(header.data(), 1, header.size(), file_);
     std::fflush(file_);
     bytes_ = header.size();
@@ -68,17 +84,7 @@ TimeseriesWriter::~TimeseriesWriter() {
 }
 
 void TimeseriesWriter::Append(const biaxial::SampleRow& r) {
-  std::vector<std::string> cells = {
-      FormatDouble(r.t), std::to_string(r.stage), std::to_string(r.cycle),
-      FormatDouble(r.sigma1), FormatDouble(r.sigma2), FormatDouble(r.eps1),
-      FormatDouble(r.eps2), FormatDouble(r.gamma), FormatDouble(r.sliding_fraction),
-      FormatDouble(r.kinetic_energy), FormatDouble(r.coordination),
-      FormatDouble(r.solid_fraction)};
-  // The monotonic stage's columns: empty in the rows of other stages (not applicable there).
-  for (double x : {r.eps_a, r.eps_v, r.q, r.p, r.friction_angle, r.inertial_number}) {
-    cells.push_back(r.monotonic ? FormatDouble(x) : std::string());
-  }
-  const std::string line = rio::CsvLine(cells) + "\n";
+  const std::string line = TimeseriesLine(r);
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0) {
     throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
   }

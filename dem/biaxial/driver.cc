@@ -765,7 +765,13 @@ void BiaxialTest::Save(std::ostream& out) const {
   for (const MonotonicPoint& m : monotonic_) Put(out, m);
 }
 
-void BiaxialTest::Restore(std::istream& in) {
+void BiaxialTest::Restore(std::istream& in) { RestoreImpl(in, 0.0); }
+
+void BiaxialTest::RestoreSavedAt(std::istream& in, double saved_dt) {
+  RestoreImpl(in, saved_dt);
+}
+
+void BiaxialTest::RestoreImpl(std::istream& in, double saved_dt) {
   char magic[sizeof(kCheckpointMagic)];
   in.read(magic, sizeof(magic));
   if (!in || !std::equal(magic, magic + sizeof(magic), kCheckpointMagic)) {
@@ -793,9 +799,16 @@ void BiaxialTest::Restore(std::istream& in) {
     Get(in, &e.preparation_trials);
   }
   Get(in, acc_.get());
-  UseStageDt();  // the world was saved running the stage under way, at its dt
-  UseStageWalls();  // ... and with its wall motion
+  // The world was saved running the stage under way, at its dt (or at the writer's saved_dt),
+  // and with its wall motion.
+  if (saved_dt > 0) {
+    world_->SetTimeStep(saved_dt * t_s_);
+  } else {
+    UseStageDt();
+  }
+  UseStageWalls();
   world_->Restore(in);
+  UseStageDt();
   mono_h0_ = mono_w0_ = 0;
   monotonic_.clear();
   if (in.peek() != std::char_traits<char>::eof()) {  // (none in an older checkpoint)
