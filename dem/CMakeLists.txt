@@ -5,12 +5,16 @@ add_library(dem STATIC
   contact_geometry.cc
   contact_list.cc
   contact_model.cc
+  force_gather.cc
   integrator.cc
   measurements.cc
   neighbor_search.cc
   particle_file.cc
   stability.cc
+  thread_team.cc
   world.cc)
 target_include_directories(dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(dem PUBLIC cxx_std_20)
+find_package(Threads REQUIRED)
+target_link_libraries(dem PUBLIC Threads::Threads)
 ratchet_warnings(dem)

@@ -7,7 +7,12 @@
 //
 // Forces are accumulated in contact-list order (sorted keys): a fixed order, hence bit-for-bit
 // deterministic, and independent of how many non-touching candidates the skin admits (adding
-// nothing to a sum changes nothing).
+// nothing to a sum changes nothing). A kernel runs over a range [begin, end) of its list and
+// hands each contact's force to a sink: ScatterForces adds it to the disks at once (a serial
+// step), SlotForces writes it to the contact's slot for the per-disk sums of a threaded step
+// (force_gather.h), which add them up in the same order. The energy terms of KernelOutput are
+// summed over the range; world.cc runs the kernels over fixed blocks of contacts and adds the
+// blocks' sums in order, so that they too do not depend on the number of threads.
 #pragma once
 
 #include <cmath>
@@ -19,6 +24,7 @@
 #include "dem/contact_law.h"
 #include "dem/contact_list.h"
 #include "dem/contact_model.h"
+#include "dem/force_gather.h"
 #include "dem/walls.h"
 
 namespace dem::internal {
@@ -50,6 +56,52 @@ struct KernelOutput {
   double friction = 0.0;       // sliding work this step [J/m]
 };
 
+// The sinks. Pair(c, i, j, f_x, f_y, t_i, t_j, torque): contact c pushes disk i by (f_x, f_y)
+// and disk j by minus that, and subtracts t_i, t_j from their torques (when `torque`: friction
+// or tangential damping). Wall(c, i, f_x, f_y, t, torque): contact c pushes disk i by (f_x, f_y)
+// and subtracts t from its torque. Open(c) / OpenWall(c): contact c does not touch.
+struct ScatterForces {
+  double* __restrict fx;
+  double* __restrict fy;
+  double* __restrict torque;
+  void Pair(std::size_t, std::uint32_t i, std::uint32_t j, double f_x, double f_y, double t_i,
+            double t_j, bool with_torque) const {
+    fx[i] += f_x;
+    fy[i] += f_y;
+    fx[j] -= f_x;
+    fy[j] -= f_y;
+    if (with_torque) {
+      torque[i] -= t_i;
+      torque[j] -= t_j;
+    }
+  }
+  void Open(std::size_t) const {}
+  void Wall(std::size_t, std::uint32_t i, double f_x, double f_y, double t, bool with_torque) const {
+    if (with_torque) torque[i] -= t;
+    fx[i] += f_x;
+    fy[i] += f_y;
+  }
+  void OpenWall(std::size_t) const {}
+};
+
+struct SlotForces {
+  ForceSlots* slots;
+  void Pair(std::size_t c, std::uint32_t, std::uint32_t, double f_x, double f_y, double t_i,
+            double t_j, bool) const {
+    slots->fx[c] = f_x;
+    slots->fy[c] = f_y;
+    slots->torque_i[c] = t_i;
+    slots->torque_j[c] = t_j;
+  }
+  void Open(std::size_t c) const { Pair(c, 0, 0, 0.0, 0.0, 0.0, 0.0, false); }
+  void Wall(std::size_t c, std::uint32_t, double f_x, double f_y, double t, bool) const {
+    slots->wall_fx[c] = f_x;
+    slots->wall_fy[c] = f_y;
+    slots->wall_torque[c] = t;
+  }
+  void OpenWall(std::size_t c) const { Wall(c, 0, 0.0, 0.0, 0.0, false); }
+};
+
 // Turns two run-time flags into template arguments, once: returns
 // f(std::bool_constant<a>{}, std::bool_constant<b>{}) (all four instantiations of f must return
 // the same type).
@@ -61,11 +113,15 @@ auto WithFlags(bool a, bool b, F&& f) {
   return a ? with_a(std::true_type{}) : with_a(std::false_type{});
 }
 
-template <typename Law, bool kFriction, bool kDamping>
-void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
+template <typename Law, bool kFriction, bool kDamping, typename Sink>
+void PairForces(const KernelInput& in,
+                ContactList* cl,
+                std::size_t begin,
+                std::size_t end,
+                const Sink& sink,
+                KernelOutput* out) {
   // Everything in locals so that the compiler keeps pointers in registers (stores of doubles
   // through fx could otherwise be assumed to alias the KernelInput fields).
-  const std::size_t nc = cl->size();
   const std::uint32_t* __restrict ci = cl->i.data();
   const std::uint32_t* __restrict cj = cl->j.data();
   double* __restrict xi = kFriction ? cl->xi.data() : nullptr;
@@ -84,14 +140,11 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
   const double* __restrict ux = in.ux;
   const double* __restrict uy = in.uy;
   const double* __restrict uphi = in.uphi;
-  double* __restrict fx = in.fx;
-  double* __restrict fy = in.fy;
-  double* __restrict torque = in.torque;
   const double u_scale = in.u_scale;
   const double k_n = in.k_n, k_t = in.k_t, mu = in.mu, g_n = in.gamma_n, g_t = in.gamma_t;
   const bool tangential_damping = kDamping && g_t > 0.0;
   double visc = 0.0, fric = 0.0;
-  for (std::size_t c = 0; c < nc; ++c) {
+  for (std::size_t c = begin; c < end; ++c) {
     const std::uint32_t i = ci[c], j = cj[c];
     const double dx = x[i] - x[j], dy = y[i] - y[j];
     const double r_i = radius[i], r_j = radius[j], r_sum = r_i + r_j;
@@ -104,6 +157,7 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
       fn_out[c] = 0.0;
       ft_out[c] = 0.0;
       sl_out[c] = 0;
+      sink.Open(c);
       continue;
     }
     const double d = std::sqrt(d2), inv_d = 1.0 / d;
@@ -137,14 +191,8 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
       visc += m_eff * g_t * v_t * v_t;
     }
     const double fcx = f_n * nx + f_t * tx, fcy = f_n * ny + f_t * ty;
-    fx[i] += fcx;
-    fy[i] += fcy;
-    fx[j] -= fcx;
-    fy[j] -= fcy;
-    if (kFriction || tangential_damping) {  // Eq. 10: R_i x f = -l_i f_t, R_j x (-f) = -l_j f_t
-      torque[i] -= l_i * f_t;
-      torque[j] -= l_j * f_t;
-    }
+    // Eq. 10: R_i x f = -l_i f_t, R_j x (-f) = -l_j f_t
+    sink.Pair(c, i, j, fcx, fcy, l_i * f_t, l_j * f_t, kFriction || tangential_damping);
     fn_out[c] = f_n;
     ft_out[c] = f_t;
     sl_out[c] = sliding;
@@ -154,10 +202,11 @@ void PairForces(const KernelInput& in, ContactList* cl, KernelOutput* out) {
 }
 
 // Disk-wall contacts, Eq. 9 (+ optional wall friction). Adds each wall's F_particles.
-template <bool kFriction, bool kDamping>
+template <bool kFriction, bool kDamping, typename Sink>
 void WallForces(const KernelInput& in,
                 std::vector<Wall>* walls,
                 ContactList* cl,
+                const Sink& sink,
                 KernelOutput* out) {
   const std::size_t nc = cl->size();
   double visc = 0.0, fric = 0.0;
@@ -176,6 +225,7 @@ void WallForces(const KernelInput& in,
       cl->normal_force[c] = 0.0;
       cl->tangential_force[c] = 0.0;
       cl->sliding[c] = 0;
+      sink.OpenWall(c);
       continue;
     }
     const double f_el = LinearSpring::Force(in.k_n, delta);  // Eq. 9
@@ -191,10 +241,8 @@ void WallForces(const KernelInput& in,
     if constexpr (kFriction) {  // walls move along n only: no tangential wall displacement
       const double du = in.u_scale * (in.ux[i] * tx + in.uy[i] * ty - gap * in.uphi[i]);
       f_t = CundallStrack(du, in.mu_wall * f_el, in.k_t, &cl->xi[c], &fric, &sliding);
-      in.torque[i] -= gap * f_t;
     }
-    in.fx[i] += f_n * nx + f_t * tx;
-    in.fy[i] += f_n * ny + f_t * ty;
+    sink.Wall(c, i, f_n * nx + f_t * tx, f_n * ny + f_t * ty, gap * f_t, kFriction);
     w.particle_force += f_n;
     cl->normal_force[c] = f_n;
     cl->tangential_force[c] = f_t;

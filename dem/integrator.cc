@@ -128,40 +128,37 @@ double WallAcceleration(const Wall& w) {
 }  // namespace
 
 void Integrator::Predict(double dt, Particles* p, std::vector<Wall>* walls) {
-  const std::size_t n = p->size();
+  PredictDisks(dt, p, 0, p->size());
+  PredictWalls(dt, walls);
+}
+
+void Integrator::Correct(double dt, Particles* p, std::vector<Wall>* walls) {
+  CorrectDisks(dt, p, 0, p->size());
+  CorrectWalls(dt, walls);
+}
+
+void Integrator::PredictDisks(double dt, Particles* p, std::size_t b, std::size_t e) {
+  const std::size_t n = e - b;
   if (type_ == IntegratorType::kGear5) {
+    GearPredict(dt, n, p->x.data() + b, p->vx.data() + b, ax_.data() + b, bx_.data() + b, cx_.data() + b, ex_.data() + b, dx_.data() + b);
+    GearPredict(dt, n, p->y.data() + b, p->vy.data() + b, ay_.data() + b, by_.data() + b, cy_.data() + b, ey_.data() + b, dy_.data() + b);
     GearPredict(dt,
                 n,
-                p->x.data(),
-                p->vx.data(),
-                ax_.data(),
-                bx_.data(),
-                cx_.data(),
-                ex_.data(),
-                dx_.data());
-    GearPredict(dt,
-                n,
-                p->y.data(),
-                p->vy.data(),
-                ay_.data(),
-                by_.data(),
-                cy_.data(),
-                ey_.data(),
-                dy_.data());
-    GearPredict(dt,
-                n,
-                p->angle.data(),
-                p->omega.data(),
-                aphi_.data(),
-                bphi_.data(),
-                cphi_.data(),
-                ephi_.data(),
-                dphi_.data());
+                p->angle.data() + b,
+                p->omega.data() + b,
+                aphi_.data() + b,
+                bphi_.data() + b,
+                cphi_.data() + b,
+                ephi_.data() + b,
+                dphi_.data() + b);
   } else {
-    VerletPredict(dt, n, p->x.data(), p->vx.data(), ax_.data(), hx_.data());
-    VerletPredict(dt, n, p->y.data(), p->vy.data(), ay_.data(), hy_.data());
-    VerletPredict(dt, n, p->angle.data(), p->omega.data(), aphi_.data(), hphi_.data());
+    VerletPredict(dt, n, p->x.data() + b, p->vx.data() + b, ax_.data() + b, hx_.data() + b);
+    VerletPredict(dt, n, p->y.data() + b, p->vy.data() + b, ay_.data() + b, hy_.data() + b);
+    VerletPredict(dt, n, p->angle.data() + b, p->omega.data() + b, aphi_.data() + b, hphi_.data() + b);
   }
+}
+
+void Integrator::PredictWalls(double dt, std::vector<Wall>* walls) {
   for (Wall& w : *walls) {
     switch (w.motion) {
       case WallMotion::kFixed:
@@ -191,53 +188,51 @@ void Integrator::Predict(double dt, Particles* p, std::vector<Wall>* walls) {
   }
 }
 
-void Integrator::Correct(double dt, Particles* p, std::vector<Wall>* walls) {
-  const std::size_t n = p->size();
+void Integrator::CorrectDisks(double dt, Particles* p, std::size_t b, std::size_t e) {
+  const std::size_t n = e - b;
   if (type_ == IntegratorType::kGear5) {
     GearCorrect(c_,
                 dt,
                 n,
-                p->fx.data(),
-                p->inv_mass.data(),
-                p->x.data(),
-                p->vx.data(),
-                ax_.data(),
-                bx_.data(),
-                cx_.data(),
-                ex_.data());
+                p->fx.data() + b,
+                p->inv_mass.data() + b,
+                p->x.data() + b,
+                p->vx.data() + b,
+                ax_.data() + b,
+                bx_.data() + b,
+                cx_.data() + b,
+                ex_.data() + b);
     GearCorrect(c_,
                 dt,
                 n,
-                p->fy.data(),
-                p->inv_mass.data(),
-                p->y.data(),
-                p->vy.data(),
-                ay_.data(),
-                by_.data(),
-                cy_.data(),
-                ey_.data());
+                p->fy.data() + b,
+                p->inv_mass.data() + b,
+                p->y.data() + b,
+                p->vy.data() + b,
+                ay_.data() + b,
+                by_.data() + b,
+                cy_.data() + b,
+                ey_.data() + b);
     GearCorrect(c_,
                 dt,
                 n,
-                p->torque.data(),
-                p->inv_inertia.data(),
-                p->angle.data(),
-                p->omega.data(),
-                aphi_.data(),
-                bphi_.data(),
-                cphi_.data(),
-                ephi_.data());
+                p->torque.data() + b,
+                p->inv_inertia.data() + b,
+                p->angle.data() + b,
+                p->omega.data() + b,
+                aphi_.data() + b,
+                bphi_.data() + b,
+                cphi_.data() + b,
+                ephi_.data() + b);
   } else {
-    VerletCorrect(dt, n, p->fx.data(), p->inv_mass.data(), p->vx.data(), ax_.data(), hx_.data());
-    VerletCorrect(dt, n, p->fy.data(), p->inv_mass.data(), p->vy.data(), ay_.data(), hy_.data());
-    VerletCorrect(dt,
-                  n,
-                  p->torque.data(),
-                  p->inv_inertia.data(),
-                  p->omega.data(),
-                  aphi_.data(),
-                  hphi_.data());
+    VerletCorrect(dt, n, p->fx.data() + b, p->inv_mass.data() + b, p->vx.data() + b, ax_.data() + b, hx_.data() + b);
+    VerletCorrect(dt, n, p->fy.data() + b, p->inv_mass.data() + b, p->vy.data() + b, ay_.data() + b, hy_.data() + b);
+    VerletCorrect(
+        dt, n, p->torque.data() + b, p->inv_inertia.data() + b, p->omega.data() + b, aphi_.data() + b, hphi_.data() + b);
   }
+}
+
+void Integrator::CorrectWalls(double dt, std::vector<Wall>* walls) {
   for (Wall& w : *walls) {
     if (w.motion != WallMotion::kMobile) continue;
     // Force per unit mass, so that the generic correctors can be reused with inv_m = 1.

@@ -58,6 +58,12 @@ class Integrator {
   void Predict(double dt, Particles* p, std::vector<Wall>* walls);
   // Uses p->fx, fy, torque and walls' particle_force / applied_force at the predicted state.
   void Correct(double dt, Particles* p, std::vector<Wall>* walls);
+  // The same, split: disks [begin, end) only (disjoint ranges may run on different threads),
+  // and the walls. Predict = PredictDisks over all disks + PredictWalls; Correct likewise.
+  void PredictDisks(double dt, Particles* p, std::size_t begin, std::size_t end);
+  void PredictWalls(double dt, std::vector<Wall>* walls);
+  void CorrectDisks(double dt, Particles* p, std::size_t begin, std::size_t end);
+  void CorrectWalls(double dt, std::vector<Wall>* walls);
   // Sets accelerations from the current forces (after the initial force evaluation).
   void InitialAccelerations(const Particles& p, std::vector<Wall>* walls);
 

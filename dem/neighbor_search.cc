@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace dem {
 
@@ -21,23 +22,44 @@ ContactList NeighborSearch::SortedList(std::vector<Candidate>* candidates) {
   return list;
 }
 
+std::size_t NeighborSearch::Bytes() const {
+  std::size_t b = scratch_.capacity() * sizeof(Candidate);
+  for (const auto* v : {&x_ref_, &y_ref_, &s_ref_}) b += v->capacity() * sizeof(double);
+  for (const auto* v : {&cell_start_, &cell_items_, &cell_of_}) {
+    b += v->capacity() * sizeof(std::uint32_t);
+  }
+  return b;
+}
+
 bool NeighborSearch::NeedsRebuild(const Particles& p, const std::vector<Wall>& walls) const {
-  if (x_ref_.size() != p.size() || s_ref_.size() != walls.size()) return true;
-  const std::size_t n = p.size();
+  return NeedsRebuild(MaxDisplacement2(p, 0, p.size()), walls);
+}
+
+double NeighborSearch::MaxDisplacement2(const Particles& p,
+                                        std::size_t begin,
+                                        std::size_t end) const {
+  if (x_ref_.size() != p.size()) return std::numeric_limits<double>::infinity();
   const double* x = p.x.data();
   const double* y = p.y.data();
   const double* xr = x_ref_.data();
   const double* yr = y_ref_.data();
   double max2 = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = begin; k < end; ++k) {
     const double dx = x[k] - xr[k], dy = y[k] - yr[k];
     max2 = std::max(max2, dx * dx + dy * dy);
+  }
+  return max2;
+}
+
+bool NeighborSearch::NeedsRebuild(double max_displacement2, const std::vector<Wall>& walls) const {
+  if (s_ref_.size() != walls.size() || !(max_displacement2 < std::numeric_limits<double>::infinity())) {
+    return true;
   }
   double max_wall = 0.0;
   for (std::size_t w = 0; w < walls.size(); ++w) {
     max_wall = std::max(max_wall, std::abs(walls[w].s - s_ref_[w]));
   }
-  const double max_p = std::sqrt(max2);
+  const double max_p = std::sqrt(max_displacement2);
   return 2.0 * max_p > skin_ || max_p + max_wall > skin_;
 }
 

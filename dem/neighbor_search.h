@@ -21,6 +21,11 @@ class NeighborSearch {
   explicit NeighborSearch(double skin) : skin_(skin) {}
 
   bool NeedsRebuild(const Particles& p, const std::vector<Wall>& walls) const;
+  // The same in two parts, for disks split over threads: the largest squared displacement
+  // since the last rebuild of disks [begin, end) [m^2] (+inf before the first rebuild), and the
+  // test given the largest over all disks.
+  double MaxDisplacement2(const Particles& p, std::size_t begin, std::size_t end) const;
+  bool NeedsRebuild(double max_displacement2, const std::vector<Wall>& walls) const;
 
   // Rebuilds both lists from the current positions; history (xi) is carried over for lists that
   // have it (non-empty xi or with_*_history true).
@@ -33,6 +38,7 @@ class NeighborSearch {
 
   double skin() const { return skin_; }
   std::int64_t rebuild_count() const { return rebuild_count_; }
+  std::size_t Bytes() const;  // memory held by the reference positions and the scratch [bytes]
 
   // Reference positions at the last rebuild (checkpointed so a restored run rebuilds at the same
   // steps as an uninterrupted one).

@@ -46,6 +46,7 @@ void WorldDef::Validate(std::vector<std::string>* d) const {
   Check(std::isfinite(density) && density > 0, "WorldDef::density", density, "> 0", d);
   Check(global_damping >= 0, "WorldDef::global_damping", global_damping, ">= 0", d);
   Check(gear_c0 > 0 && gear_c0 < 1, "WorldDef::gear_c0", gear_c0, "in (0, 1)", d);
+  Check(threads >= 1, "WorldDef::threads", threads, ">= 1", d);
 }
 
 std::vector<WallDef> BoxWalls(double x0, double x1, double y0, double y1) {
@@ -141,9 +142,10 @@ World::World(const WorldDef& def,
     });
   });
   const bool wfr = c.HasWallFriction(), wdm = c.wall_damping > 0;
-  wall_kernel_ = internal::WithFlags(wfr, wdm, [](auto f, auto d) -> PairKernel {
+  wall_kernel_ = internal::WithFlags(wfr, wdm, [](auto f, auto d) -> WallKernel {
     return &WallKernelImpl<decltype(f)::value, decltype(d)::value>;
   });
+  SetThreads(def_.threads);
 
   neighbors_.Rebuild(particles_, walls_, fr, wfr, &pairs_, &wall_contacts_);
   // Initial evaluation: the step displacement is zero, so no spring moves.
@@ -184,45 +186,172 @@ internal::KernelInput MakeKernelInput(const WorldDef& def, Particles* p, const I
 }  // namespace
 
 template <typename Law, bool F, bool D>
-void World::PairKernelImpl(World* w, double* visc, double* fric) {
+void World::PairKernelImpl(
+    World* w, std::size_t begin, std::size_t end, bool to_slots, double* visc, double* fric) {
   const internal::KernelInput in = MakeKernelInput(w->def_, &w->particles_, w->integrator_);
   internal::KernelOutput out;
-  internal::PairForces<Law, F, D>(in, &w->pairs_, &out);
+  if (to_slots) {
+    const internal::SlotForces sink{&w->slots_};
+    internal::PairForces<Law, F, D>(in, &w->pairs_, begin, end, sink, &out);
+  } else {
+    const internal::ScatterForces sink{in.fx, in.fy, in.torque};
+    internal::PairForces<Law, F, D>(in, &w->pairs_, begin, end, sink, &out);
+  }
   *visc = out.viscous_power;
   *fric = out.friction;
 }
 
 template <bool F, bool D>
-void World::WallKernelImpl(World* w, double* visc, double* fric) {
+void World::WallKernelImpl(World* w, bool to_slots, double* visc, double* fric) {
   const internal::KernelInput in = MakeKernelInput(w->def_, &w->particles_, w->integrator_);
   internal::KernelOutput out;
-  internal::WallForces<F, D>(in, &w->walls_, &w->wall_contacts_, &out);
+  if (to_slots) {
+    internal::WallForces<F, D>(
+        in, &w->walls_, &w->wall_contacts_, internal::SlotForces{&w->slots_}, &out);
+  } else {
+    internal::WallForces<F, D>(in,
+                               &w->walls_,
+                               &w->wall_contacts_,
+                               internal::ScatterForces{in.fx, in.fy, in.torque},
+                               &out);
+  }
   *visc = out.viscous_power;
   *fric = out.friction;
+}
+
+namespace {
+// The energy sums of one evaluation are taken over fixed blocks of contacts and of disks, and the
+// blocks' sums added in block order, whatever the number of threads (the blocks, not the
+// threads, fix the order of the additions). Each thread takes whole blocks.
+constexpr std::size_t kContactBlock = 512;  // pair contacts per block
+constexpr std::size_t kDiskBlock = 512;     // disks per block (drag power)
+
+std::size_t BlockCount(std::size_t n, std::size_t block) { return (n + block - 1) / block; }
+
+// The body force on disk k (gravity, drag, external force) [N], and its drag power [W/m].
+struct BodyForce {
+  double gx, gy, drag;
+  double Apply(const Particles& p, std::size_t k, double* fx, double* fy) const {
+    const double m = p.inv_mass[k] > 0 ? p.mass[k] : 0.0;
+    *fx = p.ext_fx[k] + m * (gx - drag * p.vx[k]);
+    *fy = p.ext_fy[k] + m * (gy - drag * p.vy[k]);
+    return drag * m * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]);
+  }
+};
+}  // namespace
+
+void World::SetThreads(int threads) {
+  threads = std::max(1, threads);
+  if (threads == this->threads()) return;
+  team_ = threads > 1 ? std::make_unique<ThreadTeam>(threads) : nullptr;
+  gather_.stale = true;
 }
 
 // ClearForces + body forces + ContactForces; updates the "power of this evaluation" members and
 // the friction ledger.
 void World::EvaluateForces() {
+  if (team_) {
+    EvaluateForcesThreaded(false);
+    return;
+  }
   const std::size_t n = particles_.size();
   Particles& p = particles_;
-  const double gx = def_.gravity.x, gy = def_.gravity.y, drag = def_.global_damping;
+  const BodyForce body{def_.gravity.x, def_.gravity.y, def_.global_damping};
   double drag_power = 0.0;
-  if (gx == 0.0 && gy == 0.0 && drag == 0.0 && !has_external_) {  // nothing but contacts
-    std::fill(p.fx.begin(), p.fx.end(), 0.0);
+  if (body.gx == 0.0 && body.gy == 0.0 && body.drag == 0.0 && !has_external_) {
+    std::fill(p.fx.begin(), p.fx.end(), 0.0);  // nothing but contacts
     std::fill(p.fy.begin(), p.fy.end(), 0.0);
   } else {
-    for (std::size_t k = 0; k < n; ++k) {
-      const double m = p.inv_mass[k] > 0 ? p.mass[k] : 0.0;
-      p.fx[k] = p.ext_fx[k] + m * (gx - drag * p.vx[k]);
-      p.fy[k] = p.ext_fy[k] + m * (gy - drag * p.vy[k]);
-      drag_power += drag * m * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]);
+    for (std::size_t b = 0; b < BlockCount(n, kDiskBlock); ++b) {
+      double part = 0.0;
+      for (std::size_t k = b * kDiskBlock; k < std::min(n, (b + 1) * kDiskBlock); ++k) {
+        part += body.Apply(p, k, &p.fx[k], &p.fy[k]);
+      }
+      drag_power += part;
     }
   }
   std::fill(p.torque.begin(), p.torque.end(), 0.0);
-  double visc_pairs = 0, fric_pairs = 0, visc_walls = 0, fric_walls = 0;
-  pair_kernel_(this, &visc_pairs, &fric_pairs);
-  wall_kernel_(this, &visc_walls, &fric_walls);
+  const std::size_t nc = pairs_.size(), nb = BlockCount(nc, kContactBlock);
+  block_visc_.resize(nb);
+  block_fric_.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    pair_kernel_(this,
+                 b * kContactBlock,
+                 std::min(nc, (b + 1) * kContactBlock),
+                 false,
+                 &block_visc_[b],
+                 &block_fric_[b]);
+  }
+  double visc_walls = 0, fric_walls = 0;
+  wall_kernel_(this, false, &visc_walls, &fric_walls);
+  FinishEvaluation(drag_power, visc_walls, fric_walls);
+}
+
+// The same arithmetic in the same order as EvaluateForces (force_gather.h), shared by the team:
+// the kernels write the contacts' slots (pair blocks split among the members, the wall kernel on
+// the last member), then each member sums the forces of its disks and, with `correct`, corrects
+// them at once (Integrator::CorrectDisks; the walls are corrected by the caller).
+void World::EvaluateForcesThreaded(bool correct) {
+  const std::size_t n = particles_.size(), nc = pairs_.size();
+  if (gather_.stale) gather_.Build(pairs_, wall_contacts_, n, &slots_);
+  const int members = team_->size();
+  const std::size_t nb = BlockCount(nc, kContactBlock), nd = BlockCount(n, kDiskBlock);
+  block_visc_.resize(nb);
+  block_fric_.resize(nb);
+  block_drag_.resize(nd);
+  double visc_walls = 0, fric_walls = 0;
+  auto kernels = [&](int t) {
+    const auto [b0, b1] = ThreadTeam::Share(nb, t, members);
+    for (std::size_t b = b0; b < b1; ++b) {
+      pair_kernel_(this,
+                   b * kContactBlock,
+                   std::min(nc, (b + 1) * kContactBlock),
+                   true,
+                   &block_visc_[b],
+                   &block_fric_[b]);
+    }
+    if (t == members - 1) wall_kernel_(this, true, &visc_walls, &fric_walls);
+  };
+  team_->Run(kernels);
+
+  Particles& p = particles_;
+  const BodyForce body{def_.gravity.x, def_.gravity.y, def_.global_damping};
+  const bool contacts_only =
+      body.gx == 0.0 && body.gy == 0.0 && body.drag == 0.0 && !has_external_;
+  const double dt = def_.time_step;
+  auto sums = [&](int t) {
+    const auto [b0, b1] = ThreadTeam::Share(nd, t, members);
+    for (std::size_t b = b0; b < b1; ++b) {
+      double part = 0.0;
+      for (std::size_t k = b * kDiskBlock; k < std::min(n, (b + 1) * kDiskBlock); ++k) {
+        double fx = 0.0, fy = 0.0, torque = 0.0;
+        if (!contacts_only) part += body.Apply(p, k, &fx, &fy);
+        internal::SumContactForces(gather_, slots_, k, &fx, &fy, &torque);
+        p.fx[k] = fx;
+        p.fy[k] = fy;
+        p.torque[k] = torque;
+      }
+      block_drag_[b] = part;
+    }
+    if (correct) {
+      integrator_.CorrectDisks(
+          dt, &p, std::min(n, b0 * kDiskBlock), std::min(n, b1 * kDiskBlock));
+    }
+  };
+  team_->Run(sums);
+  double drag_power = 0.0;
+  if (!contacts_only) {
+    for (double part : block_drag_) drag_power += part;
+  }
+  FinishEvaluation(drag_power, visc_walls, fric_walls);
+}
+
+void World::FinishEvaluation(double drag_power, double visc_walls, double fric_walls) {
+  double visc_pairs = 0, fric_pairs = 0;
+  for (std::size_t b = 0; b < block_visc_.size(); ++b) {
+    visc_pairs += block_visc_[b];
+    fric_pairs += block_fric_[b];
+  }
   double dashpots = 0.0;
   for (const Wall& w : walls_) {
     if (w.motion == WallMotion::kMobile) dashpots += w.damping * w.v * w.v;
@@ -274,21 +403,42 @@ void World::Step() {
   const double p_visc_c = power_viscous_contacts_, p_visc_w = power_viscous_walls_,
                p_dash = power_wall_dashpots_, p_drag = power_drag_;
 
-  // 1. Predict (Gear: Taylor; Verlet: kick + drift).
-  integrator_.Predict(dt, &particles_, &walls_);
+  // 1. Predict (Gear: Taylor; Verlet: kick + drift), and the largest displacement of a disk.
+  double max2 = 0.0;
+  if (team_) {
+    const int members = team_->size();
+    member_max2_.assign(static_cast<std::size_t>(members), 0.0);
+    auto predict = [&](int t) {
+      const auto [k0, k1] = ThreadTeam::Share(particles_.size(), t, members);
+      integrator_.PredictDisks(dt, &particles_, k0, k1);
+      member_max2_[static_cast<std::size_t>(t)] = neighbors_.MaxDisplacement2(particles_, k0, k1);
+    };
+    team_->Run(predict);
+    for (double m : member_max2_) max2 = std::max(max2, m);  // a maximum: exact in any order
+  } else {
+    integrator_.PredictDisks(dt, &particles_, 0, particles_.size());
+    max2 = neighbors_.MaxDisplacement2(particles_, 0, particles_.size());
+  }
+  integrator_.PredictWalls(dt, &walls_);
   // 2. Neighbour list, only when some disk or wall may have used up the skin.
-  if (neighbors_.NeedsRebuild(particles_, walls_)) {
+  if (neighbors_.NeedsRebuild(max2, walls_)) {
     neighbors_.Rebuild(particles_,
                        walls_,
                        def_.contact.HasFriction(),
                        def_.contact.HasWallFriction(),
                        &pairs_,
                        &wall_contacts_);
+    gather_.stale = true;
   }
-  // 3-4. Forces at the predicted state (tangential springs advance here, once).
-  EvaluateForces();
-  // 5. Correct disks and mobile walls.
-  integrator_.Correct(dt, &particles_, &walls_);
+  // 3-5. Forces at the predicted state (tangential springs advance here, once), then correct
+  // disks and mobile walls (a team corrects each disk as soon as its force is summed).
+  if (team_) {
+    EvaluateForcesThreaded(true);
+  } else {
+    EvaluateForces();
+    integrator_.CorrectDisks(dt, &particles_, 0, particles_.size());
+  }
+  integrator_.CorrectWalls(dt, &walls_);
 
   // 6. Energy ledger (energy.h).
   const double half = 0.5 * dt;
@@ -491,6 +641,30 @@ void World::ForEachContact(const std::function<void(const ContactInfo&)>& visit)
     CopyRecord(wall_contacts_, q, c.tangential_stiffness, c.wall_friction_coefficient, &info);
     visit(info);
   }
+}
+
+namespace {
+template <typename... V>
+std::size_t Capacities(const V&... v) {
+  return ((v.capacity() * sizeof(typename V::value_type)) + ... + 0);
+}
+std::size_t ListBytes(const ContactList& l) {
+  return Capacities(l.key, l.i, l.j, l.xi, l.reduced_mass, l.inv_contact_length, l.normal_force,
+                    l.tangential_force, l.sliding);
+}
+}  // namespace
+
+std::size_t World::MemoryBytes() const {
+  const Particles& p = particles_;
+  std::size_t b = Capacities(p.id, p.x, p.y, p.angle, p.vx, p.vy, p.omega, p.fx, p.fy, p.torque,
+                             p.radius, p.inv_radius, p.mass, p.inv_mass, p.inv_inertia, p.ext_fx,
+                             p.ext_fy);
+  for (const auto* a : integrator_.StateArrays()) b += Capacities(*a);
+  b += neighbors_.Bytes() + ListBytes(pairs_) + ListBytes(wall_contacts_);
+  b += Capacities(x_old_, y_old_, block_visc_, block_fric_, block_drag_, member_max2_);
+  b += Capacities(slots_.fx, slots_.fy, slots_.torque_i, slots_.torque_j, slots_.wall_fx,
+                  slots_.wall_fy, slots_.wall_torque);
+  return b + gather_.Bytes();
 }
 
 std::vector<ContactInfo> World::Contacts() const {

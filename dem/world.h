@@ -20,6 +20,9 @@
 //   Predict -> [Rebuild neighbours if the skin is used up] -> ClearForces (+ gravity, drag,
 //   external) -> ContactForces (pairs, walls; tangential history advances exactly once) ->
 //   Correct (disks and mobile walls) -> energy ledger -> time += dt.
+// With WorldDef::threads > 1 the loops over disks and contacts are shared by a ThreadTeam, with
+// the same arithmetic in the same order (force_gather.h): the state after any number of steps is
+// bit-identical for any number of threads.
 //
 // Forces, wall forces and contact records reported between steps are those of the last force
 // evaluation (for Gear-5: at the predicted state of the step just taken).
@@ -28,15 +31,18 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "dem/contact_list.h"
 #include "dem/contact_model.h"
 #include "dem/energy.h"
+#include "dem/force_gather.h"
 #include "dem/integrator.h"
 #include "dem/neighbor_search.h"
 #include "dem/particles.h"
+#include "dem/thread_team.h"
 #include "dem/vec2.h"
 #include "dem/walls.h"
 
@@ -52,6 +58,8 @@ struct WorldDef {
   Vec2 gravity;                      // [m/s^2]; the paper uses none
   // Global viscous drag f = -global_damping m v on every disk [1/s], >= 0 (translation only).
   double global_damping = 0.0;
+  // Threads of one Step() [-], >= 1. Results are bit-identical for any value (world.cc).
+  int threads = 1;
 
   void Validate(std::vector<std::string>* diagnostics) const;
 };
@@ -115,6 +123,9 @@ class World {
   // are chosen at construction): throws InputError unless mu is finite and > 0 and the world
   // was built with friction.
   void SetFrictionCoefficient(double mu);
+  // Threads of the next steps (>= 1; values < 1 mean 1); results do not depend on it.
+  void SetThreads(int threads);
+  int threads() const { return team_ ? team_->size() : 1; }
   std::int64_t step_count() const { return step_; }
   const WorldDef& def() const { return def_; }
   const Particles& particles() const { return particles_; }
@@ -151,6 +162,9 @@ class World {
   std::vector<ContactInfo> Contacts() const;
   const ContactList& pair_candidates() const { return pairs_; }
   std::int64_t neighbor_rebuilds() const { return neighbors_.rebuild_count(); }
+  // Memory held by the engine's arrays (disks, integrator, neighbour search, contact lists and
+  // the threaded step's slots; capacities, not sizes) [bytes].
+  std::size_t MemoryBytes() const;
 
   // --- checkpoint (checkpoint.cc): the entire dynamic state, binary. Restore() requires a World
   // built from the same WorldDef, particles (count, radii, masses) and walls; it checks a
@@ -164,6 +178,10 @@ class World {
 
  private:
   void EvaluateForces();
+  // EvaluateForces shared by team_; with `correct`, each member then corrects its disks.
+  void EvaluateForcesThreaded(bool correct);
+  // The powers and the friction of this evaluation (the blocks' sums, in block order).
+  void FinishEvaluation(double drag_power, double visc_walls, double fric_walls);
   std::uint64_t ConfigFingerprint() const;
 
   WorldDef def_;
@@ -181,15 +199,26 @@ class World {
          power_drag_ = 0.0;
   // Scratch for the step.
   std::vector<double> x_old_, y_old_;
+  // Per-block energy sums of one evaluation (viscous power and friction of the pair blocks,
+  // drag power of the disk blocks), added in block order; per-member maxima of the displacement.
+  std::vector<double> block_visc_, block_fric_, block_drag_, member_max2_;
+  // Threaded steps: the team (null for one thread), the contact forces' slots and their order.
+  std::unique_ptr<ThreadTeam> team_;
+  internal::ForceSlots slots_;
+  internal::ForceGather gather_;
 
-  struct KernelOutputs;
-  using PairKernel = void (*)(World*, double* visc, double* fric);
+  // The kernels over contacts [begin, end) of the list: into the disks' sums, or (to_slots)
+  // into slots_; visc and fric receive the range's viscous power and friction.
+  using PairKernel = void (*)(World*, std::size_t begin, std::size_t end, bool to_slots,
+                              double* visc, double* fric);
+  using WallKernel = void (*)(World*, bool to_slots, double* visc, double* fric);
   PairKernel pair_kernel_ = nullptr;
-  PairKernel wall_kernel_ = nullptr;
+  WallKernel wall_kernel_ = nullptr;
   template <typename Law, bool F, bool D>  // Law: a normal law of contact_law.h
-  static void PairKernelImpl(World* w, double* visc, double* fric);
+  static void PairKernelImpl(World* w, std::size_t begin, std::size_t end, bool to_slots,
+                             double* visc, double* fric);
   template <bool F, bool D>
-  static void WallKernelImpl(World* w, double* visc, double* fric);
+  static void WallKernelImpl(World* w, bool to_slots, double* visc, double* fric);
 };
 
 }  // namespace dem

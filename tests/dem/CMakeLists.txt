@@ -12,3 +12,4 @@ ratchet_add_test(NAME dem_checkpoint_test SOURCES checkpoint_test.cc LIBS dem LA
 ratchet_add_test(NAME dem_particle_file_test SOURCES particle_file_test.cc LIBS dem LABELS unit)
 ratchet_add_test(NAME dem_measurements_test SOURCES measurements_test.cc LIBS dem
                  LABELS verification)
+ratchet_add_test(NAME dem_threads_test SOURCES threads_test.cc LIBS dem LABELS unit)
