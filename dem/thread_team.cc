@@ -1,6 +1,8 @@
 // dem/thread_team.cc
 #include "dem/thread_team.h"
 
+#include <chrono>
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #endif
@@ -8,9 +10,9 @@
 namespace dem {
 
 namespace {
-// Spins before a wait sleeps: a few tens of microseconds, longer than the gap between the jobs
-// of one step, far shorter than a step of a large scene.
-constexpr int kSpins = 4000;
+// How long a wait spins before it sleeps: longer than the gap between the jobs of one step, short
+// enough that a member whose partner is off the CPU (a busy machine) soon gives its core away.
+constexpr std::chrono::microseconds kSpinTime{20};
 
 inline void Relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -18,6 +20,19 @@ inline void Relax() {
 #else
   std::this_thread::yield();
 #endif
+}
+
+// Spins while value == old, for kSpinTime at most, then sleeps in value.wait(old).
+template <typename T>
+void Await(const std::atomic<T>& value, T old) {
+  const auto until = std::chrono::steady_clock::now() + kSpinTime;
+  for (int k = 1; value.load(std::memory_order_acquire) == old; ++k) {
+    if (k % 64 != 0) {
+      Relax();
+    } else if (std::chrono::steady_clock::now() > until) {
+      value.wait(old, std::memory_order_acquire);
+    }
+  }
 }
 }  // namespace
 
@@ -50,31 +65,17 @@ void ThreadTeam::RunRaw(Fn fn, void* ctx) {
   generation_.fetch_add(1, std::memory_order_release);
   generation_.notify_all();
   fn(ctx, 0);
-  int spins = 0;
   for (int p = pending_.load(std::memory_order_acquire); p != 0;
        p = pending_.load(std::memory_order_acquire)) {
-    if (++spins < kSpins) {
-      Relax();
-    } else {
-      pending_.wait(p, std::memory_order_acquire);
-    }
+    Await(pending_, p);
   }
 }
 
 void ThreadTeam::Work(int t) {
   std::uint64_t seen = 0;
   for (;;) {
-    int spins = 0;
-    std::uint64_t g = generation_.load(std::memory_order_acquire);
-    while (g == seen) {
-      if (++spins < kSpins) {
-        Relax();
-      } else {
-        generation_.wait(seen, std::memory_order_acquire);
-      }
-      g = generation_.load(std::memory_order_acquire);
-    }
-    seen = g;
+    Await(generation_, seen);
+    seen = generation_.load(std::memory_order_acquire);
     if (stop_.load(std::memory_order_relaxed)) return;
     fn_(ctx_, t);
     if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
