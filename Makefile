@@ -4,7 +4,8 @@
 #   make demo      install, build, run the main job on the built-in default scene
 #   make test      install, build, run every test except those labelled `slow`
 #   make slow      the long verification runs (label `slow`)
-#   make bench     build and run the engine benchmark (bench/README.md)
+#   make bench     build and run the engine benchmark beside LAMMPS, with every ratio (installs
+#                  LAMMPS, the benchmark's peer, if missing; bench/README.md)
 #   make build     configure and build only (Release, into build/)
 #   make dev       Debug + AddressSanitizer + UndefinedBehaviorSanitizer (build-dev/): builds the
 #                  program and the tests below and runs them under the sanitizers: the quick
@@ -23,7 +24,7 @@ PACKAGES := cmake ninja-build g++ make pkg-config libceres-dev libeigen3-dev lib
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps configure build demo test slow bench dev dev-all clean
+.PHONY: all deps configure build demo test slow bench bench-deps dev dev-all clean
 
 all: build
 
@@ -52,8 +53,19 @@ test: build
 slow: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -L slow
 
-bench: build
-	./$(BUILD_DIR)/bench/dem_bench
+# The benchmark's own dependency (LAMMPS, the peer code of bench/README.md), installed here only.
+BENCH_PACKAGES := lammps
+
+bench-deps:
+	@command -v lmp > /dev/null 2>&1 || { \
+	  echo "Installing the benchmark's peer code: $(BENCH_PACKAGES)"; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $(BENCH_PACKAGES) || \
+	  echo "note: could not install $(BENCH_PACKAGES); the LAMMPS columns will be skipped"; }
+
+# LAMMPS and dem_bench side by side in one run, every ratio (bench/vs_lammps.sh for the knobs).
+bench: build bench-deps
+	BENCH=./$(BUILD_DIR)/bench/dem_bench bash bench/vs_lammps.sh
 
 # A sanitizer report aborts the process (SIGABRT), so that a report in a `ratchet` the fuzz test
 # runs is a crash it fails on, never an ordinary non-zero exit (the fuzz test also fails on any

@@ -6,17 +6,31 @@
 // A = 0.2 % of the height, period 10,000 steps (two periods in LAMMPS's 20,000 timed steps); Hooke
 // k_n = 1e5 with a dashpot (gamma_n = 190, e_n ~ 0.5), Cundall-Strack k_t = 2/7 k_n, mu = 0.5
 // (pairs and walls), gamma_t = gamma_n / 2, drag 0.05 1/s, dt = t_c / 50 of a mean pair; 1,000
-// warm-up steps, then the timed steps. Single thread.
+// warm-up steps, then the timed steps. One thread unless --threads.
 //
 // Configurations {verlet, gear5} x {hooke, area} x {friction, frictionless}. The area law keeps
 // k_n = 1e5 (Eq. 3: a pair is then softer than with Hooke, k_n 2h / L_c, while the walls of
 // Eq. 9 keep k_n delta); the box stays full, so the contacts persist (Z ~ 4 in every run).
 //
+// Large N without LAMMPS (--packing lattice, issue 14): the project's own packing, a triangular
+// lattice of spacing 1 whose disks have diameters 1.002 + 0.01 U(-1, 1), so that ~68 % of the
+// lattice neighbours overlap (Z ~ 4, overlaps <= 1.2 % of a diameter), in a box of four walls
+// hugging it; any N (10^5 .. 10^6 and more). Its area fraction is 0.92, above the peer scene's
+// 0.845 (a random dense packing would need a compression run to make); the rate per
+// particle-step is compared between sizes of this same packing.
+//
 // Output, one line per configuration (stdout):
 //   config=<integrator>-<law>-<friction|frictionless> N=<n> steps=<s> particle_steps_per_s=<x>
+//   threads=<t> bytes_per_particle=<b>
 // Options: --n N, --config NAME, --steps S (timed), --data-dir DIR (default: $RATCHET_BENCH_DATA,
 // then ../shared/peers/lammps/data), --no-damping (all dashpots and drag off; the line gets
-// " damping=off" appended). Details (contacts, rebuilds) go to stderr.
+// " damping=off" appended), --threads T (numerics.threads), --packing lammps|lattice,
+// --warmup W (untimed steps first, default 1000; fewer for N = 10^6).
+// bytes_per_particle is World::MemoryBytes() / N (the engine's own arrays). Details (contacts,
+// rebuilds, CPU time, peak RSS) go to stderr.
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -82,6 +96,41 @@ bool ReadLammpsData(const std::string& path, Packing* out) {
   return !out->particles.empty();
 }
 
+// The triangular lattice packing of the comment at the top: n disks, rows of ceil(sqrt(n))
+// (a box about as high as wide), diameters 1.002 + 0.01 U(-1, 1) from a fixed SplitMix64 stream.
+Packing LatticePacking(long n) {
+  Packing out;
+  std::uint64_t state = 12345;
+  const auto uniform = [&state] {  // SplitMix64, [0, 1)
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  const long per_row = std::max(1L, static_cast<long>(std::ceil(std::sqrt(static_cast<double>(n)) * 1.07)));
+  const double row_height = std::sqrt(3.0) / 2.0;
+  const long rows = (n + per_row - 1) / per_row;
+  for (long k = 0; k < n; ++k) {
+    const long row = k / per_row, col = k % per_row;
+    dem::ParticleDef p;
+    p.radius = 0.5 * (1.002 + 0.01 * (2.0 * uniform() - 1.0));
+    p.position = {0.75 + static_cast<double>(col) + (row % 2 ? 0.5 : 0.0),
+                  0.5 + row_height * static_cast<double>(row)};
+    out.particles.push_back(p);
+  }
+  out.xlo = 0.25 - 0.002;  // the walls touch the outer disks lightly
+  out.xhi = 0.75 + static_cast<double>(per_row) + 0.002;
+  out.ylo = 0.0;
+  out.yhi = 1.0 + row_height * static_cast<double>(rows - 1);
+  return out;
+}
+
+double PeakRssMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux: kilobytes
+}
+
 struct Config {
   dem::IntegratorType integrator;
   dem::NormalLaw law;
@@ -92,7 +141,7 @@ struct Config {
   }
 };
 
-int Run(const Packing& pack, const Config& cfg, long steps, bool damping) {
+int Run(const Packing& pack, const Config& cfg, long steps, long warmup, bool damping, int threads) {
   const double kn = 1.0e5, gn = 190.0, meff = 0.5 * (1.0 + 0.2 * 0.2);
   const double tc = M_PI / std::sqrt(kn / meff - 0.25 * gn * gn);
   dem::WorldDef def;
@@ -100,6 +149,7 @@ int Run(const Packing& pack, const Config& cfg, long steps, bool damping) {
   def.time_step = tc / 50.0;
   def.skin = 0.2;
   def.density = 4.0 / M_PI;
+  def.threads = threads;
   def.contact.normal_law = cfg.law;
   def.contact.normal_stiffness = kn;
   def.contact.tangential_law =
@@ -127,7 +177,7 @@ int Run(const Packing& pack, const Config& cfg, long steps, bool damping) {
     world.SetWallVelocity(3, amp * 2 * M_PI / period * std::sin(2 * M_PI * t / period));
     world.Step();
   };
-  for (int k = 0; k < 1000; ++k) {  // warm-up, wall at rest (history builds up)
+  for (long k = 0; k < warmup; ++k) {  // warm-up, wall at rest (history builds up)
     world.SetWallVelocity(3, 0.0);
     world.Step();
   }
@@ -141,11 +191,16 @@ int Run(const Packing& pack, const Config& cfg, long steps, bool damping) {
   const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   const double rate =
       static_cast<double>(pack.particles.size()) * static_cast<double>(steps) / seconds;
-  std::printf("config=%s N=%zu steps=%ld particle_steps_per_s=%.4g%s\n",
+  const double bytes_per_particle =
+      static_cast<double>(world.MemoryBytes()) / static_cast<double>(pack.particles.size());
+  std::printf("config=%s N=%zu steps=%ld particle_steps_per_s=%.4g threads=%d "
+              "bytes_per_particle=%.0f%s\n",
               cfg.Name().c_str(),
               pack.particles.size(),
               steps,
               rate,
+              threads,
+              bytes_per_particle,
               damping ? "" : " damping=off");
   std::fflush(stdout);
   const dem::ContactStatistics st = dem::ComputeContactStatistics(world);
@@ -153,7 +208,7 @@ int Run(const Packing& pack, const Config& cfg, long steps, bool damping) {
       stderr,
       "  %s: %.3f s wall, %.3f s cpu (%.3g particle-steps per cpu s), Z = %.3f, sliding %.3f, "
       "candidates/particle %.2f, rebuilds %lld, "
-      "top wall force %.4g\n",
+      "top wall force %.4g, peak RSS %.1f MB\n",
       cfg.Name().c_str(),
       seconds,
       cpu_seconds,
@@ -163,7 +218,8 @@ int Run(const Packing& pack, const Config& cfg, long steps, bool damping) {
       static_cast<double>(world.pair_candidates().size()) /
           static_cast<double>(pack.particles.size()),
       static_cast<long long>(world.neighbor_rebuilds() - rebuilds0),
-      world.WallForce(3));
+      world.WallForce(3),
+      PeakRssMb());
   return 0;
 }
 
@@ -175,6 +231,9 @@ int main(int argc, char** argv) {
   std::string only_config;
   long steps_override = 0;
   bool damping = true;
+  int threads = 1;
+  long warmup = 1000;
+  bool lattice = false;
   std::string data_dir;
   if (const char* env = std::getenv("RATCHET_BENCH_DATA")) data_dir = env;
   for (int a = 1; a < argc; ++a) {
@@ -197,10 +256,27 @@ int main(int argc, char** argv) {
       data_dir = value();
     } else if (arg == "--no-damping") {
       damping = false;
+    } else if (arg == "--warmup") {
+      warmup = std::stol(value());
+    } else if (arg == "--threads") {
+      threads = std::stoi(value());
+      if (threads < 1) {
+        std::fprintf(stderr, "dem_bench: --threads must be >= 1\n");
+        return 2;
+      }
+    } else if (arg == "--packing") {
+      const std::string v = value();
+      if (v != "lammps" && v != "lattice") {
+        std::fprintf(stderr, "dem_bench: --packing must be lammps or lattice, got %s\n", v.c_str());
+        return 2;
+      }
+      lattice = v == "lattice";
     } else if (arg == "--help" || arg == "-h") {
       std::printf(
           "usage: dem_bench [--n N] [--config NAME] [--steps S] [--data-dir DIR] [--no-damping]\n"
-          "  NAME = <verlet|gear5>-<hooke|area>-<friction|frictionless>\n");
+          "                 [--threads T] [--packing lammps|lattice] [--warmup W]\n"
+          "  NAME = <verlet|gear5>-<hooke|area>-<friction|frictionless>\n"
+          "  --packing lattice: the project's own packing, any N (bench/README.md)\n");
       return 0;
     } else {
       std::fprintf(stderr, "dem_bench: unknown option %s (see --help)\n", arg.c_str());
@@ -227,7 +303,11 @@ int main(int argc, char** argv) {
   for (long n : sizes) {
     Packing pack;
     bool ok = false;
-    for (const std::string& d : dirs) {
+    if (lattice) {
+      pack = LatticePacking(n);
+      ok = true;
+    }
+    for (const std::string& d : lattice ? std::vector<std::string>{} : dirs) {
       if (ReadLammpsData(d + "/pack_" + std::to_string(n) + ".data", &pack)) {
         ok = true;
         break;
@@ -246,7 +326,7 @@ int main(int argc, char** argv) {
     }
     const long steps =
         steps_override > 0 ? steps_override : std::max(1000L, std::min(20000L, 20000000L / n));
-    for (const Config& c : configs) Run(pack, c, steps, damping);
+    for (const Config& c : configs) Run(pack, c, steps, warmup, damping, threads);
   }
   return 0;
 }

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# `make bench`: LAMMPS (gran/hooke/history, the peer input of ../shared/peers/lammps) and
+# dem_bench side by side in one run, LAMMPS before and after ours, and every ratio
+# ours / LAMMPS, wall clock and per CPU second (bench/README.md). Without `lmp` on the PATH or
+# without the peer folder, the LAMMPS columns are skipped with a note and dem_bench runs alone.
+#
+# Env: NS="400 4000" (N = 40000 too when its packing is in $RATCHET_BENCH_DATA), NSTEPS=20000,
+#      CONFIGS="" (all eight; or e.g. "verlet-hooke-friction gear5-area-friction"),
+#      THREADS=1, BENCH=./build/bench/dem_bench, PEERS=<repo>/../shared/peers/lammps
+set -u
+here=$(cd "$(dirname "$0")/.." && pwd)
+BENCH=${BENCH:-$here/build/bench/dem_bench}
+PEERS=${PEERS:-$here/../shared/peers/lammps}
+[ -d "$PEERS" ] || PEERS=/work/shared/peers/lammps
+NS=${NS:-"400 4000"}
+NSTEPS=${NSTEPS:-20000}
+CONFIGS=${CONFIGS:-""}
+THREADS=${THREADS:-1}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+
+have_lammps=1
+if ! command -v lmp > /dev/null 2>&1; then
+  echo "note: lmp not found on the PATH: the LAMMPS columns are skipped (Debian: apt-get install lammps)"
+  have_lammps=0
+elif [ ! -f "$PEERS/in.bench.lmp" ]; then
+  echo "note: no peer input $PEERS/in.bench.lmp: the LAMMPS columns are skipped"
+  have_lammps=0
+fi
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+if [ $have_lammps = 1 ]; then
+  cp -r "$PEERS"/. "$work"/ && mkdir -p "$work/logs" "$work/data"
+  [ -n "${RATCHET_BENCH_DATA:-}" ] && cp -n "$RATCHET_BENCH_DATA"/pack_*.data "$work/data/" 2> /dev/null
+fi
+
+# One LAMMPS run: prints "<particle-steps per s wall> <per CPU s>" or nothing.
+lammps_rate() {
+  local n=$1 tag=$2 log
+  log="$work/logs/bench_${n}_$tag.log"
+  (cd "$work" && lmp -in in.bench.lmp -var N "$n" -var nsteps "$NSTEPS" -log "$log" -echo none \
+      > /dev/null 2>&1) || return 0
+  awk -v n="$n" '/^Loop time of/ {t = $4; s = $9} /% CPU use/ {c = $1}
+    END {if (t > 0) {c = (c > 0 ? c : 100); printf "%.4g %.4g\n", n * s / t, n * s / t / (c / 100)}}' "$log"
+}
+
+printf "%-28s %7s %12s %12s %12s %12s %9s %9s\n" config N ours_wall ours_cpu lammps_wall \
+  lammps_cpu ratio_wall ratio_cpu
+for n in $NS; do
+  if [ $have_lammps = 1 ] && [ ! -f "$work/data/pack_$n.data" ]; then
+    echo "note: N = $n: no pack_$n.data (make it with in.pack.lmp, bench/README.md): skipped"
+    continue
+  fi
+  l1="" l2=""
+  [ $have_lammps = 1 ] && l1=$(lammps_rate "$n" before)
+  args=(--n "$n" --steps "$NSTEPS" --threads "$THREADS")
+  [ $have_lammps = 1 ] && args+=(--data-dir "$work/data")
+  out=$(mktemp -p "$work")
+  if [ -z "$CONFIGS" ]; then
+    "$BENCH" "${args[@]}" > "$out" 2> "$out.err"
+  else
+    for c in $CONFIGS; do "$BENCH" "${args[@]}" --config "$c" >> "$out" 2>> "$out.err"; done
+  fi
+  [ $have_lammps = 1 ] && l2=$(lammps_rate "$n" after)
+  # LAMMPS: the mean of the runs before and after ours.
+  read -r lw lc <<< "$(printf "%s\n%s\n" "$l1" "$l2" | awk 'NF == 2 {w += $1; c += $2; k++}
+    END {if (k) printf "%.4g %.4g\n", w / k, c / k}')"
+  # Ours: the wall rate from stdout, the per-CPU-second rate from stderr, line by line.
+  paste -d' ' <(grep '^config=' "$out") <(grep 'particle-steps per cpu s' "$out.err") |
+    awk -v n="$n" -v lw="${lw:-}" -v lc="${lc:-}" '{
+      split($1, c, "="); split($4, w, "=");
+      match($0, /\([0-9.e+-]+ particle-steps per cpu s\)/);
+      cpu = substr($0, RSTART + 1, RLENGTH - 1); split(cpu, cc, " ");
+      if (lw != "") printf "%-28s %7s %12s %12s %12s %12s %8.2fx %8.2fx\n", c[2], n, w[2], cc[1], lw, lc, w[2] / lw, cc[1] / lc;
+      else printf "%-28s %7s %12s %12s %12s %12s %9s %9s\n", c[2], n, w[2], cc[1], "-", "-", "-", "-";
+    }'
+done
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg); threads=$THREADS, $NSTEPS timed steps"
