@@ -120,9 +120,24 @@ void ReadMaterial(const YamlNode& root, biaxial::MaterialDef* m) {
   mt.Finish();
 }
 
+// numerics.threads: `auto` (0: every core for one run, one per member of a sweep) or a whole
+// number >= 1.
+int ReadThreads(const YamlNode& nm, int def) {
+  if (!nm.Has("threads")) return def;
+  const YamlNode t = nm.Child("threads");
+  const std::string v = t.IsScalar() ? t.AsString() : "";
+  if (v == "auto") return 0;
+  if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos) {
+    t.Error("expected `auto` or a whole number of threads >= 1, got '" + v + "'");
+    return def;
+  }
+  return t.AsInt(rio::Range::Between(1, biaxial::NumericsDef::kMaxThreads));
+}
+
 void ReadNumerics(const YamlNode& root, biaxial::NumericsDef* nd) {
   const YamlNode nm = root.Child("numerics");
   nd->integrator = EnumKey(nm, "integrator", nd->integrator, dem::kIntegratorTypeNames);
+  nd->threads = ReadThreads(nm, nd->threads);
   ReadKeys(nm, schema::NumericsKeys(), nd);
   nm.Finish();
 }
@@ -293,6 +308,9 @@ std::string ResolvedSceneYaml(const biaxial::BiaxialDef& d) {
   e << YAML::EndMap;
   e << YAML::Key << "numerics" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "integrator" << YAML::Value << std::string(dem::ToString(d.numerics.integrator));
+  // Written when not `auto`: a number of threads changes no result (the run's scene hash
+  // leaves it out, app/run/simulate.cc).
+  if (d.numerics.threads > 0) e << YAML::Key << "threads" << YAML::Value << d.numerics.threads;
   WriteKeys(e, schema::NumericsKeys(), d.numerics);
   e << YAML::EndMap;
   WriteSection(e, "walls", schema::WallsKeys(), d.walls);

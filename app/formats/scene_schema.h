@@ -218,6 +218,7 @@ inline const std::vector<Key<AnalysisDef>>& AnalysisKeys() {
 inline const std::vector<std::string>& HandWrittenKeys() {
   static const std::vector<std::string> k = {
       "name", "seed", "sample.file", "material.normal_law", "numerics.integrator",
+      "numerics.threads",
       "loading.stages", "loading.stages[].type", "loading.stages[].name", "loading.stages[].dt",
       "loading.stages[].until", "loading.stages[].preparation", "program.name",
       "program.version"};

@@ -30,6 +30,7 @@
 #include "app/run/stop_signals.h"
 #include "dem/biaxial/driver.h"
 #include "dem/state_hash.h"
+#include "dem/thread_team.h"
 
 namespace app {
 
@@ -353,7 +354,13 @@ SimulateOutcome Simulate(const biaxial::BiaxialDef& def, const SimulateOptions& 
   // was killed in the middle of that write.
   RemoveStaleTemporaries(dir);
   const std::string resolved = ResolvedSceneYaml(def);
-  const std::uint64_t scene_hash = SceneHash(resolved);
+  // The number of threads changes no result: a run resumes with any (the hash leaves it out).
+  biaxial::BiaxialDef run_def = def;
+  run_def.numerics.threads = 0;
+  const std::uint64_t scene_hash = SceneHash(ResolvedSceneYaml(run_def));
+  run_def.numerics.threads = def.numerics.threads > 0   ? def.numerics.threads
+                             : opt.auto_threads > 0 ? opt.auto_threads
+                                                    : dem::HardwareThreads();
   const std::string ckpt_path = (dir / "checkpoint.bin").string();
   outcome.summary_path = (dir / "summary.yaml").string();
 
@@ -377,7 +384,7 @@ SimulateOutcome Simulate(const biaxial::BiaxialDef& def, const SimulateOptions& 
   if (have_checkpoint && cleanup) cleanup->Disarm();
 
   // The sample is built (and refused: particle file, placement) before anything is written.
-  biaxial::BiaxialTest test(def);
+  biaxial::BiaxialTest test(run_def);
   if (have_checkpoint) RestoreOrRefuse(checkpoint, ckpt_path, &test);
   else rio::WriteFileAtomically((dir / "scene.resolved.yaml").string(), resolved);
   SimulateOptions o = opt;

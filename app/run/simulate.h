@@ -20,6 +20,9 @@ struct SimulateOptions {
   // (SimulateOutcome::signal). Installs the handlers (StopSignals) unless they are installed
   // already, as `sweep` does once for all its members.
   bool handle_signals = false;
+  // Threads of the run when the scene says numerics.threads: auto; 0 = every core. A sweep
+  // passes 1 (its members run side by side). Results do not depend on it.
+  int auto_threads = 0;
 };
 
 struct SimulateOutcome {

@@ -100,6 +100,7 @@ SweepRow RunMember(const SweepMember& m, const std::string& dir, bool resume, bo
     o.resume = resume;
     o.quiet = true;
     o.handle_signals = handle_signals;
+    o.auto_threads = 1;  // members run side by side; a scene may still ask for more
     const SimulateOutcome r = Simulate(*m.def, o);
     if (r.signal != 0) return StatusRow("interrupted");  // not final: --resume continues it
     if (!r.completed) return StatusRow("failed: the run stopped before its end");

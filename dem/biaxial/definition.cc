@@ -137,6 +137,8 @@ std::vector<std::string> BiaxialDef::Validate() const {
           p0_over_kn);
   require(numerics.dt > 0, "numerics.dt", "must be > 0", numerics.dt);
   require(numerics.skin > 0, "numerics.skin", "must be > 0", numerics.skin);
+  require(numerics.threads >= 0 && numerics.threads <= NumericsDef::kMaxThreads,
+          "numerics.threads", "must be auto (0) or 1 .. 1024", numerics.threads);
   // A wall with a damping time shorter than a few steps would be integrated wrongly (its
   // stiffness against the packing enters the time-step check below).
   require(walls.mass > 0, "walls.mass", "must be > 0", walls.mass);

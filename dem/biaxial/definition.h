@@ -52,6 +52,11 @@ struct NumericsDef {
   dem::IntegratorType integrator = dem::IntegratorType::kGear5;  // Eq. 10: "gear5" or "verlet"
   double dt = 0.05;     // time step [t_s]
   double skin = 0.2;    // Verlet skin [mean radius]
+  // Threads of one run (dem::WorldDef::threads); 0 = auto, resolved by the caller: every core
+  // for `ratchet simulate` (app/run/simulate.cc), 1 per member in a sweep; BiaxialTest itself
+  // takes auto as 1. Results do not depend on it.
+  int threads = 0;
+  static constexpr int kMaxThreads = 1024;
 };
 
 // The two mobile walls (right: sigma_1, top: sigma_2) move under M_w x'' = F_target - F_grains -

@@ -117,6 +117,7 @@ BiaxialTest::BiaxialTest(const BiaxialDef& def) : def_(def), acc_(new CycleAccum
   w.integrator = def.numerics.integrator;
   w.time_step = def.numerics.dt * t_s_;
   w.skin = def.numerics.skin * mean_r;
+  w.threads = def.numerics.threads > 0 ? def.numerics.threads : 1;  // auto: the caller's choice
   w.density = rho_area;
 
   std::vector<dem::ParticleDef> particles;

@@ -94,6 +94,22 @@ TEST(SceneYaml, AllProblemsAreReportedTogether) {
   EXPECT_THAT(e, HasSubstr("scene.yaml:7:7: loading.stages[0]: missing required key 'period'"));
 }
 
+TEST(SceneYaml, ThreadsAreAutoOrAWholeNumberAndWrittenOnlyWhenGiven) {
+  const biaxial::BiaxialDef d = ParseScene(DefaultSceneYaml(), "default");
+  EXPECT_EQ(d.numerics.threads, 0);  // auto
+  EXPECT_EQ(ResolvedSceneYaml(d).find("threads"), std::string::npos);
+  EXPECT_EQ(ParseScene("numerics: {threads: auto}\n", "s").numerics.threads, 0);
+  const biaxial::BiaxialDef three = ParseScene("numerics: {threads: 3}\n", "s");
+  EXPECT_EQ(three.numerics.threads, 3);
+  EXPECT_EQ(ParseScene(ResolvedSceneYaml(three), "resolved").numerics.threads, 3);
+  EXPECT_THAT(ErrorOf("numerics:\n  threads: 0\n"),
+              HasSubstr("scene.yaml:2:12: numerics.threads: must be in [1, 1024], got 0"));
+  EXPECT_THAT(ErrorOf("numerics:\n  threads: two\n"),
+              HasSubstr("scene.yaml:2:12: numerics.threads: expected `auto` or a whole number of "
+                        "threads >= 1, got 'two'"));
+  EXPECT_THAT(ErrorOf("numerics:\n  threads: 1.5\n"), HasSubstr("numerics.threads: expected"));
+}
+
 TEST(SceneYaml, WrongTypeNamesTheValue) {
   EXPECT_THAT(ErrorOf("material: {kn: stiff}\n"),
               HasSubstr("material.kn: expected a number, got 'stiff'"));
@@ -119,6 +135,7 @@ TEST(SceneYaml, PhysicsChecksPointAtTheKey) {
 biaxial::BiaxialDef EveryPart() {
   biaxial::BiaxialDef d = biaxial::DefaultBiaxial();
   d.sample.particle_file = "/tmp/particles.csv";
+  d.numerics.threads = 3;  // written only when not auto
   d.stages[0].preparation.solid_fraction = 0.8;
   biaxial::StageDef given = d.stages[0];
   given.preparation = biaxial::PreparationDef{};
