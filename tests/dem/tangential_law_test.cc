@@ -111,7 +111,8 @@ class DrivenPair {
     in.k_t = kKt;
     in.mu = mu_;
     internal::KernelOutput out;
-    internal::PairForces<HookeLaw, TLaw, true, false>(in, &cl_, &out);
+    const internal::ScatterForces sink{in.fx, in.fy, in.torque};  // a serial step's sink
+    internal::PairForces<HookeLaw, TLaw, true, false>(in, &cl_, 0, cl_.size(), sink, &out);
     friction_ += out.friction;
   }
 
