@@ -127,7 +127,7 @@ void ReadMaterial(const YamlNode& root, biaxial::MaterialDef* m) {
   mt.Finish();
 }
 
-// numerics.threads: `auto` (0: every core for one run, one per member of a sweep) or a whole
+// numerics.threads: `auto` (0: one thread for now, docs/engine.md "Threads") or a whole
 // number >= 1.
 int ReadThreads(const YamlNode& nm, int def) {
   if (!nm.Has("threads")) return def;

@@ -369,9 +369,11 @@ SimulateOutcome Simulate(const biaxial::BiaxialDef& def, const SimulateOptions& 
   biaxial::BiaxialDef run_def = def;
   run_def.numerics.threads = 0;
   const std::uint64_t scene_hash = SceneHash(ResolvedSceneYaml(run_def));
+  // `auto` is one thread until a speed-up of more is measured (docs/engine.md, "Threads": on a
+  // busy machine the threads' hand-overs made a 16-disk run 50x and a 4000-disk run 10x slower).
   run_def.numerics.threads = def.numerics.threads > 0   ? def.numerics.threads
                              : opt.auto_threads > 0 ? opt.auto_threads
-                                                    : dem::HardwareThreads();
+                                                    : 1;
   const std::string ckpt_path = (dir / "checkpoint.bin").string();
   outcome.summary_path = (dir / "summary.yaml").string();
 

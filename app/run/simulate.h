@@ -25,8 +25,9 @@ struct SimulateOptions {
   // kept there under the key of its scene (computing it first when missing), and records that
   // in DIR/compression_cache.yaml. The results are those of the run done alone.
   std::string compression_cache;
-  // Threads of the run when the scene says numerics.threads: auto; 0 = every core. A sweep
-  // passes 1 (its members run side by side). Results do not depend on it.
+  // Threads of the run when the scene says numerics.threads: auto; 0 = the default (one thread,
+  // docs/engine.md "Threads"). A sweep passes 1 (its members run side by side). Results do not
+  // depend on it.
   int auto_threads = 0;
 };
 
