@@ -63,9 +63,11 @@ bench-deps:
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $(BENCH_PACKAGES) || \
 	  echo "note: could not install $(BENCH_PACKAGES); the LAMMPS columns will be skipped"; }
 
-# LAMMPS and dem_bench side by side in one run, every ratio (bench/vs_lammps.sh for the knobs).
+# LAMMPS and dem_bench side by side in one run, every ratio (bench/vs_lammps.sh for the knobs);
+# then the CPU cost of one converged cycle, the old numerics against the recommended ones.
 bench: build bench-deps
 	BENCH=./$(BUILD_DIR)/bench/dem_bench bash bench/vs_lammps.sh
+	./$(BUILD_DIR)/bench/cycle_cost
 
 # A sanitizer report aborts the process (SIGABRT), so that a report in a `ratchet` the fuzz test
 # runs is a crash it fails on, never an ordinary non-zero exit (the fuzz test also fails on any
