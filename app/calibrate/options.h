@@ -32,6 +32,9 @@ struct CalibrateOptions {
   // strain-rate and run-law: regimes whose strain rate counts besides ratcheting.
   std::vector<std::string> include_regimes;
   bool pool_trend = false;  // run-law, strain rate: the group trend test (RunLawOptions)
+  // run-law, strain rate: --shakedown-rate, the runs' regimes re-derived with this threshold
+  // [1/cycle] (RunLawOptions::shakedown_rate); unset = the regimes of the summaries.
+  std::optional<double> shakedown_rate;
   // run-law: the result, the factor (app/calibrate/run_laws.h) and the factor's range MIN,MAX.
   std::string result, factor;
   std::vector<double> factor_range;

@@ -19,6 +19,7 @@ RunLawFit FitLaw(const CalibrateOptions& a) {
   RunLawOptions o;
   o.regimes = RateRegimes(a);
   o.pool_trend = a.pool_trend;
+  o.shakedown_rate = a.shakedown_rate;
   if (a.factor_range.size() == 2) {
     o.factor_min = a.factor_range[0];
     o.factor_max = a.factor_range[1];
@@ -26,6 +27,9 @@ RunLawFit FitLaw(const CalibrateOptions& a) {
   o.fit.space = SpaceOption(a, calib::ResidualSpace::kLog);
   o.fit.fit = BaseFitOptions(a);
   const RunLawFit law = FitRunLaw(a.inputs, *result, *factor, o);
+  for (const std::string& what : law.reclassified) {
+    std::cerr << "ratchet calibrate: " << what << '\n';
+  }
   for (const std::string& why : law.left_out) {
     std::cerr << "ratchet calibrate: " << why.substr(0, why.find(": "))
               << " left out: " << why.substr(why.find(": ") + 2) << '\n';

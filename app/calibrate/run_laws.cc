@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "app/io/diagnostics.h"
+#include "dem/biaxial/cycle_analysis.h"
 #include "app/run/summary.h"
 #include "models/numbers.h"
 
@@ -126,6 +127,44 @@ biaxial::Estimate DecayExponent(const YAML::Node& root) {
   return e;
 }
 
+// A window {first_cycle, last_cycle} of a summary's permanent block (0, 0 when absent).
+void Window(const YAML::Node& root, const char* key, int* first, int* last) {
+  const YAML::Node w = SummaryNode(root, {"permanent", key});
+  *first = *last = 0;
+  if (!w.IsMap()) return;
+  try {
+    if (w["first_cycle"].IsScalar()) *first = w["first_cycle"].as<int>();
+    if (w["last_cycle"].IsScalar()) *last = w["last_cycle"].as<int>();
+  } catch (const YAML::Exception&) {
+    *first = *last = 0;
+  }
+}
+
+using models::kNaN;
+
+// RunLawOptions::shakedown_rate: the run's regime re-derived from its summary's strain rate,
+// decay exponent and M_R by the lab's own regime tests (biaxial::ClassifyRegime) under the
+// law's threshold and the trend tolerance. `why` gets the test's reason.
+std::string RederivedRegime(const YAML::Node& root, const biaxial::Estimate& alpha,
+                            const RunLawOptions& options, std::string* why) {
+  biaxial::SteadyState s;
+  double se = kNaN;
+  const std::optional<double> rate = Number(root, kResults[0], &se);
+  s.strain_rate.value = rate ? *rate : kNaN;
+  s.strain_rate.stderr_ = rate ? se : kNaN;
+  const std::optional<double> mr = Number(root, kResults[1], nullptr);
+  s.M_R.value = mr ? *mr : kNaN;
+  s.trend.decay_exponent = alpha;
+  s.trend.fitted = std::isfinite(alpha.value) && std::isfinite(alpha.stderr_);
+  if (!s.trend.fitted) s.trend.note = "no decay exponent in summary.yaml";
+  Window(root, "rate_window", &s.rate_first_cycle, &s.rate_last_cycle);
+  Window(root, "trend_window", &s.trend.first_cycle, &s.trend.last_cycle);
+  biaxial::AnalysisDef def;
+  def.shakedown_rate = *options.shakedown_rate;
+  def.max_decay_exponent = options.trend_tolerance;
+  return biaxial::ToString(biaxial::ClassifyRegime(s, def, why));
+}
+
 // An undetermined run that may join the group test (RunLawOptions::pool_trend): a rate two
 // standard errors above zero, M_R > 0, and a decay exponent measured (finite, with an error)
 // that is neither clearly falling (alpha - 2 s > t: decaying) nor clearly growing
@@ -224,6 +263,18 @@ RunLawFit FitRunLaw(const std::vector<std::string>& run_dirs,
     const std::optional<double> y = Number(root, re, &p.stderr_, &y_absent);
     auto leave = [&](const std::string& why) { out.left_out.push_back(dir + ": " + why); };
     const biaxial::Estimate alpha = DecayExponent(root);
+    if (result == RunResult::kStrainRate && options.shakedown_rate) {
+      std::string why;
+      const std::string rederived = RederivedRegime(root, alpha, options, &why);
+      if (rederived != p.regime) {
+        out.reclassified.push_back(dir + ": regime " + rederived + " with shakedown_rate " +
+                                   models::FormatSignificant(*options.shakedown_rate) +
+                                   " (summary.yaml: " +
+                                   (p.regime.empty() ? std::string("(none)") : p.regime) +
+                                   "): " + why);
+        p.regime = rederived;
+      }
+    }
     bool candidate = false;  // pool_trend: counted only if the group is steady
     if (result == RunResult::kStrainRate && !options.regimes.count(p.regime)) {
       candidate = options.pool_trend && p.regime == "undetermined" &&

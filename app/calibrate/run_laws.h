@@ -51,6 +51,12 @@ struct RunLawOptions {
   // is the regime test's tolerance on the decay exponent (analysis.max_decay_exponent).
   bool pool_trend = false;
   double trend_tolerance = 0.2;
+  // Strain rate only: when set, every run's regime is re-derived from its summary (strain rate,
+  // decay exponent, M_R) by the lab's regime tests (biaxial::ClassifyRegime) with this
+  // analysis.shakedown_rate [1/cycle] and trend_tolerance, instead of the one its scene ran with.
+  // The paper's shakedown is "no further accumulation" (a rate not above zero), not an
+  // engineering bound: data/sweeps/paper/laws.yaml sets 0 for its rate laws.
+  std::optional<double> shakedown_rate;
   double factor_min = 0.0;  // only runs with the factor in [factor_min, factor_max]
   double factor_max = 1e300;
   calib::PowerLawFitOptions fit;
@@ -69,6 +75,9 @@ struct RunLawFit {
   RunFactor factor = RunFactor::kDsigma;
   std::vector<RunLawPoint> used;
   std::vector<std::string> left_out;  // "DIR: why", one per run left out
+  // shakedown_rate: "DIR: regime R with shakedown_rate X (summary.yaml: S): why", one per run
+  // whose regime the threshold changed.
+  std::vector<std::string> reclassified;
   // The fit (parameters "C", "exp_<factor>"), when at least 3 runs count and the factor varies;
   // otherwise `refusal` says why and `fit` is empty.
   std::optional<calib::CurveFitResult> fit;

@@ -50,6 +50,11 @@ void RegisterCalibrate(CLI::App& cli) {
   cmd->add_flag("--pool-trend", a->pool_trend,
                 "run-law, strain rate: runs whose own trend is unresolved count when the runs "
                 "together show a steady rate (the group trend test, docs/calibration.md)");
+  cmd->add_option("--shakedown-rate", a->shakedown_rate,
+                  "run-law, strain rate: re-derive every run's regime from its summary with this "
+                  "analysis.shakedown_rate [1/cycle] (0: shakedown only when the rate is not two "
+                  "standard errors above zero, the paper's definition; docs/calibration.md)")
+      ->check(FlagNumber<double>(rio::Range::AtLeast(0.0)));
   std::string results, factors;
   for (const std::string& r : RunResultNames()) results += (results.empty() ? "" : ", ") + r;
   for (const std::string& x : RunFactorNames()) factors += (factors.empty() ? "" : ", ") + x;

@@ -48,6 +48,9 @@ struct LawDef {
   // strain rate: runs whose own trend is unresolved count when the group of runs is steady
   // (RunLawOptions::pool_trend, docs/reproduction.md); default on.
   bool pool_trend = true;
+  // strain rate: the runs' regimes re-derived with this analysis.shakedown_rate [1/cycle]
+  // (RunLawOptions::shakedown_rate); unset = the regimes the runs' summaries give.
+  std::optional<double> shakedown_rate;
 };
 
 struct StudyDef {
@@ -74,6 +77,9 @@ LawDef ReadLaw(const rio::YamlNode& n, const std::string& dir) {
   l.band = n.RequiredDouble("band", rio::Range::AtLeast(0.0));
   l.magnitude = n.Enum("compare", "value", {"value", "magnitude"}) == "magnitude";
   l.pool_trend = n.Bool("pool_trend", l.pool_trend);
+  if (n.Has("shakedown_rate")) {
+    l.shakedown_rate = n.Double("shakedown_rate", 0.0, rio::Range::AtLeast(0.0));
+  }
   const rio::YamlNode reg = n.Child("regimes");
   if (reg.IsDefined()) {
     for (const rio::YamlNode& r : reg.Items()) {
@@ -267,6 +273,7 @@ LawOutcome FitPowerLawOutcome(const LawDef& l, const std::vector<std::string>& d
   opt.factor_min = l.factor_min;
   opt.factor_max = l.factor_max;
   opt.pool_trend = l.pool_trend;
+  opt.shakedown_rate = l.shakedown_rate;
   const RunLawFit fit = FitRunLaw(dirs, *RunResultFromString(l.result),
                                   *RunFactorFromString(l.factor), opt);
   o.runs = static_cast<int>(fit.used.size());
@@ -277,6 +284,13 @@ LawOutcome FitPowerLawOutcome(const LawDef& l, const std::vector<std::string>& d
     o.notes.push_back(Describe(*fit.pooled) + (fit.pooled->steady
                                                    ? ": the undetermined runs count"
                                                    : ": the undetermined runs are left out"));
+  }
+  if (!fit.reclassified.empty()) {
+    o.notes.push_back(std::to_string(fit.reclassified.size()) + " run" +
+                      (fit.reclassified.size() == 1 ? "" : "s") +
+                      " with the regime re-derived at shakedown_rate " +
+                      Num(*l.shakedown_rate) + " (" + fit.reclassified.front() +
+                      (fit.reclassified.size() > 1 ? "; ..." : "") + ")");
   }
   std::map<std::string, int> regimes;
   for (const std::string& w : fit.left_out) {

@@ -93,6 +93,13 @@ Regime Classify(const SteadyState& s, const AnalysisDef& def, std::ostringstream
 
 }  // namespace
 
+Regime ClassifyRegime(const SteadyState& s, const AnalysisDef& def, std::string* why) {
+  std::ostringstream reason;
+  const Regime r = Classify(s, def, &reason);
+  if (why != nullptr) *why = reason.str();
+  return r;
+}
+
 SteadyState AnalyseSteadyState(const std::vector<CycleRecord>& cycles, const AnalysisDef& def) {
   SteadyState s;
   const int n = static_cast<int>(cycles.size());

@@ -93,4 +93,10 @@ struct SteadyState {
 //    undetermined otherwise (the trend is not resolved: more cycles are needed).
 SteadyState AnalyseSteadyState(const std::vector<CycleRecord>& cycles, const AnalysisDef& def);
 
+// The regime tests above alone, on a steady state already measured (its strain_rate, trend and
+// M_R; the windows only name cycles in `why`): what AnalyseSteadyState decides for those numbers
+// under `def`'s shakedown_rate and max_decay_exponent. `ratchet calibrate --shakedown-rate`
+// re-derives a finished run's regime with it from its summary.yaml.
+Regime ClassifyRegime(const SteadyState& s, const AnalysisDef& def, std::string* why);
+
 }  // namespace biaxial

@@ -10,7 +10,17 @@
 # range; bu_gt_bl: the fraction of ratcheting runs with B_U > B_L), `factor_min`/`factor_max`,
 # `regimes` (the regimes whose strain rate counts; default ratcheting only), `pool_trend`
 # (default true: undetermined runs count when the group trend test shows the runs' rate steady,
-# docs/calibration.md) and `compare: magnitude` (the verdict compares |value|).
+# docs/calibration.md), `shakedown_rate` (the runs' regimes re-derived from their summaries with
+# this analysis.shakedown_rate [1/cycle], `ratchet calibrate --shakedown-rate`) and `compare:
+# magnitude` (the verdict compares |value|).
+#
+# shakedown_rate: 0 on the paper's rate laws. The paper's shakedown is "no further accumulation
+# of permanent strain" (Sec. VIII) and its ratcheting "a small but persistent accumulation" at a
+# constant rate (Sec. I), whatever its size; the lab's default threshold (2.25e-8 per cycle,
+# Werkmeister's range-A bound) is an engineering criterion that would cut the bottom of the
+# ladders (the Fig. 9(b) runs at dsigma = 0.05 ratchet at 1.3e-9 and 2.3e-9 per cycle, 20 and 17
+# standard errors above zero). Decided at 3 of the 10 fig9b runs, before any rate law was
+# fitted (docs/reproduction.md).
 max_stderr: 0.1
 laws:
   - name: rate ~ t0^g             # not a paper law: the rate must not depend on t0 (converged)
@@ -36,6 +46,7 @@ laws:
     factor: dsigma
     paper: 3
     band: 0.3
+    shakedown_rate: 0
   - name: rate ~ (P0/kn)^b        # Fig. 9(a), Eq. 21: linear
     figure: 9a
     sweep: fig9a.yaml
@@ -43,6 +54,7 @@ laws:
     factor: P0_over_kn
     paper: 1
     band: 0.15
+    shakedown_rate: 0
   - name: rate ~ (P0/kn)^b, kn varied  # Fig. 9(a) open circles: k_n varied at a fixed P0
     figure: 9a-kn
     sweep: fig9a_kn.yaml
@@ -50,6 +62,7 @@ laws:
     factor: P0_over_kn
     paper: 1
     band: 0.15
+    shakedown_rate: 0
   - name: rate ~ mu^c             # Fig. 10, Eq. 22: -2.0 +- 0.05, above the onset mu = 0.05
     figure: "10"
     sweep: fig10.yaml
@@ -58,6 +71,7 @@ laws:
     factor_min: 0.05
     paper: -2
     band: 0.2
+    shakedown_rate: 0
   - name: rate ~ (kt/kn)^d        # Fig. 11, Eq. 23
     figure: "11"
     sweep: fig11.yaml
@@ -65,6 +79,7 @@ laws:
     factor: kt_over_kn
     paper: -0.3
     band: 0.1
+    shakedown_rate: 0
   - name: M_R ~ theta^n (k-theta) # Fig. 12, Eq. 24: n = 0.34 +- 0.02. At fixed k_n and
     figure: "12"                  # Delta sigma, theta = (2 + Delta sigma) P0 is proportional
     sweep: fig12.yaml             # to P0/k_n, so n is the exponent of M_R [kPa] in P0/k_n.

@@ -169,6 +169,49 @@ TEST_F(RunLawsTest, UnresolvedTrendsCountWhenTheGroupIsSteady) {
       << no.left_out[0];
 }
 
+// RunLawOptions::shakedown_rate: each run's regime re-derived from its summary by the lab's own
+// regime tests under another threshold. The summaries below were classified at the default
+// 2.25e-8 (Werkmeister's bound); the paper's shakedown is a rate not above zero.
+TEST_F(RunLawsTest, TheRegimeIsReDerivedUnderTheLawsShakedownThreshold) {
+  const std::pair<double, double> flat{0.0, 0.05};
+  // rate = 1e-8 (dsigma / 0.05)^3 exactly; stderr 1e-9 in every run.
+  const std::vector<std::string> dirs = {
+      Run("a", 0.05, 0.33, 1e-8, "shakedown", 300, flat),   // 10 s.e. above 0, below 2.25e-8
+      Run("b", 0.1, 0.33, 8e-8, "ratcheting", 300, flat),
+      Run("c", 0.2, 0.33, 6.4e-7, "ratcheting", 300, flat),
+      Run("d", 0.3, 0.33, 2.16e-6, "ratcheting", 300, flat),
+      Run("e", 0.07, 0.33, 1.5e-9, "shakedown", 300, flat),  // not 2 s.e. above 0: shakedown
+      Run("f", 0.08, 0.33, 2e-8, "shakedown", 300, std::pair{1.0, 0.1})};  // still falling
+  RunLawOptions o;
+  const RunLawFit as_run = FitRunLaw(dirs, RunResult::kStrainRate, RunFactor::kDsigma, o);
+  EXPECT_EQ(as_run.used.size(), 3u);
+  EXPECT_TRUE(as_run.reclassified.empty());
+  o.shakedown_rate = 0.0;
+  const RunLawFit paper = FitRunLaw(dirs, RunResult::kStrainRate, RunFactor::kDsigma, o);
+  ASSERT_EQ(paper.used.size(), 4u);
+  ASSERT_TRUE(paper.fit);
+  EXPECT_NEAR(paper.fit->parameters[1], 3.0, 1e-8);
+  ASSERT_EQ(paper.reclassified.size(), 2u);  // a -> ratcheting, f -> decaying; e unchanged
+  EXPECT_NE(paper.reclassified[0].find("regime ratcheting with shakedown_rate 0 (summary.yaml: "
+                                       "shakedown)"),
+            std::string::npos)
+      << paper.reclassified[0];
+  EXPECT_NE(paper.reclassified[1].find("regime decaying"), std::string::npos)
+      << paper.reclassified[1];
+  ASSERT_EQ(paper.left_out.size(), 2u);
+  EXPECT_NE(paper.left_out[0].find("regime shakedown"), std::string::npos) << paper.left_out[0];
+  EXPECT_NE(paper.left_out[1].find("regime decaying"), std::string::npos) << paper.left_out[1];
+  // A higher threshold turns a ratcheting run below it into shakedown.
+  o.shakedown_rate = 1e-7;
+  const RunLawFit high = FitRunLaw(dirs, RunResult::kStrainRate, RunFactor::kDsigma, o);
+  EXPECT_EQ(high.used.size(), 2u);
+  EXPECT_FALSE(high.fit);
+  // Results other than the strain rate do not look at regimes.
+  const RunLawFit mr = FitRunLaw(dirs, RunResult::kMR, RunFactor::kDsigma, o);
+  EXPECT_EQ(mr.used.size(), 6u);
+  EXPECT_TRUE(mr.reclassified.empty());
+}
+
 TEST_F(RunLawsTest, AMissingSummaryIsAnErrorNamingTheDirectory) {
   const fs::path empty = root_ / "empty";
   fs::create_directories(empty);
