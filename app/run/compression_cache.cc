@@ -232,6 +232,9 @@ std::optional<CompressionKey> SharedCompressionKey(const biaxial::BiaxialDef& de
   cut.output = biaxial::OutputDef{};
   cut.output.sample_interval = def.output.sample_interval;
   cut.analysis = biaxial::AnalysisDef{};
+  // The packing does not depend on the thread count (dem/thread_team.h: bit-identical at any),
+  // so members that differ only in numerics.threads share one entry.
+  cut.numerics.threads = 0;
   std::string text = "# the packing at the start of the first loading stage depends on\n";
   text += "program: ratchet " + std::string(Version()) + "\n";
   text += "first_loading_stage: " + std::to_string(first) + "\n";

@@ -96,6 +96,8 @@ TEST(SharedCompressionKey, IgnoresTheCyclicStagesTheOutputsAndTheNames) {
            [](biaxial::BiaxialDef* d) { d->analysis.min_steady_cycles = 7; },
            [](biaxial::BiaxialDef* d) { d->name = "other"; },
            [](biaxial::BiaxialDef* d) { d->stages[0].name = "squeeze"; },
+           // bit-identical at any thread count (tests/dem/threads_test.cc)
+           [](biaxial::BiaxialDef* d) { d->numerics.threads = 2; },
            // the entry records the time step it was saved at (BiaxialTest::RestoreSavedAt)
            [](biaxial::BiaxialDef* d) { d->stages[1].dt = 0.04; }}) {
     biaxial::BiaxialDef b = a;
