@@ -25,7 +25,10 @@
 // Options: --n N, --config NAME, --steps S (timed), --data-dir DIR (default: $RATCHET_BENCH_DATA,
 // then ../shared/peers/lammps/data), --no-damping (all dashpots and drag off; the line gets
 // " damping=off" appended), --threads T (numerics.threads), --packing lammps|lattice,
-// --warmup W (untimed steps first, default 1000; fewer for N = 10^6).
+// --warmup W (untimed steps first, default 1000; fewer for N = 10^6), --shuffle (the disks are
+// stored in a random order, a fixed SplitMix64 permutation: neighbours far apart in memory, as
+// after a long run's drift or in a packing made by random insertion), --sort (WorldDef::spatial_sort:
+// the engine re-sorts the storage in cell order, row by row, at every rebuild; the line gets " sort=on").
 // bytes_per_particle is World::MemoryBytes() / N (the engine's own arrays). Details (contacts,
 // rebuilds, CPU time, peak RSS) go to stderr.
 #include <sys/resource.h>
@@ -125,6 +128,20 @@ Packing LatticePacking(long n) {
   return out;
 }
 
+// Stores the disks in a random order (Fisher-Yates with a fixed SplitMix64 stream): the same
+// packing, with neighbours far apart in memory.
+void Shuffle(Packing* pack) {
+  std::uint64_t state = 67890;
+  const auto next = [&state] {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  };
+  std::vector<dem::ParticleDef>& p = pack->particles;
+  for (std::size_t k = p.size(); k > 1; --k) std::swap(p[k - 1], p[next() % k]);
+}
+
 double PeakRssMb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -141,7 +158,8 @@ struct Config {
   }
 };
 
-int Run(const Packing& pack, const Config& cfg, long steps, long warmup, bool damping, int threads) {
+int Run(const Packing& pack, const Config& cfg, long steps, long warmup, bool damping, int threads,
+        bool shuffled, bool sort) {
   const double kn = 1.0e5, gn = 190.0, meff = 0.5 * (1.0 + 0.2 * 0.2);
   const double tc = M_PI / std::sqrt(kn / meff - 0.25 * gn * gn);
   dem::WorldDef def;
@@ -150,6 +168,7 @@ int Run(const Packing& pack, const Config& cfg, long steps, long warmup, bool da
   def.skin = 0.2;
   def.density = 4.0 / M_PI;
   def.threads = threads;
+  def.spatial_sort = sort;
   def.contact.normal_law = cfg.law;
   def.contact.normal_stiffness = kn;
   def.contact.tangential_law =
@@ -194,21 +213,23 @@ int Run(const Packing& pack, const Config& cfg, long steps, long warmup, bool da
   const double bytes_per_particle =
       static_cast<double>(world.MemoryBytes()) / static_cast<double>(pack.particles.size());
   std::printf("config=%s N=%zu steps=%ld particle_steps_per_s=%.4g threads=%d "
-              "bytes_per_particle=%.0f%s\n",
+              "bytes_per_particle=%.0f%s%s%s\n",
               cfg.Name().c_str(),
               pack.particles.size(),
               steps,
               rate,
               threads,
               bytes_per_particle,
-              damping ? "" : " damping=off");
+              damping ? "" : " damping=off",
+              shuffled ? " order=shuffled" : "",
+              sort ? " sort=on" : "");
   std::fflush(stdout);
   const dem::ContactStatistics st = dem::ComputeContactStatistics(world);
   std::fprintf(
       stderr,
       "  %s: %.3f s wall, %.3f s cpu (%.3g particle-steps per cpu s), Z = %.3f, sliding %.3f, "
       "candidates/particle %.2f, rebuilds %lld, "
-      "top wall force %.4g, peak RSS %.1f MB\n",
+      "top wall force %.4g, peak RSS %.1f MB, state hash %016llx\n",
       cfg.Name().c_str(),
       seconds,
       cpu_seconds,
@@ -219,7 +240,8 @@ int Run(const Packing& pack, const Config& cfg, long steps, long warmup, bool da
           static_cast<double>(pack.particles.size()),
       static_cast<long long>(world.neighbor_rebuilds() - rebuilds0),
       world.WallForce(3),
-      PeakRssMb());
+      PeakRssMb(),
+      static_cast<unsigned long long>(world.StateHash()));
   return 0;
 }
 
@@ -234,6 +256,8 @@ int main(int argc, char** argv) {
   int threads = 1;
   long warmup = 1000;
   bool lattice = false;
+  bool shuffle = false;
+  bool sort = false;
   std::string data_dir;
   if (const char* env = std::getenv("RATCHET_BENCH_DATA")) data_dir = env;
   for (int a = 1; a < argc; ++a) {
@@ -256,6 +280,10 @@ int main(int argc, char** argv) {
       data_dir = value();
     } else if (arg == "--no-damping") {
       damping = false;
+    } else if (arg == "--shuffle") {
+      shuffle = true;
+    } else if (arg == "--sort") {
+      sort = true;
     } else if (arg == "--warmup") {
       warmup = std::stol(value());
     } else if (arg == "--threads") {
@@ -274,9 +302,11 @@ int main(int argc, char** argv) {
     } else if (arg == "--help" || arg == "-h") {
       std::printf(
           "usage: dem_bench [--n N] [--config NAME] [--steps S] [--data-dir DIR] [--no-damping]\n"
-          "                 [--threads T] [--packing lammps|lattice] [--warmup W]\n"
+          "                 [--threads T] [--packing lammps|lattice] [--warmup W] [--shuffle] [--sort]\n"
           "  NAME = <verlet|gear5>-<hooke|area>-<friction|frictionless>\n"
-          "  --packing lattice: the project's own packing, any N (bench/README.md)\n");
+          "  --packing lattice: the project's own packing, any N (bench/README.md)\n"
+          "  --shuffle: the disks stored in a random order (a fixed permutation)\n"
+          "  --sort: WorldDef::spatial_sort (the storage re-sorted by cell at rebuilds)\n");
       return 0;
     } else {
       std::fprintf(stderr, "dem_bench: unknown option %s (see --help)\n", arg.c_str());
@@ -324,9 +354,10 @@ int main(int argc, char** argv) {
       if (sizes_given) return 1;
       continue;
     }
+    if (shuffle) Shuffle(&pack);
     const long steps =
         steps_override > 0 ? steps_override : std::max(1000L, std::min(20000L, 20000000L / n));
-    for (const Config& c : configs) Run(pack, c, steps, warmup, damping, threads);
+    for (const Config& c : configs) Run(pack, c, steps, warmup, damping, threads, shuffle, sort);
   }
   return 0;
 }

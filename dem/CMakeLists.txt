@@ -10,6 +10,7 @@ add_library(dem STATIC
   measurements.cc
   neighbor_search.cc
   particle_file.cc
+  spatial_sort.cc
   stability.cc
   thread_team.cc
   world.cc)

@@ -122,7 +122,20 @@ std::uint64_t World::ConfigFingerprint() const {
   return h.digest();
 }
 
+namespace {
+// A checkpoint stores the arrays by slot and Restore() reads them into a freshly built world,
+// whose slots are the scene's order: a world that re-sorts its slots has none (world.h).
+void RefuseSorted(const WorldDef& def, const char* what) {
+  if (def.spatial_sort) {
+    throw InputError({std::string("checkpoint: ") + what +
+                      " is not supported for a world with spatial_sort on (its disk slots are "
+                      "re-sorted); run without spatial_sort to checkpoint"});
+  }
+}
+}  // namespace
+
 void World::Save(std::ostream& out) const {
+  RefuseSorted(def_, "Save");
   Writer w(out);
   out.write(kMagic, sizeof(kMagic));
   w.Value(kVersion);
@@ -156,6 +169,7 @@ void World::Save(std::ostream& out) const {
 }
 
 void World::Restore(std::istream& in) {
+  RefuseSorted(def_, "Restore");
   Reader r(in);
   char magic[sizeof(kMagic)];
   in.read(magic, sizeof(magic));

@@ -152,6 +152,10 @@ void NeighborSearch::Rebuild(const Particles& p,
             const double dx = xa - p.x[b], dy = ya - p.y[b], reach = ra + p.radius[b];
             if (dx * dx + dy * dy >= reach * reach) continue;
             std::uint32_t i = static_cast<std::uint32_t>(a), j = b;
+            if (slot_keys_) {  // i = a < j = b here
+              scratch_.push_back({PairKey(i, j), i, j});
+              continue;
+            }
             if (p.id[i] > p.id[j]) std::swap(i, j);
             scratch_.push_back({PairKey(p.id[i], p.id[j]), i, j});
           }
@@ -173,7 +177,8 @@ void NeighborSearch::Rebuild(const Particles& p,
     for (std::size_t w = 0; w < walls.size(); ++w) {
       const double gap = p.x[k] * walls[w].normal.x + p.y[k] * walls[w].normal.y - walls[w].s;
       if (gap < p.radius[k] + skin_) {
-        scratch_.push_back({PairKey(p.id[k], static_cast<std::uint32_t>(w)),
+        scratch_.push_back({PairKey(slot_keys_ ? static_cast<std::uint32_t>(k) : p.id[k],
+                                    static_cast<std::uint32_t>(w)),
                             static_cast<std::uint32_t>(k),
                             static_cast<std::uint32_t>(w)});
       }

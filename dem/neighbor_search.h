@@ -36,6 +36,10 @@ class NeighborSearch {
                ContactList* pairs,
                ContactList* wall_contacts);
 
+  // Keys of the next rebuilds: by the disks' ids (default) or by their slots (a world whose slots
+  // are re-sorted, spatial_sort.h: the list is then in storage order).
+  void set_slot_keys(bool slot_keys) { slot_keys_ = slot_keys; }
+
   double skin() const { return skin_; }
   std::int64_t rebuild_count() const { return rebuild_count_; }
   std::size_t Bytes() const;  // memory held by the reference positions and the scratch [bytes]
@@ -49,6 +53,7 @@ class NeighborSearch {
 
  private:
   double skin_ = 0.0;  // [m]
+  bool slot_keys_ = false;
   std::int64_t rebuild_count_ = 0;
   std::vector<double> x_ref_, y_ref_, s_ref_;
   // Scratch (kept to avoid reallocation).

@@ -10,6 +10,7 @@
 #include "dem/contact_law.h"
 #include "dem/force_kernels.h"
 #include "dem/input_error.h"
+#include "dem/spatial_sort.h"
 #include "dem/tangential_law.h"
 
 namespace dem {
@@ -154,6 +155,8 @@ World::World(const WorldDef& def,
   });
   SetThreads(def_.threads);
 
+  neighbors_.set_slot_keys(def_.spatial_sort);
+  if (def_.spatial_sort) SortSpatially();
   neighbors_.Rebuild(particles_, walls_, fr, wfr, &pairs_, &wall_contacts_);
   // Initial evaluation: the step displacement is zero, so no spring moves.
   EvaluateForces();
@@ -370,6 +373,26 @@ void World::FinishEvaluation(double drag_power, double visc_walls, double fric_w
   ledger_.friction += fric_pairs + fric_walls;
 }
 
+void World::SortSpatially() {
+  double r_max = 0.0;
+  for (double r : particles_.radius) r_max = std::max(r_max, r);
+  // The neighbour grid's cell (neighbor_search.cc): one cell holds a disk and its contacts.
+  const std::vector<std::uint32_t> order =
+      internal::CellOrder(particles_, 2.0 * r_max + def_.skin);
+  if (order.empty()) return;  // already in order
+  internal::PermuteParticles(order, &particles_);
+  for (auto* a : integrator_.StateArrays()) internal::Permute(order, a);
+  if (has_external_) {  // the step's start positions, for the external work
+    internal::Permute(order, &x_old_);
+    internal::Permute(order, &y_old_);
+  }
+  std::vector<std::uint32_t> new_of_old(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) new_of_old[order[k]] = static_cast<std::uint32_t>(k);
+  internal::RelabelContacts(new_of_old, true, &pairs_);
+  internal::RelabelContacts(new_of_old, false, &wall_contacts_);
+  gather_.stale = true;
+}
+
 void World::SetTimeStep(double dt) {
   if (!(std::isfinite(dt) && dt > 0)) {
     throw InputError(
@@ -442,6 +465,7 @@ void World::Step() {
   integrator_.PredictWalls(dt, &walls_);
   // 2. Neighbour list, only when some disk or wall may have used up the skin.
   if (neighbors_.NeedsRebuild(max2, walls_)) {
+    if (def_.spatial_sort) SortSpatially();
     neighbors_.Rebuild(particles_,
                        walls_,
                        def_.contact.HasFriction(),

@@ -60,6 +60,14 @@ struct WorldDef {
   double global_damping = 0.0;
   // Threads of one Step() [-], >= 1. Results are bit-identical for any value (world.cc).
   int threads = 1;
+  // Re-sort the disks' storage in the order of their cells, row by row, at every neighbour-list
+  // rebuild (spatial_sort.h), so that neighbours are close in memory: faster when the storage order is
+  // not spatial (a random insertion, a long run's drift). Off by default: on, the contacts are
+  // summed in storage order instead of id order, so a run differs from the unsorted one in the
+  // last bits (still deterministic, and bit-identical for any number of threads). With it, slots
+  // move at rebuilds: read a disk's identity from particles().id, never assume slot == id; a
+  // sorted world has no checkpoint (Save and Restore refuse it). docs/engine.md.
+  bool spatial_sort = false;
 
   void Validate(std::vector<std::string>* diagnostics) const;
 };
@@ -185,6 +193,8 @@ class World {
 
  private:
   void EvaluateForces();
+  // WorldDef::spatial_sort: puts the slots in cell order, with everything indexed by slot.
+  void SortSpatially();
   // EvaluateForces shared by team_; with `correct`, each member then corrects its disks.
   void EvaluateForcesThreaded(bool correct);
   // The powers and the friction of this evaluation (the blocks' sums, in block order).

@@ -88,4 +88,22 @@ inline WorldDef FrictionalDef(IntegratorType integrator, double dt) {
   return def;
 }
 
+// The busy boundary of the threads and spatial-sort tests: a mobile top wall (pushed by
+// DriveAtStress) and a right wall moving out at a prescribed velocity.
+inline void MobileTopPrescribedRight(PackingScene* s) {
+  s->walls[3].motion = WallMotion::kMobile;
+  s->walls[3].mass = 3.0;
+  s->walls[3].damping = 10.0;
+  s->walls[1].motion = WallMotion::kPrescribed;
+  s->walls[1].velocity = 0.05;
+}
+
+// Steps w with the top wall (3) pushed by a stress of 15 times its length.
+inline void DriveAtStress(World* w, int steps) {
+  for (int k = 0; k < steps; ++k) {
+    w->SetAppliedForce(3, 15.0 * w->WallLength(3));
+    w->Step();
+  }
+}
+
 }  // namespace dem::testing

@@ -33,20 +33,11 @@ Scene MakeScene(IntegratorType it, NormalLaw law, bool body_forces) {
     sc.def.gravity = {0.05, -0.2};
     sc.def.global_damping = 0.3;
   }
-  sc.s.walls[3].motion = WallMotion::kMobile;
-  sc.s.walls[3].mass = 3.0;
-  sc.s.walls[3].damping = 10.0;
-  sc.s.walls[1].motion = WallMotion::kPrescribed;
-  sc.s.walls[1].velocity = 0.05;
+  testing::MobileTopPrescribedRight(&sc.s);
   return sc;
 }
 
-void Drive(World* w, int steps) {
-  for (int k = 0; k < steps; ++k) {
-    w->SetAppliedForce(3, 15.0 * w->WallLength(3));
-    w->Step();
-  }
-}
+void Drive(World* w, int steps) { testing::DriveAtStress(w, steps); }
 
 struct Outcome {
   std::uint64_t hash;
