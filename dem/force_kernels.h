@@ -16,6 +16,8 @@
 // blocks' sums in order, so that they too do not depend on the number of threads.
 #pragma once
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -125,13 +127,68 @@ inline double Scaled(double alpha, double x) {
   }
 }
 
+// Candidates per pass of PairForces (the index buffer on the stack).
+inline constexpr std::size_t kPairChunk = 256;
+
+// Whether PairForces lists the touching candidates first (TouchingCandidates) for a law: it pays
+// where a touching contact is dear (the area law: +5 % per CPU second at N = 4000), not for Hooke
+// (-8 %: the extra pass costs more than the mispredicted jumps it saves). bench/README.md.
+template <typename Law>
+inline constexpr bool kListTouchingFirst = Law::kKind != NormalLaw::kHooke;
+
+// The first pass over candidates [begin, end), end - begin <= kPairChunk: writes the record of
+// every candidate as open (0, and the sink's Open) and lists in todo[] those that the second pass
+// must visit: the touching ones, and those whose spring must be reset (xi != 0). The list is
+// built without a branch (the index is stored, the count advances by the test), so that the
+// ~30 % of candidates inside the skin that do not touch cost no mispredicted jump. Returns the
+// count. A skipped candidate is open with xi = 0: the second pass would add nothing to any sum
+// (SpringEnergy(k_t, 0) = +0), so the sums are those of one pass, addition for addition.
+template <bool kFriction, typename Sink>
+std::size_t TouchingCandidates(const KernelInput& in,
+                               ContactList* cl,
+                               std::size_t begin,
+                               std::size_t end,
+                               const Sink& sink,
+                               std::uint32_t* __restrict todo) {
+  const std::uint32_t* __restrict ci = cl->i.data();
+  const std::uint32_t* __restrict cj = cl->j.data();
+  const double* __restrict xi = kFriction ? cl->xi.data() : nullptr;
+  double* __restrict fn_out = cl->normal_force.data();
+  double* __restrict ft_out = cl->tangential_force.data();
+  std::uint8_t* __restrict sl_out = cl->sliding.data();
+  const double* __restrict x = in.x;
+  const double* __restrict y = in.y;
+  const double* __restrict radius = in.radius;
+  std::size_t m = 0;
+  for (std::size_t c = begin; c < end; ++c) {
+    const std::uint32_t i = ci[c], j = cj[c];
+    const double dx = x[i] - x[j], dy = y[i] - y[j];
+    const double r_sum = radius[i] + radius[j];
+    bool visit = !(dx * dx + dy * dy >= r_sum * r_sum);  // the second pass's test (NaN: visit)
+    if constexpr (kFriction) visit |= std::bit_cast<std::uint64_t>(xi[c]) != 0;  // also -0
+    todo[m] = static_cast<std::uint32_t>(c);
+    m += visit ? 1 : 0;
+    fn_out[c] = 0.0;
+    ft_out[c] = 0.0;
+    sl_out[c] = 0;
+    sink.Open(c);
+  }
+  return m;
+}
+
+// The forces of the candidates TouchingCandidates lists; *visc and *fric are running sums.
 template <typename Law, typename TLaw, bool kFriction, bool kDamping, typename Sink>
-void PairForces(const KernelInput& in,
-                ContactList* cl,
-                std::size_t begin,
-                std::size_t end,
-                const Sink& sink,
-                KernelOutput* out) {
+void PairForcesChunk(const KernelInput& in,
+                     ContactList* cl,
+                     std::size_t begin,
+                     std::size_t end,
+                     const Sink& sink,
+                     double* visc_sum,
+                     double* fric_sum) {
+  constexpr bool kList = kListTouchingFirst<Law>;
+  std::uint32_t todo[kList ? kPairChunk : 1];
+  const std::size_t n_todo =
+      kList ? TouchingCandidates<kFriction>(in, cl, begin, end, sink, todo) : end - begin;
   // Everything in locals so that the compiler keeps pointers in registers (stores of doubles
   // through fx could otherwise be assumed to alias the KernelInput fields).
   const std::uint32_t* __restrict ci = cl->i.data();
@@ -155,8 +212,9 @@ void PairForces(const KernelInput& in,
   const double u_scale = in.u_scale;
   const double k_n = in.k_n, k_t = in.k_t, mu = in.mu, g_n = in.gamma_n, g_t = in.gamma_t;
   const bool tangential_damping = kDamping && g_t > 0.0;
-  double visc = 0.0, fric = 0.0;
-  for (std::size_t c = begin; c < end; ++c) {
+  double visc = *visc_sum, fric = *fric_sum;
+  for (std::size_t q = 0; q < n_todo; ++q) {
+    const std::size_t c = kList ? todo[q] : begin + q;
     const std::uint32_t i = ci[c], j = cj[c];
     const double dx = x[i] - x[j], dy = y[i] - y[j];
     const double r_i = radius[i], r_j = radius[j], r_sum = r_i + r_j;
@@ -215,6 +273,26 @@ void PairForces(const KernelInput& in,
     fn_out[c] = f_n;
     ft_out[c] = f_tc;
     sl_out[c] = sliding;
+  }
+  *visc_sum = visc;
+  *fric_sum = fric;
+}
+
+// Contact forces of pair candidates [begin, end) into the sink (Eqs. 1-8), in list order: two
+// passes per chunk of kPairChunk candidates, TouchingCandidates then the force of each listed
+// one (PairForcesChunk). The energy terms are one running sum over the range, in list order,
+// then added to *out: the same additions as a single pass.
+template <typename Law, typename TLaw, bool kFriction, bool kDamping, typename Sink>
+void PairForces(const KernelInput& in,
+                ContactList* cl,
+                std::size_t begin,
+                std::size_t end,
+                const Sink& sink,
+                KernelOutput* out) {
+  double visc = 0.0, fric = 0.0;
+  for (std::size_t c = begin; c < end; c += kPairChunk) {
+    PairForcesChunk<Law, TLaw, kFriction, kDamping>(
+        in, cl, c, std::min(end, c + kPairChunk), sink, &visc, &fric);
   }
   out->viscous_power += visc;
   out->friction += fric;
