@@ -36,11 +36,6 @@ void Await(const std::atomic<T>& value, T old) {
 }
 }  // namespace
 
-int HardwareThreads() {
-  const unsigned n = std::thread::hardware_concurrency();
-  return n == 0 ? 1 : static_cast<int>(n);
-}
-
 ThreadTeam::ThreadTeam(int threads) {
   const int workers = threads > 1 ? threads - 1 : 0;
   workers_.reserve(static_cast<std::size_t>(workers));

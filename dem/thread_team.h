@@ -53,7 +53,4 @@ class ThreadTeam {
   std::atomic<bool> stop_{false};
 };
 
-// The default for numerics.threads: auto: the cores of this machine (>= 1).
-int HardwareThreads();
-
 }  // namespace dem
