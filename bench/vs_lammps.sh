@@ -6,7 +6,8 @@
 #
 # Env: NS="400 4000" (N = 40000 too when its packing is in $RATCHET_BENCH_DATA), NSTEPS=20000,
 #      CONFIGS="" (all eight; or e.g. "verlet-hooke-friction gear5-area-friction"),
-#      THREADS=1, BENCH=./build/bench/dem_bench, PEERS=<repo>/../shared/peers/lammps
+#      THREADS=1, BENCH=./build/bench/dem_bench, PEERS=<repo>/../shared/peers/lammps,
+#      BENCH_ARGS="" (more dem_bench options, e.g. "--sort")
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
 BENCH=${BENCH:-$here/build/bench/dem_bench}
@@ -53,6 +54,7 @@ for n in $NS; do
   l1="" l2=""
   [ $have_lammps = 1 ] && l1=$(lammps_rate "$n" before)
   args=(--n "$n" --steps "$NSTEPS" --threads "$THREADS")
+  [ -n "${BENCH_ARGS:-}" ] && read -r -a extra <<< "$BENCH_ARGS" && args+=("${extra[@]}")
   [ $have_lammps = 1 ] && args+=(--data-dir "$work/data")
   out=$(mktemp -p "$work")
   if [ -z "$CONFIGS" ]; then
