@@ -278,9 +278,9 @@ void PairForcesChunk(const KernelInput& in,
   *fric_sum = fric;
 }
 
-// Contact forces of pair candidates [begin, end) into the sink (Eqs. 1-8), in list order: two
-// passes per chunk of kPairChunk candidates, TouchingCandidates then the force of each listed
-// one (PairForcesChunk). The energy terms are one running sum over the range, in list order,
+// Contact forces of pair candidates [begin, end) into the sink (Eqs. 1-8), in list order, by
+// chunks of kPairChunk candidates (PairForcesChunk: for a law with kListTouchingFirst two passes,
+// TouchingCandidates then the force of each listed one; else one). The energy terms are one running sum over the range, in list order,
 // then added to *out: the same additions as a single pass.
 template <typename Law, typename TLaw, bool kFriction, bool kDamping, typename Sink>
 void PairForces(const KernelInput& in,
