@@ -1,7 +1,8 @@
 // dem/checkpoint.cc
 // World::Save / Restore / StateHash. The checkpoint is the entire dynamic state in host byte
 // order (little-endian on every machine we target): disks incl. the integrator's higher
-// derivatives, walls, both contact lists with their histories and last forces, the neighbour
+// derivatives, walls, both contact lists with their histories (tangential springs, and the
+// rolling springs when the scene has rolling resistance) and last forces, the neighbour
 // search's reference positions (so that a restored run rebuilds at the same steps), time, step
 // count, the energy ledger and the powers of the last evaluation (trapezoidal ledger). The
 // configuration itself (WorldDef, radii, masses, walls' normals) is not stored: Restore() needs a
@@ -119,6 +120,12 @@ std::uint64_t World::ConfigFingerprint() const {
   h.Value(static_cast<int>(def_.contact.tangential_law));
   h.Value(def_.contact.HasFriction());
   h.Value(def_.contact.HasWallFriction());
+  // Rolling resistance (rolling_law.h) enters only when on, so that a checkpoint written before
+  // it existed still matches a scene without it.
+  if (def_.contact.HasRolling() || def_.contact.HasWallRolling()) {
+    h.Value(def_.contact.HasRolling());
+    h.Value(def_.contact.HasWallRolling());
+  }
   return h.digest();
 }
 
@@ -152,6 +159,9 @@ void World::Save(std::ostream& out) const {
     w.Array(cl->tangential_force);
     w.Array(cl->sliding);
   }
+  // The rolling springs, only when the scene has them (the fingerprint says whether it does).
+  if (def_.contact.HasRolling()) w.Array(pairs_.rolling);
+  if (def_.contact.HasWallRolling()) w.Array(wall_contacts_.rolling);
   if (!out) throw InputError({"checkpoint: write failed"});
 }
 
@@ -205,6 +215,10 @@ void World::Restore(std::istream& in) {
       if (i >= n) throw InputError({"checkpoint: contact refers to a missing particle"});
     }
   }
+  pairs_.rolling.clear();
+  wall_contacts_.rolling.clear();
+  if (def_.contact.HasRolling()) r.Array(&pairs_.rolling, pairs_.size());
+  if (def_.contact.HasWallRolling()) r.Array(&wall_contacts_.rolling, wall_contacts_.size());
   for (std::uint32_t j : pairs_.j) {
     if (j >= n) throw InputError({"checkpoint: contact refers to a missing particle"});
   }
@@ -236,6 +250,12 @@ std::uint64_t World::StateHash() const {
       if (cl->xi[c] != 0.0) {
         h.Value(cl->key[c]);
         h.Value(cl->xi[c]);
+      }
+    }
+    for (std::size_t c = 0; c < cl->rolling.size(); ++c) {  // empty without rolling resistance
+      if (cl->rolling[c] != 0.0) {
+        h.Value(cl->key[c]);
+        h.Value(cl->rolling[c]);
       }
     }
   }

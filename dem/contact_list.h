@@ -24,6 +24,8 @@ struct ContactList {
   std::vector<std::uint32_t> j;    // slot of disk j, or wall index
   // Tangential spring xi along t [m] (Eqs. 4-5); stored only when friction is on, else empty.
   std::vector<double> xi;
+  // Rolling spring theta_r [rad] (rolling_law.h); stored only with rolling resistance, else empty.
+  std::vector<double> rolling;
   // Per-pair constants, filled at each rebuild (pairs only; they spare the kernel divisions):
   std::vector<double> reduced_mass;        // m_eff = (1/m_i + 1/m_j)^-1 [kg] (Eq. 8)
   std::vector<double> inv_contact_length;  // 1 / L_c = 1 / (R_i + R_j) [1/m] (Eq. 3)

@@ -53,6 +53,18 @@ void ContactModel::Validate(std::vector<std::string>* d) const {
           "> 0 when friction is on",
           d);
   }
+  Check(std::isfinite(rolling_friction) && rolling_friction >= 0,
+        "rolling_friction",
+        rolling_friction,
+        ">= 0",
+        d);
+  if (rolling_friction > 0) {
+    Check(HasFriction() || HasWallFriction(),
+          "rolling_friction",
+          rolling_friction,
+          "0 unless friction is on (k_r = k_t R_r^2)",
+          d);
+  }
   Check(normal_damping >= 0, "normal_damping", normal_damping, ">= 0", d);
   Check(tangential_damping >= 0, "tangential_damping", tangential_damping, ">= 0", d);
   Check(wall_damping >= 0, "wall_damping", wall_damping, ">= 0", d);

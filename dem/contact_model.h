@@ -71,6 +71,10 @@ struct ContactModel {
   double wall_damping = 0.0;
   // Optional Coulomb friction on walls (the paper's walls are frictionless), same k_t. [-], >= 0.
   double wall_friction_coefficient = 0.0;
+  // Optional rolling resistance mu_r [-], >= 0 (rolling_law.h): a torque -k_r theta_r, k_r =
+  // k_t R_r^2, capped at mu_r R_r f_n^e. Needs friction (it uses k_t); 0: none, and the kernels
+  // are those without it.
+  double rolling_friction = 0.0;
 
   bool HasFriction() const {
     return tangential_law != TangentialLaw::kNone && friction_coefficient > 0.0;
@@ -78,6 +82,8 @@ struct ContactModel {
   bool HasWallFriction() const {
     return tangential_law != TangentialLaw::kNone && wall_friction_coefficient > 0.0;
   }
+  bool HasRolling() const { return HasFriction() && rolling_friction > 0.0; }
+  bool HasWallRolling() const { return HasWallFriction() && rolling_friction > 0.0; }
   bool HasDamping() const { return normal_damping > 0.0 || tangential_damping > 0.0; }
 
   // Appends one diagnostic per violated constraint ("field = value, violated constraint: ...").

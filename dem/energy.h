@@ -8,7 +8,8 @@
 // * Sliding (friction) work: per step and contact, with the trial spring xi* = xi_old + du and
 //   the capped xi_new, D = k_t (xi_old + xi_new)/2 (xi* - xi_new): the trapezoidal work of the
 //   spring force on du minus the change of 1/2 k_t xi^2. Spring energy left when a contact
-//   opens (xi reset, Cundall-Strack) is counted here too.
+//   opens (xi reset, Cundall-Strack) is counted here too, and so is the same work of the
+//   rolling spring theta_r with k_r (rolling_law.h).
 // * Viscous power (Eq. 8 dashpots incl. the part removed by the no-tension clip, Eq. 9 wall
 //   dashpots, the walls' own dashpots c_w s'^2, global drag): evaluated at every force
 //   evaluation, integrated with the trapezoidal rule.
@@ -21,7 +22,7 @@
 namespace dem {
 
 struct EnergyLedger {             // accumulated since the World was built [J/m]
-  double friction = 0.0;          // sliding work at capped contacts, pairs and walls
+  double friction = 0.0;          // sliding (and rolling, rolling_law.h) work at capped contacts
   double viscous_contacts = 0.0;  // Eq. 8 pair dashpots
   double viscous_walls = 0.0;     // Eq. 9 disk-wall dashpots
   double wall_dashpots = 0.0;     // c_w s'^2 of mobile walls
@@ -41,10 +42,12 @@ struct StoredEnergy {                  // [J/m]
                                        // area law (k_n/L_c) int A ddelta
   double tangential_elastic = 0.0;     // k_t xi^2 / 2, pairs and walls
   double wall_elastic = 0.0;           // k_n delta^2 / 2 of disk-wall contacts (Eq. 9)
+  double rolling_elastic = 0.0;        // k_r theta_r^2 / 2, pairs and walls (rolling_law.h)
   double gravitational = 0.0;          // -sum m g.x (0 without gravity)
   double Kinetic() const { return kinetic_translational + kinetic_rotational + wall_kinetic; }
   double Total() const {
-    return Kinetic() + normal_elastic + tangential_elastic + wall_elastic + gravitational;
+    return Kinetic() + normal_elastic + tangential_elastic + wall_elastic + rolling_elastic +
+           gravitational;
   }
 };
 

@@ -3,7 +3,8 @@
 // the normal law (a struct of contact_law.h), the tangential law (tangential_law.h: the arms of
 // the spring) and the configuration so that a scene pays only for
 // what it uses: without friction the tangential history is neither stored nor touched, without
-// damping no velocity is read. The World picks one instantiation at construction ("dispatch
+// damping no velocity is read, without rolling resistance (kRolling, rolling_law.h) the kernels
+// are the ones before it was added. The World picks one instantiation at construction ("dispatch
 // once": WithNormalLaw, WithTangentialLaw, then WithFlags below).
 //
 // Forces are accumulated in contact-list order (sorted keys): a fixed order, hence bit-for-bit
@@ -26,6 +27,7 @@
 #include "dem/contact_list.h"
 #include "dem/contact_model.h"
 #include "dem/force_gather.h"
+#include "dem/rolling_law.h"
 #include "dem/tangential_law.h"
 #include "dem/walls.h"
 
@@ -51,6 +53,7 @@ struct KernelInput {
   double* __restrict torque;
   double k_n, k_t, mu, gamma_n, gamma_t;  // ContactModel, see contact_model.h for units
   double mu_wall, gamma_wall;
+  double mu_r;  // rolling resistance mu_r [-] (rolling_law.h), read only by kRolling kernels
 };
 
 struct KernelOutput {
@@ -125,7 +128,8 @@ inline double Scaled(double alpha, double x) {
   }
 }
 
-template <typename Law, typename TLaw, bool kFriction, bool kDamping, typename Sink>
+template <typename Law, typename TLaw, bool kFriction, bool kDamping, bool kRolling = false,
+          typename Sink>
 void PairForces(const KernelInput& in,
                 ContactList* cl,
                 std::size_t begin,
@@ -137,6 +141,7 @@ void PairForces(const KernelInput& in,
   const std::uint32_t* __restrict ci = cl->i.data();
   const std::uint32_t* __restrict cj = cl->j.data();
   double* __restrict xi = kFriction ? cl->xi.data() : nullptr;
+  double* __restrict theta = kRolling ? cl->rolling.data() : nullptr;
   double* __restrict fn_out = cl->normal_force.data();
   double* __restrict ft_out = cl->tangential_force.data();
   std::uint8_t* __restrict sl_out = cl->sliding.data();
@@ -165,6 +170,11 @@ void PairForces(const KernelInput& in,
       if constexpr (kFriction) {
         fric += SpringEnergy(k_t, xi[c]);
         xi[c] = 0.0;
+      }
+      if constexpr (kRolling) {  // so does the rolling spring (rolling_law.h)
+        fric += RollingResistance::Energy(
+            RollingResistance::Stiffness(k_t, RollingResistance::Radius(r_i, r_j)), theta[c]);
+        theta[c] = 0.0;
       }
       fn_out[c] = 0.0;
       ft_out[c] = 0.0;
@@ -211,7 +221,17 @@ void PairForces(const KernelInput& in,
     const double f_tc = Scaled<TLaw>(arm.alpha, f_t);  // along t on the centres
     const double fcx = f_n * nx + f_tc * tx, fcy = f_n * ny + f_tc * ty;
     // Eq. 10: R_i x f = -a_i f_t, R_j x (-f) = -a_j f_t (a = l for Cundall-Strack).
-    sink.Pair(c, i, j, fcx, fcy, arm.a_i * f_t, arm.a_j * f_t, kFriction || tangential_damping);
+    if constexpr (kRolling) {  // + M_r on i, - M_r on j (rolling_law.h), capped at mu_r R_r f_n^e
+      const double r_r = RollingResistance::Radius(r_i, r_j);
+      std::uint8_t at_limit = 0;
+      const double m_r = RollingResistance::Torque(u_scale * (uphi[i] - uphi[j]),
+                                                   RollingResistance::Limit(in.mu_r, r_r, f_el),
+                                                   RollingResistance::Stiffness(k_t, r_r),
+                                                   &theta[c], &fric, &at_limit);
+      sink.Pair(c, i, j, fcx, fcy, arm.a_i * f_t - m_r, arm.a_j * f_t + m_r, true);
+    } else {
+      sink.Pair(c, i, j, fcx, fcy, arm.a_i * f_t, arm.a_j * f_t, kFriction || tangential_damping);
+    }
     fn_out[c] = f_n;
     ft_out[c] = f_tc;
     sl_out[c] = sliding;
@@ -221,7 +241,7 @@ void PairForces(const KernelInput& in,
 }
 
 // Disk-wall contacts, Eq. 9 (+ optional wall friction). Adds each wall's F_particles.
-template <typename TLaw, bool kFriction, bool kDamping, typename Sink>
+template <typename TLaw, bool kFriction, bool kDamping, bool kRolling = false, typename Sink>
 void WallForces(const KernelInput& in,
                 std::vector<Wall>* walls,
                 ContactList* cl,
@@ -240,6 +260,11 @@ void WallForces(const KernelInput& in,
       if constexpr (kFriction) {
         fric += SpringEnergy(in.k_t, cl->xi[c]);
         cl->xi[c] = 0.0;
+      }
+      if constexpr (kRolling) {  // R_r = R_i on a wall (rolling_law.h)
+        fric += RollingResistance::Energy(
+            RollingResistance::Stiffness(in.k_t, in.radius[i]), cl->rolling[c]);
+        cl->rolling[c] = 0.0;
       }
       cl->normal_force[c] = 0.0;
       cl->tangential_force[c] = 0.0;
@@ -263,6 +288,15 @@ void WallForces(const KernelInput& in,
       const double du = in.u_scale * (in.ux[i] * tx + in.uy[i] * ty - arm * in.uphi[i]);
       f_t = CundallStrack(du, in.mu_wall * f_el, in.k_t, &cl->xi[c], &fric, &sliding);
       wall_torque = arm * f_t;
+    }
+    if constexpr (kRolling) {  // the wall does not turn: d theta_r = d phi_i, R_r = R_i
+      static_assert(kFriction, "rolling resistance at walls needs wall friction");
+      const double r_r = in.radius[i];
+      std::uint8_t at_limit = 0;
+      wall_torque -= RollingResistance::Torque(in.u_scale * in.uphi[i],
+                                               RollingResistance::Limit(in.mu_r, r_r, f_el),
+                                               RollingResistance::Stiffness(in.k_t, r_r),
+                                               &cl->rolling[c], &fric, &at_limit);
     }
     sink.Wall(c, i, f_n * nx + f_t * tx, f_n * ny + f_t * ty, wall_torque, kFriction);
     w.particle_force += f_n;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "dem/contact_law.h"
+#include "dem/rolling_law.h"
 #include "dem/tangential_law.h"
 #include "dem/world.h"
 
@@ -55,9 +56,15 @@ StabilityEstimate EstimateStability(const World& world) {
               ? TangentialArms{b_i, 0.0, 1.0}
               : PairArms(c.tangential_law, p.radius[ci.i], p.radius[ci.j], b_i, b_j, b_i + b_j);
       const double l_i = arm.a_i, l_j = arm.a_j, a2 = arm.alpha * arm.alpha;
-      w2_contact = std::max(
-          w2_contact,
-          c.tangential_stiffness * (a2 * (im_i + im_j) + l_i * l_i * ii_i + l_j * l_j * ii_j));
+      double w2_t =
+          c.tangential_stiffness * (a2 * (im_i + im_j) + l_i * l_i * ii_i + l_j * l_j * ii_j);
+      if (ci.with_wall ? c.HasWallRolling() : c.HasRolling()) {
+        // The rolling spring k_r = k_t R_r^2 on the same rotations (rolling_law.h), added.
+        const double r_r = ci.with_wall ? p.radius[ci.i]
+                                        : RollingResistance::Radius(p.radius[ci.i], p.radius[ci.j]);
+        w2_t += RollingResistance::Stiffness(c.tangential_stiffness, r_r) * (ii_i + ii_j);
+      }
+      w2_contact = std::max(w2_contact, w2_t);
       k_row += c.tangential_stiffness;
     }
     row[ci.i] += k_row * (im_i + std::sqrt(im_i * im_j));

@@ -10,6 +10,7 @@
 #include "dem/contact_law.h"
 #include "dem/force_kernels.h"
 #include "dem/input_error.h"
+#include "dem/rolling_law.h"
 #include "dem/tangential_law.h"
 
 namespace dem {
@@ -136,25 +137,36 @@ World::World(const WorldDef& def,
 
   // Pick the kernels once: one instantiation per normal law, tangential law, friction and
   // damping.
+  // Rolling resistance (rolling_law.h) adds one instantiation with friction, per damping flag.
   const ContactModel& c = def_.contact;
   const bool fr = c.HasFriction(), dm = c.HasDamping();
   pair_kernel_ = WithNormalLaw(c.normal_law, [&](auto law) {
     return WithTangentialLaw(c.tangential_law, [&](auto tlaw) {
+      using L = decltype(law);
+      using T = decltype(tlaw);
+      if (c.HasRolling()) {
+        return dm ? PairKernel{&PairKernelImpl<L, T, true, true, true>}
+                  : PairKernel{&PairKernelImpl<L, T, true, false, true>};
+      }
       return internal::WithFlags(fr, dm, [](auto f, auto d) -> PairKernel {
-        return &PairKernelImpl<decltype(law), decltype(tlaw), decltype(f)::value,
-                               decltype(d)::value>;
+        return &PairKernelImpl<L, T, decltype(f)::value, decltype(d)::value>;
       });
     });
   });
   const bool wfr = c.HasWallFriction(), wdm = c.wall_damping > 0;
   wall_kernel_ = WithTangentialLaw(c.tangential_law, [&](auto tlaw) {
+    using T = decltype(tlaw);
+    if (c.HasWallRolling()) {
+      return wdm ? WallKernel{&WallKernelImpl<T, true, true, true>}
+                 : WallKernel{&WallKernelImpl<T, true, false, true>};
+    }
     return internal::WithFlags(wfr, wdm, [](auto f, auto d) -> WallKernel {
-      return &WallKernelImpl<decltype(tlaw), decltype(f)::value, decltype(d)::value>;
+      return &WallKernelImpl<T, decltype(f)::value, decltype(d)::value>;
     });
   });
   SetThreads(def_.threads);
 
-  neighbors_.Rebuild(particles_, walls_, fr, wfr, &pairs_, &wall_contacts_);
+  RebuildNeighbours();
   // Initial evaluation: the step displacement is zero, so no spring moves.
   EvaluateForces();
   integrator_.InitialAccelerations(particles_, &walls_);
@@ -188,35 +200,36 @@ internal::KernelInput MakeKernelInput(const WorldDef& def, Particles* p, const I
   in.gamma_t = c.tangential_damping;
   in.mu_wall = c.wall_friction_coefficient;
   in.gamma_wall = c.wall_damping;
+  in.mu_r = c.rolling_friction;
   return in;
 }
 }  // namespace
 
-template <typename Law, typename TLaw, bool F, bool D>
+template <typename Law, typename TLaw, bool F, bool D, bool R>
 void World::PairKernelImpl(
     World* w, std::size_t begin, std::size_t end, bool to_slots, double* visc, double* fric) {
   const internal::KernelInput in = MakeKernelInput(w->def_, &w->particles_, w->integrator_);
   internal::KernelOutput out;
   if (to_slots) {
     const internal::SlotForces sink{&w->slots_};
-    internal::PairForces<Law, TLaw, F, D>(in, &w->pairs_, begin, end, sink, &out);
+    internal::PairForces<Law, TLaw, F, D, R>(in, &w->pairs_, begin, end, sink, &out);
   } else {
     const internal::ScatterForces sink{in.fx, in.fy, in.torque};
-    internal::PairForces<Law, TLaw, F, D>(in, &w->pairs_, begin, end, sink, &out);
+    internal::PairForces<Law, TLaw, F, D, R>(in, &w->pairs_, begin, end, sink, &out);
   }
   *visc = out.viscous_power;
   *fric = out.friction;
 }
 
-template <typename TLaw, bool F, bool D>
+template <typename TLaw, bool F, bool D, bool R>
 void World::WallKernelImpl(World* w, bool to_slots, double* visc, double* fric) {
   const internal::KernelInput in = MakeKernelInput(w->def_, &w->particles_, w->integrator_);
   internal::KernelOutput out;
   if (to_slots) {
-    internal::WallForces<TLaw, F, D>(
+    internal::WallForces<TLaw, F, D, R>(
         in, &w->walls_, &w->wall_contacts_, internal::SlotForces{&w->slots_}, &out);
   } else {
-    internal::WallForces<TLaw, F, D>(in,
+    internal::WallForces<TLaw, F, D, R>(in,
                                      &w->walls_,
                                      &w->wall_contacts_,
                                      internal::ScatterForces{in.fx, in.fy, in.torque},
@@ -442,12 +455,7 @@ void World::Step() {
   integrator_.PredictWalls(dt, &walls_);
   // 2. Neighbour list, only when some disk or wall may have used up the skin.
   if (neighbors_.NeedsRebuild(max2, walls_)) {
-    neighbors_.Rebuild(particles_,
-                       walls_,
-                       def_.contact.HasFriction(),
-                       def_.contact.HasWallFriction(),
-                       &pairs_,
-                       &wall_contacts_);
+    RebuildNeighbours();
     gather_.stale = true;
   }
   // 3-5. Forces at the predicted state (tangential springs advance here, once), then correct
@@ -484,6 +492,22 @@ void World::Step() {
   }
   time_ += dt;
   ++step_;
+}
+
+void World::RebuildNeighbours() {
+  const ContactModel& c = def_.contact;
+  const bool rolling = c.HasRolling(), wall_rolling = c.HasWallRolling();
+  std::vector<std::uint64_t> pair_keys, wall_keys;
+  if (rolling) pair_keys = pairs_.key;
+  if (wall_rolling) wall_keys = wall_contacts_.key;
+  std::vector<double> pair_theta = std::move(pairs_.rolling);
+  std::vector<double> wall_theta = std::move(wall_contacts_.rolling);
+  neighbors_.Rebuild(
+      particles_, walls_, c.HasFriction(), c.HasWallFriction(), &pairs_, &wall_contacts_);
+  if (rolling) CarryOverHistory(pair_keys, pair_theta, pairs_.key, &pairs_.rolling);
+  if (wall_rolling) {
+    CarryOverHistory(wall_keys, wall_theta, wall_contacts_.key, &wall_contacts_.rolling);
+  }
 }
 
 double World::WallLength(std::size_t k) const {
@@ -583,6 +607,12 @@ StoredEnergy World::Stored() const {
     if (!pairs_.xi.empty()) {
       e.tangential_elastic += SpringEnergy(c.tangential_stiffness, pairs_.xi[q]);
     }
+    if (!pairs_.rolling.empty()) {
+      e.rolling_elastic += RollingResistance::Energy(
+          RollingResistance::Stiffness(c.tangential_stiffness,
+                                       RollingResistance::Radius(p.radius[i], p.radius[j])),
+          pairs_.rolling[q]);
+    }
   }
   for (std::size_t q = 0; q < wall_contacts_.size(); ++q) {
     const std::uint32_t i = wall_contacts_.i[q];
@@ -591,6 +621,11 @@ StoredEnergy World::Stored() const {
     if (delta > 0) e.wall_elastic += LinearSpring::Energy(c.normal_stiffness, delta);  // Eq. 9
     if (!wall_contacts_.xi.empty()) {
       e.tangential_elastic += SpringEnergy(c.tangential_stiffness, wall_contacts_.xi[q]);
+    }
+    if (!wall_contacts_.rolling.empty()) {  // R_r = R_i on a wall (rolling_law.h)
+      e.rolling_elastic += RollingResistance::Energy(
+          RollingResistance::Stiffness(c.tangential_stiffness, p.radius[i]),
+          wall_contacts_.rolling[q]);
     }
   }
   return e;
@@ -679,7 +714,7 @@ std::size_t Capacities(const V&... v) {
   return ((v.capacity() * sizeof(typename V::value_type)) + ... + 0);
 }
 std::size_t ListBytes(const ContactList& l) {
-  return Capacities(l.key, l.i, l.j, l.xi, l.reduced_mass, l.inv_contact_length, l.normal_force,
+  return Capacities(l.key, l.i, l.j, l.xi, l.rolling, l.reduced_mass, l.inv_contact_length, l.normal_force,
                     l.tangential_force, l.sliding);
 }
 }  // namespace

@@ -180,7 +180,7 @@ class World {
   void Save(std::ostream& out) const;
   void Restore(std::istream& in);
   // 64-bit FNV-1a hash of the physical state (positions, velocities, Gear derivatives, walls,
-  // non-zero tangential springs, time, step, ledger); independent of the skin.
+  // non-zero tangential and rolling springs, time, step, ledger); independent of the skin.
   std::uint64_t StateHash() const;
 
  private:
@@ -221,12 +221,16 @@ class World {
   using WallKernel = void (*)(World*, bool to_slots, double* visc, double* fric);
   PairKernel pair_kernel_ = nullptr;
   WallKernel wall_kernel_ = nullptr;
-  // Law: a normal law of contact_law.h; TLaw: a tangential law of tangential_law.h.
-  template <typename Law, typename TLaw, bool F, bool D>
+  // Law: a normal law of contact_law.h; TLaw: a tangential law of tangential_law.h; R: with
+  // rolling resistance (rolling_law.h).
+  template <typename Law, typename TLaw, bool F, bool D, bool R = false>
   static void PairKernelImpl(World* w, std::size_t begin, std::size_t end, bool to_slots,
                              double* visc, double* fric);
-  template <typename TLaw, bool F, bool D>
+  template <typename TLaw, bool F, bool D, bool R = false>
   static void WallKernelImpl(World* w, bool to_slots, double* visc, double* fric);
+  // Rebuilds the neighbour lists and carries the rolling springs over (the tangential ones are
+  // carried by NeighborSearch::Rebuild).
+  void RebuildNeighbours();
 };
 
 }  // namespace dem

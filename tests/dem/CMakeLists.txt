@@ -15,3 +15,5 @@ ratchet_add_test(NAME dem_measurements_test SOURCES measurements_test.cc LIBS de
 ratchet_add_test(NAME dem_tangential_law_test SOURCES tangential_law_test.cc LIBS dem
                  LABELS unit verification)
 ratchet_add_test(NAME dem_threads_test SOURCES threads_test.cc LIBS dem LABELS unit)
+ratchet_add_test(NAME dem_rolling_law_test SOURCES rolling_law_test.cc LIBS dem
+                 LABELS unit verification)

@@ -13,28 +13,11 @@
 namespace dem {
 namespace {
 
-struct Scene {
-  WorldDef def;
-  testing::PackingScene s;
-};
+using Scene = testing::MovingWallScene;
 
-Scene MakeScene(IntegratorType it) {
-  Scene sc{testing::FrictionalDef(it, 2e-4), testing::MakeLatticePacking(30, 5, 0.5)};
-  sc.def.contact.wall_friction_coefficient = 0.3;
-  sc.s.walls[3].motion = WallMotion::kMobile;
-  sc.s.walls[3].mass = 3.0;
-  sc.s.walls[3].damping = 10.0;
-  sc.s.walls[1].motion = WallMotion::kPrescribed;
-  sc.s.walls[1].velocity = 0.05;  // right wall moves in
-  return sc;
-}
+Scene MakeScene(IntegratorType it) { return testing::MakeMovingWallScene(it, 30, 5); }
 
-void Drive(World* w, int steps) {
-  for (int k = 0; k < steps; ++k) {
-    w->SetAppliedForce(3, 15.0 * w->WallLength(3));
-    w->Step();
-  }
-}
+void Drive(World* w, int steps) { testing::DriveTopWall(w, steps); }
 
 TEST(Determinism, SameInputSameHashDifferentInputDifferentHash) {
   for (IntegratorType it : {IntegratorType::kGear5, IntegratorType::kVelocityVerlet}) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/force_kernels.h"
 #include "dem/world.h"
 
 namespace dem::testing {
@@ -86,6 +87,109 @@ inline WorldDef FrictionalDef(IntegratorType integrator, double dt) {
   def.contact.tangential_damping = 10.0;
   def.contact.wall_damping = 20.0;
   return def;
+}
+
+// Two bodies driven through the kernels (force_kernels.h) by imposed step displacements: at rest
+// (velocities 0), unit masses, the step's displacement in ux, uy, uphi (u_scale 1). Input()
+// zeroes the forces and points a KernelInput at these arrays.
+struct DrivenBodies {
+  std::vector<double> radius, inv_radius, x{0.0, 0.0}, y{0.0, 0.0};
+  std::vector<double> ux{0.0, 0.0}, uy{0.0, 0.0}, uphi{0.0, 0.0};
+  std::vector<double> fx{0.0, 0.0}, fy{0.0, 0.0}, torque{0.0, 0.0};
+  std::vector<double> zero{0.0, 0.0}, one{1.0, 1.0};
+
+  DrivenBodies(double r_i, double r_j) : radius{r_i, r_j}, inv_radius{1.0 / r_i, 1.0 / r_j} {}
+  // Body i at angle psi from body j (at the origin) with overlap delta, and the contact list of
+  // that one pair (history zero).
+  ContactList PlacePair(double delta, double psi) {
+    const double d = radius[0] + radius[1] - delta;
+    x = {d * std::cos(psi), 0.0};
+    y = {d * std::sin(psi), 0.0};
+    ContactList cl;
+    cl.Resize(1, true);
+    cl.key[0] = PairKey(0, 1);
+    cl.i[0] = 0;
+    cl.j[0] = 1;
+    cl.reduced_mass = {0.5};
+    cl.inv_contact_length = {1.0 / (radius[0] + radius[1])};
+    return cl;
+  }
+  // One step: body i moves by (dx, dy) and turns by dphi_i, body j turns by dphi_j, then
+  // evaluate() runs the kernels. Returns the work the driver does over the step (minus the
+  // contact's, trapezoid rule: exact for springs, whose force is linear in the motion).
+  template <typename Evaluate>
+  double Step(double dx, double dy, double dphi_i, double dphi_j, Evaluate&& evaluate) {
+    const double fx0 = fx[0], fy0 = fy[0], t0 = torque[0], tj0 = torque[1];
+    x[0] += dx;
+    y[0] += dy;
+    ux = {dx, 0.0};
+    uy = {dy, 0.0};
+    uphi = {dphi_i, dphi_j};
+    evaluate();
+    return -0.5 * ((fx0 + fx[0]) * dx + (fy0 + fy[0]) * dy + (t0 + torque[0]) * dphi_i +
+                   (tj0 + torque[1]) * dphi_j);
+  }
+  // n steps of the same motion; returns the driver's work.
+  template <typename Evaluate>
+  double Repeat(int n, double dx, double dy, double dphi_i, double dphi_j, Evaluate&& evaluate) {
+    double w = 0.0;
+    for (int k = 0; k < n; ++k) w += Step(dx, dy, dphi_i, dphi_j, evaluate);
+    return w;
+  }
+  internal::KernelInput Input(double k_n, double k_t, double mu) {
+    fx = {0.0, 0.0};
+    fy = {0.0, 0.0};
+    torque = {0.0, 0.0};
+    internal::KernelInput in{};
+    in.x = x.data();
+    in.y = y.data();
+    in.vx = zero.data();
+    in.vy = zero.data();
+    in.omega = zero.data();
+    in.radius = radius.data();
+    in.inv_radius = inv_radius.data();
+    in.mass = one.data();
+    in.inv_mass = one.data();
+    in.ux = ux.data();
+    in.uy = uy.data();
+    in.uphi = uphi.data();
+    in.u_scale = 1.0;
+    in.fx = fx.data();
+    in.fy = fy.data();
+    in.torque = torque.data();
+    in.k_n = k_n;
+    in.k_t = k_t;
+    in.mu = mu;
+    return in;
+  }
+};
+
+// A frictional packing of n disks (radii grown by 15 % so that most lattice neighbours push each
+// other) with a mobile top wall, a prescribed right wall moving in and wall friction: the
+// determinism, checkpoint and thread tests' scene.
+struct MovingWallScene {
+  WorldDef def;
+  PackingScene s;
+};
+inline MovingWallScene MakeMovingWallScene(IntegratorType it, int n, std::uint64_t seed,
+                                           double grow = 1.0) {
+  MovingWallScene sc{FrictionalDef(it, 2e-4), MakeLatticePacking(n, seed, 0.5)};
+  for (ParticleDef& p : sc.s.particles) p.radius *= grow;
+  sc.def.contact.wall_friction_coefficient = 0.3;
+  sc.s.walls[3].motion = WallMotion::kMobile;
+  sc.s.walls[3].mass = 3.0;
+  sc.s.walls[3].damping = 10.0;
+  sc.s.walls[1].motion = WallMotion::kPrescribed;
+  sc.s.walls[1].velocity = 0.05;  // right wall moves in
+  return sc;
+}
+
+// Steps the world with the top wall (3) pushing at 15 N/m times its length.
+inline void DriveTopWall(World* w, int steps) {
+  for (int k = 0; k < steps; ++k) {
+    w->SetAppliedForce(3, 15.0 * w->WallLength(3));
+    w->Step();
+  }
 }
 
 }  // namespace dem::testing

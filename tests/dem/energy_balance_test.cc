@@ -2,13 +2,14 @@
 // Energy accounting (energy.h) on a small packing compressed by two stress-controlled walls
 // (mobile, F_applied = P x current wall length, set every step), with friction, Eq. 8 and Eq. 9
 // damping, wall dashpots and global drag all on, for every normal law and both tangential laws
-// (dem/tangential_law.h):
+// (dem/tangential_law.h), and with rolling resistance (dem/rolling_law.h):
 //   boundary work = (stored(t) - stored(0)) + dissipated
 // holds to the integrators' accuracy, and the residual shrinks with dt.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <utility>
+#include <string>
+#include <tuple>
 
 #include "dem/world.h"
 #include "tests/dem/dem_test_util.h"
@@ -18,10 +19,13 @@ namespace {
 
 struct Balance {
   double boundary_work, stored_change, dissipated, friction, residual;
+  double rolling_elastic = 0.0;  // k_r theta_r^2 / 2 at the end
 };
 
-Balance Compress(
-    IntegratorType it, double dt, double duration, NormalLaw law, TangentialLaw tangential) {
+// rolling: mu_r of the rolling resistance (dem/rolling_law.h), with wall friction so that the
+// walls' rolling springs are in the ledger too; 0: neither.
+Balance Compress(IntegratorType it, double dt, double duration, NormalLaw law,
+                 TangentialLaw tangential, double rolling = 0.0) {
   testing::PackingScene s = testing::MakeLatticePacking(36, 3, 0.2);
   s.walls[1].motion = s.walls[3].motion = WallMotion::kMobile;  // right and top
   s.walls[1].mass = s.walls[3].mass = 5.0;
@@ -30,6 +34,10 @@ Balance Compress(
   def.contact.normal_law = law;
   def.contact.tangential_law = tangential;
   def.global_damping = 0.5;
+  if (rolling > 0) {
+    def.contact.rolling_friction = rolling;
+    def.contact.wall_friction_coefficient = 0.3;
+  }
   World w(def, s.particles, s.walls);
   const double e0 = w.Stored().Total();
   const double pressure = 20.0;  // [N/m], P / k_n = 2e-3
@@ -45,19 +53,24 @@ Balance Compress(
   b.dissipated = w.ledger().Dissipated();
   b.friction = w.ledger().friction;
   b.residual = b.boundary_work - b.stored_change - b.dissipated;
+  b.rolling_elastic = w.Stored().rolling_elastic;
   return b;
 }
 
 TEST(EnergyBalance, BoundaryWorkEqualsStoredChangePlusDissipation) {
-  for (const auto& [law, tangential] :
-       {std::pair{NormalLaw::kOverlapArea, TangentialLaw::kCundallStrack},
-        std::pair{NormalLaw::kHooke, TangentialLaw::kCundallStrack},
-        std::pair{NormalLaw::kOverlapArea, TangentialLaw::kPathIndependent}}) {
+  for (const auto& [law, tangential, rolling] :
+       {std::tuple{NormalLaw::kOverlapArea, TangentialLaw::kCundallStrack, 0.0},
+        std::tuple{NormalLaw::kHooke, TangentialLaw::kCundallStrack, 0.0},
+        std::tuple{NormalLaw::kOverlapArea, TangentialLaw::kPathIndependent, 0.0},
+        std::tuple{NormalLaw::kOverlapArea, TangentialLaw::kCundallStrack, 0.2}}) {
     for (IntegratorType it : {IntegratorType::kGear5, IntegratorType::kVelocityVerlet}) {
-      const Balance coarse = Compress(it, 4e-4, 1.0, law, tangential);
-      const Balance fine = Compress(it, 2e-4, 1.0, law, tangential);
+      const Balance coarse = Compress(it, 4e-4, 1.0, law, tangential, rolling);
+      const Balance fine = Compress(it, 2e-4, 1.0, law, tangential, rolling);
       const std::string what = std::string(ToString(it)) + "/" + std::string(ToString(law)) + "/" +
-                               std::string(ToString(tangential));
+                               std::string(ToString(tangential)) +
+                               (rolling > 0 ? "/rolling" : "");
+      // With rolling resistance its springs are loaded at the end (they are in the ledger).
+      EXPECT_EQ(fine.rolling_elastic > 0.0, rolling > 0) << what;
       // All channels are active, so a missing or double-counted term would show.
       EXPECT_GT(fine.boundary_work, 0.0) << what;
       EXPECT_GT(fine.friction, 0.01 * fine.dissipated) << what;

@@ -37,17 +37,7 @@ template <typename TLaw>
 class DrivenPair {
  public:
   DrivenPair(double r_i, double r_j, double delta0, double psi = 0.0, double mu = kMu)
-      : r_{r_i, r_j}, mu_(mu) {
-    const double d = r_i + r_j - delta0;
-    x_ = {d * std::cos(psi), 0.0};
-    y_ = {d * std::sin(psi), 0.0};
-    cl_.Resize(1, true);
-    cl_.key[0] = PairKey(0, 1);
-    cl_.i[0] = 0;
-    cl_.j[0] = 1;
-    cl_.xi[0] = 0.0;
-    cl_.reduced_mass = {0.5};
-    cl_.inv_contact_length = {1.0 / (r_i + r_j)};
+      : b_(r_i, r_j), mu_(mu), cl_(b_.PlacePair(delta0, psi)) {
     Evaluate();
   }
 
@@ -55,21 +45,11 @@ class DrivenPair {
   // work the driver does on the pair over the step (minus the contact's, trapezoid rule: exact
   // for the spring, whose force is linear in xi).
   double Move(double dx, double dy, double dphi, double dphi_j = 0.0) {
-    const double fx0 = fx_[0], fy0 = fy_[0], t0 = tq_[0], tj0 = tq_[1];
-    x_[0] += dx;
-    y_[0] += dy;
-    ux_ = {dx, 0.0};
-    uy_ = {dy, 0.0};
-    uphi_ = {dphi, dphi_j};
-    Evaluate();
-    return -0.5 * ((fx0 + fx_[0]) * dx + (fy0 + fy_[0]) * dy + (t0 + tq_[0]) * dphi +
-                   (tj0 + tq_[1]) * dphi_j);
+    return b_.Step(dx, dy, dphi, dphi_j, [this] { Evaluate(); });
   }
   // n steps of the same motion; returns the driver's work.
   double Repeat(int n, double dx, double dy, double dphi, double dphi_j = 0.0) {
-    double w = 0.0;
-    for (int k = 0; k < n; ++k) w += Move(dx, dy, dphi, dphi_j);
-    return w;
+    return b_.Repeat(n, dx, dy, dphi, dphi_j, [this] { Evaluate(); });
   }
 
   double xi() const { return cl_.xi[0]; }
@@ -77,48 +57,23 @@ class DrivenPair {
   double friction() const { return friction_; }
   double normal_force() const { return cl_.normal_force[0]; }
   double tangential_force() const { return cl_.tangential_force[0]; }  // on i along t
-  double fx(int k) const { return fx_[k]; }
-  double fy(int k) const { return fy_[k]; }
-  double torque(int k) const { return tq_[k]; }
-  double x() const { return x_[0]; }
-  double y() const { return y_[0]; }
-  double Distance() const { return std::hypot(x_[0], y_[0]); }
+  double fx(int k) const { return b_.fx[k]; }
+  double fy(int k) const { return b_.fy[k]; }
+  double torque(int k) const { return b_.torque[k]; }
+  double x() const { return b_.x[0]; }
+  double y() const { return b_.y[0]; }
+  double Distance() const { return std::hypot(b_.x[0], b_.y[0]); }
 
  private:
   void Evaluate() {
-    fx_ = {0.0, 0.0};
-    fy_ = {0.0, 0.0};
-    tq_ = {0.0, 0.0};
-    internal::KernelInput in{};
-    in.x = x_.data();
-    in.y = y_.data();
-    in.vx = zero_.data();
-    in.vy = zero_.data();
-    in.omega = zero_.data();
-    in.radius = r_.data();
-    inv_r_ = {1.0 / r_[0], 1.0 / r_[1]};
-    in.inv_radius = inv_r_.data();
-    in.mass = one_.data();
-    in.inv_mass = one_.data();
-    in.ux = ux_.data();
-    in.uy = uy_.data();
-    in.uphi = uphi_.data();
-    in.u_scale = 1.0;
-    in.fx = fx_.data();
-    in.fy = fy_.data();
-    in.torque = tq_.data();
-    in.k_n = kKn;
-    in.k_t = kKt;
-    in.mu = mu_;
+    const internal::KernelInput in = b_.Input(kKn, kKt, mu_);
     internal::KernelOutput out;
     const internal::ScatterForces sink{in.fx, in.fy, in.torque};  // a serial step's sink
     internal::PairForces<HookeLaw, TLaw, true, false>(in, &cl_, 0, cl_.size(), sink, &out);
     friction_ += out.friction;
   }
 
-  std::vector<double> r_, inv_r_, x_, y_, ux_{0.0, 0.0}, uy_{0.0, 0.0}, uphi_{0.0, 0.0};
-  std::vector<double> fx_{0.0, 0.0}, fy_{0.0, 0.0}, tq_{0.0, 0.0};
-  std::vector<double> zero_{0.0, 0.0}, one_{1.0, 1.0};
+  testing::DrivenBodies b_;
   double mu_;
   double friction_ = 0.0;
   ContactList cl_;

@@ -16,37 +16,22 @@
 namespace dem {
 namespace {
 
-struct Scene {
-  WorldDef def;
-  testing::PackingScene s;
-};
+using Scene = testing::MovingWallScene;
 
 // > 512 disks and > 512 pair candidates, so that the disk and contact blocks of world.cc are
 // several and the members' shares differ between 2 and 3 threads; radii grown so that most
 // lattice neighbours overlap and push each other (contacts open, close and slide).
 Scene MakeScene(IntegratorType it, NormalLaw law, bool body_forces) {
-  Scene sc{testing::FrictionalDef(it, 2e-4), testing::MakeLatticePacking(700, 11, 0.5)};
-  for (ParticleDef& p : sc.s.particles) p.radius *= 1.15;
+  Scene sc = testing::MakeMovingWallScene(it, 700, 11, 1.15);
   sc.def.contact.normal_law = law;
-  sc.def.contact.wall_friction_coefficient = 0.3;
   if (body_forces) {
     sc.def.gravity = {0.05, -0.2};
     sc.def.global_damping = 0.3;
   }
-  sc.s.walls[3].motion = WallMotion::kMobile;
-  sc.s.walls[3].mass = 3.0;
-  sc.s.walls[3].damping = 10.0;
-  sc.s.walls[1].motion = WallMotion::kPrescribed;
-  sc.s.walls[1].velocity = 0.05;
   return sc;
 }
 
-void Drive(World* w, int steps) {
-  for (int k = 0; k < steps; ++k) {
-    w->SetAppliedForce(3, 15.0 * w->WallLength(3));
-    w->Step();
-  }
-}
+void Drive(World* w, int steps) { testing::DriveTopWall(w, steps); }
 
 struct Outcome {
   std::uint64_t hash;
