@@ -69,11 +69,16 @@ inline const std::vector<Key<SampleDef>>& SampleKeys() {
 
 // material: (after `normal_law` and `tangential_law`, by hand)
 inline const std::vector<Key<MaterialDef>>& MaterialKeys() {
+  // Written only when set, so that a scene without it resolves (and hashes) as before.
+  static const auto rolling = [](const MaterialDef& m) { return m.rolling_friction > 0; };
   static const std::vector<Key<MaterialDef>> k = {
       {"kn", &MaterialDef::kn, Range::Positive(), "[N/m] normal stiffness k_n"},
       {"kt_over_kn", &MaterialDef::kt_over_kn, Range::Between(0, 100),
        "tangential stiffness ratio (Eq. 4)"},
       {"friction", &MaterialDef::friction, Range::Between(0, 100), "Coulomb mu (Eq. 5)"},
+      {"rolling_friction", &MaterialDef::rolling_friction, Range::Between(0, 100),
+       "rolling resistance mu_r: torque capped at mu_r R_r f_n (dem/rolling_law.h); 0 = none",
+       false, +rolling},
       {"normal_damping_time", &MaterialDef::normal_damping_time, Range::AtLeast(0),
        "[t_s] 1/gamma_n of Eq. 8; 0 = none"},
       {"tangential_damping_time", &MaterialDef::tangential_damping_time, Range::AtLeast(0),

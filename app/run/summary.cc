@@ -129,6 +129,9 @@ void LoadingBlock(YAML::Emitter& e, Emit& emit, const biaxial::BiaxialDef& def,
   e << YAML::Key << "period_ts" << YAML::Value << FormatDouble(cyclic ? cyclic->period : 0.0);
   e << YAML::Key << "mu" << YAML::Value << FormatDouble(def.material.friction);
   e << YAML::Key << "kt_over_kn" << YAML::Value << FormatDouble(def.material.kt_over_kn);
+  if (def.material.rolling_friction > 0) {  // only with rolling resistance (docs/contact_laws.md)
+    e << YAML::Key << "mu_r" << YAML::Value << FormatDouble(def.material.rolling_friction);
+  }
   e << YAML::Key << "kn" << YAML::Value << FormatDouble(def.material.kn);
   e << YAML::Key << "thickness" << YAML::Value << FormatDouble(def.sample.thickness);
   // The packing cycled (paper Sec. VI: the rate depends strongly on the density).

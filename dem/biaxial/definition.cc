@@ -165,6 +165,14 @@ std::vector<std::string> BiaxialDef::Validate() const {
   require(material.kn > 0, "material.kn", "must be > 0", material.kn);
   require(material.kt_over_kn >= 0, "material.kt_over_kn", "must be >= 0", material.kt_over_kn);
   require(material.friction >= 0, "material.friction", "must be >= 0", material.friction);
+  require(material.rolling_friction >= 0, "material.rolling_friction", "must be >= 0",
+          material.rolling_friction);
+  if (material.rolling_friction > 0 && !(material.friction > 0 && material.kt_over_kn > 0)) {
+    p.push_back(Got("material.rolling_friction",
+                    "needs a frictional material (material.friction > 0 and "
+                    "material.kt_over_kn > 0: the rolling stiffness is k_t R_r^2)",
+                    material.rolling_friction));
+  }
   require(material.normal_damping_time >= 0, "material.normal_damping_time", "must be >= 0",
           material.normal_damping_time);
   require(material.tangential_damping_time >= 0, "material.tangential_damping_time",
@@ -266,10 +274,13 @@ std::vector<std::string> BiaxialDef::Validate() const {
 double BiaxialDef::DtLimit() const {
   // A mobile wall carries about one linear k_n contact per mean diameter, so it acts like a
   // body of `walls.mass` mean-disk masses on one k_n; a tangential spring acts on translation
-  // and rotation, about 3 k_t on the translational mass of a disk.
+  // and rotation, about 3 k_t on the translational mass of a disk. The rolling spring
+  // k_r = k_t R_r^2 (dem/rolling_law.h) adds at most 2 k_t on the same disk (k_r / I =
+  // 2 k_t (R_r / R)^2 / m, R_r <= R), so 5 k_t with rolling resistance.
   const double m_min =
       MeanDiskMass() * std::min(sample.radius_min * sample.radius_min, walls.mass);
-  const double k_max = std::max(material.kn, 3.0 * material.kt_over_kn * material.kn);
+  const double k_tan = material.rolling_friction > 0 ? 5.0 : 3.0;
+  const double k_max = std::max(material.kn, k_tan * material.kt_over_kn * material.kn);
   return dem::StableTimeStepBound(numerics.integrator, k_max, m_min) / CharacteristicTime();
 }
 

@@ -47,6 +47,8 @@ struct MaterialDef {
   double kn = 2.0e6;                     // normal stiffness k_n [N/m] (Eq. 3)
   double kt_over_kn = 0.33;              // tangential stiffness ratio k_t / k_n (Eq. 4)
   double friction = 0.1;                 // Coulomb coefficient mu (Eq. 5)
+  // Rolling resistance mu_r [-] (dem/rolling_law.h): torque capped at mu_r R_r f_n; 0 = none.
+  double rolling_friction = 0.0;
   double normal_damping_time = 400.0;    // 1 / gamma_n [t_s] (Eq. 8); 0 = no normal damping
   double tangential_damping_time = 80.0;  // 1 / gamma_t [t_s] (Eq. 8); 0 = no tangential damping
   double wall_damping_time = 400.0;      // 1 / gamma_b [t_s] (Eq. 9); 0 = none

@@ -124,6 +124,7 @@ BiaxialTest::BiaxialTest(const BiaxialDef& def) : def_(def), acc_(new CycleAccum
   w.contact.normal_stiffness = m.kn;
   w.contact.tangential_stiffness = m.kt_over_kn * m.kn;
   w.contact.friction_coefficient = m.friction;
+  w.contact.rolling_friction = m.rolling_friction;
   w.contact.tangential_law = (m.friction > 0 && m.kt_over_kn > 0)
                                  ? m.tangential_law
                                  : dem::TangentialLaw::kNone;
@@ -269,7 +270,8 @@ void BiaxialTest::CheckKineticGrowth() {
   const dem::EnergyLedger& l = world_->ledger();
   const double work = l.boundary_work + l.external_work;
   const double kinetic = e.Kinetic();
-  const double elastic = e.normal_elastic + e.tangential_elastic + e.wall_elastic;
+  const double elastic =
+      e.normal_elastic + e.tangential_elastic + e.wall_elastic + e.rolling_elastic;
   if (ke_ref_valid_) {
     const double supplied = std::max(0.0, work - ke_ref_work_);
     const double bound = ke_ref_kinetic_ + ke_ref_elastic_ + supplied;
@@ -326,7 +328,8 @@ void BiaxialTest::TakeSample(BiaxialObserver* obs) {
 
 bool BiaxialTest::Equilibrated(const EquilibriumDef& u, std::string* status) const {
   const dem::StoredEnergy e = world_->Stored();
-  const double elastic = e.normal_elastic + e.tangential_elastic + e.wall_elastic;
+  const double elastic =
+      e.normal_elastic + e.tangential_elastic + e.wall_elastic + e.rolling_elastic;
   const double ke_ratio = elastic > 0 ? e.Kinetic() / elastic : INFINITY;
   const double err1 = std::fabs(world_->WallForce(1) / (Ly() * p0_) - 1.0);
   const double err2 = std::fabs(world_->WallForce(3) / (Lx() * p0_) - 1.0);

@@ -112,6 +112,26 @@ TEST(SceneYaml, TangentialLawIsReadWrittenWhenNotTheDefaultAndRefusedWithItsLine
               HasSubstr("material.tangential_law: 'mindlin' is not one of"));
 }
 
+TEST(SceneYaml, RollingFrictionIsReadWrittenOnlyWhenSetAndRefusedWithItsLine) {
+  const biaxial::BiaxialDef plain = ParseScene(DefaultSceneYaml(), "default");
+  EXPECT_EQ(plain.material.rolling_friction, 0.0);
+  EXPECT_EQ(ResolvedSceneYaml(plain).find("rolling_friction"), std::string::npos);
+  const biaxial::BiaxialDef d =
+      ParseScene("material:\n  friction: 0.5\n  rolling_friction: 0.2\n", "scene.yaml");
+  EXPECT_EQ(d.material.rolling_friction, 0.2);
+  EXPECT_EQ(ParseScene(ResolvedSceneYaml(d), "resolved").material.rolling_friction, 0.2);
+  EXPECT_THAT(ErrorOf("material:\n  rolling_friction: -0.1\n"),
+              HasSubstr("scene.yaml:2:21: material.rolling_friction: must be in [0, 100], got -0.1"));
+  EXPECT_THAT(ErrorOf("material:\n  rolling_friction: lots\n"),
+              HasSubstr("scene.yaml:2:21: material.rolling_friction: expected a number, got 'lots'"));
+  EXPECT_THAT(ErrorOf("material:\n  rolling_fricton: 0.1\n"),
+              HasSubstr("scene.yaml:2:3: material: unknown key 'rolling_fricton' (did you mean "
+                        "'rolling_friction'?)"));
+  // It needs the tangential spring: k_r = k_t R_r^2.
+  EXPECT_THAT(ErrorOf("material:\n  friction: 0\n  rolling_friction: 0.1\n"),
+              HasSubstr("scene.yaml:3:21: material.rolling_friction: needs a frictional material"));
+}
+
 TEST(SceneYaml, ThreadsAreAutoOrAWholeNumberAndWrittenOnlyWhenGiven) {
   const biaxial::BiaxialDef d = ParseScene(DefaultSceneYaml(), "default");
   EXPECT_EQ(d.numerics.threads, 0);  // auto
@@ -186,6 +206,7 @@ biaxial::BiaxialDef EveryPart() {
   d.sample.particle_file = "/tmp/particles.csv";
   d.material.tangential_law = dem::TangentialLaw::kPathIndependent;  // written when not default
   d.numerics.threads = 3;  // written only when not auto
+  d.material.rolling_friction = 0.1;  // written only when set
   d.stages[0].preparation.solid_fraction = 0.8;
   biaxial::StageDef given = d.stages[0];
   given.preparation = biaxial::PreparationDef{};
@@ -246,6 +267,7 @@ TEST(SceneSchema, TheWriterWritesExactlyTheSchemasKeys) {
   EXPECT_EQ(plain.count("sample.file"), 0u);
   EXPECT_EQ(plain.count("loading.stages[].ramp_time"), 0u);  // only when a stage ramps
   EXPECT_EQ(plain.count("material.tangential_law"), 0u);     // only when not cundall-strack
+  EXPECT_EQ(plain.count("material.rolling_friction"), 0u);   // only with rolling resistance
   EXPECT_EQ(plain.count("loading.stages[].preparation.solid_fraction"), 0u);
 }
 
