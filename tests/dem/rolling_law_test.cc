@@ -9,8 +9,10 @@
 //  * symmetry: equal and opposite torques; a rigid rotation of the pair loads no rolling spring;
 //    the mirror image gives the mirrored forces and opposite torques;
 //  * the World: energy balance with rolling (tests/dem/energy_balance_test.cc runs the ledger
-//    with it too), 1 and 2 threads bit-identical, a checkpoint round trip bit-identical, a
-//    checkpoint of another rolling setting refused, the ContactModel's checks.
+//    with it too), 1 and 2 threads bit-identical, the springs carried over neighbour rebuilds
+//    (thin and thick skin give the same state), a checkpoint round trip bit-identical, a
+//    checkpoint with rolling refused without it and the other way round, the ContactModel's
+//    checks.
 #include "dem/rolling_law.h"
 
 #include <gtest/gtest.h>
