@@ -3,7 +3,8 @@
 // the normal law (a struct of contact_law.h), the tangential law (tangential_law.h: the arms of
 // the spring) and the configuration so that a scene pays only for
 // what it uses: without friction the tangential history is neither stored nor touched, without
-// damping no velocity is read. The World picks one instantiation at construction ("dispatch
+// damping no velocity is read, without rolling resistance (kRolling, rolling_law.h) the kernels
+// are the ones before it was added. The World picks one instantiation at construction ("dispatch
 // once": WithNormalLaw, WithTangentialLaw, then WithFlags below).
 //
 // Forces are accumulated in contact-list order (sorted keys): a fixed order, hence bit-for-bit
@@ -28,6 +29,7 @@
 #include "dem/contact_list.h"
 #include "dem/contact_model.h"
 #include "dem/force_gather.h"
+#include "dem/rolling_law.h"
 #include "dem/tangential_law.h"
 #include "dem/walls.h"
 
@@ -53,6 +55,7 @@ struct KernelInput {
   double* __restrict torque;
   double k_n, k_t, mu, gamma_n, gamma_t;  // ContactModel, see contact_model.h for units
   double mu_wall, gamma_wall;
+  double mu_r;  // rolling resistance mu_r [-] (rolling_law.h), read only by kRolling kernels
 };
 
 struct KernelOutput {
@@ -138,12 +141,13 @@ inline constexpr bool kListTouchingFirst = Law::kKind != NormalLaw::kHooke;
 
 // The first pass over candidates [begin, end), end - begin <= kPairChunk: writes the record of
 // every candidate as open (0, and the sink's Open) and lists in todo[] those that the second pass
-// must visit: the touching ones, and those whose spring must be reset (xi != 0). The list is
+// must visit: the touching ones, and those whose spring must be reset (xi != 0, or with rolling
+// resistance theta_r != 0). The list is
 // built without a branch (the index is stored, the count advances by the test), so that the
 // ~30 % of candidates inside the skin that do not touch cost no mispredicted jump. Returns the
 // count. A skipped candidate is open with xi = 0: the second pass would add nothing to any sum
 // (SpringEnergy(k_t, 0) = +0), so the sums are those of one pass, addition for addition.
-template <bool kFriction, typename Sink>
+template <bool kFriction, bool kRolling, typename Sink>
 std::size_t TouchingCandidates(const KernelInput& in,
                                ContactList* cl,
                                std::size_t begin,
@@ -153,6 +157,7 @@ std::size_t TouchingCandidates(const KernelInput& in,
   const std::uint32_t* __restrict ci = cl->i.data();
   const std::uint32_t* __restrict cj = cl->j.data();
   const double* __restrict xi = kFriction ? cl->xi.data() : nullptr;
+  const double* __restrict theta = kRolling ? cl->rolling.data() : nullptr;
   double* __restrict fn_out = cl->normal_force.data();
   double* __restrict ft_out = cl->tangential_force.data();
   std::uint8_t* __restrict sl_out = cl->sliding.data();
@@ -166,6 +171,7 @@ std::size_t TouchingCandidates(const KernelInput& in,
     const double r_sum = radius[i] + radius[j];
     bool visit = !(dx * dx + dy * dy >= r_sum * r_sum);  // the second pass's test (NaN: visit)
     if constexpr (kFriction) visit |= std::bit_cast<std::uint64_t>(xi[c]) != 0;  // also -0
+    if constexpr (kRolling) visit |= std::bit_cast<std::uint64_t>(theta[c]) != 0;  // so too
     todo[m] = static_cast<std::uint32_t>(c);
     m += visit ? 1 : 0;
     fn_out[c] = 0.0;
@@ -177,7 +183,8 @@ std::size_t TouchingCandidates(const KernelInput& in,
 }
 
 // The forces of the candidates TouchingCandidates lists; *visc and *fric are running sums.
-template <typename Law, typename TLaw, bool kFriction, bool kDamping, typename Sink>
+template <typename Law, typename TLaw, bool kFriction, bool kDamping, bool kRolling,
+          typename Sink>
 void PairForcesChunk(const KernelInput& in,
                      ContactList* cl,
                      std::size_t begin,
@@ -188,12 +195,14 @@ void PairForcesChunk(const KernelInput& in,
   constexpr bool kList = kListTouchingFirst<Law>;
   std::uint32_t todo[kList ? kPairChunk : 1];
   const std::size_t n_todo =
-      kList ? TouchingCandidates<kFriction>(in, cl, begin, end, sink, todo) : end - begin;
+      kList ? TouchingCandidates<kFriction, kRolling>(in, cl, begin, end, sink, todo)
+            : end - begin;
   // Everything in locals so that the compiler keeps pointers in registers (stores of doubles
   // through fx could otherwise be assumed to alias the KernelInput fields).
   const std::uint32_t* __restrict ci = cl->i.data();
   const std::uint32_t* __restrict cj = cl->j.data();
   double* __restrict xi = kFriction ? cl->xi.data() : nullptr;
+  double* __restrict theta = kRolling ? cl->rolling.data() : nullptr;
   double* __restrict fn_out = cl->normal_force.data();
   double* __restrict ft_out = cl->tangential_force.data();
   std::uint8_t* __restrict sl_out = cl->sliding.data();
@@ -223,6 +232,11 @@ void PairForcesChunk(const KernelInput& in,
       if constexpr (kFriction) {
         fric += SpringEnergy(k_t, xi[c]);
         xi[c] = 0.0;
+      }
+      if constexpr (kRolling) {  // so does the rolling spring (rolling_law.h)
+        fric += RollingResistance::Energy(
+            RollingResistance::Stiffness(k_t, RollingResistance::Radius(r_i, r_j)), theta[c]);
+        theta[c] = 0.0;
       }
       fn_out[c] = 0.0;
       ft_out[c] = 0.0;
@@ -269,7 +283,17 @@ void PairForcesChunk(const KernelInput& in,
     const double f_tc = Scaled<TLaw>(arm.alpha, f_t);  // along t on the centres
     const double fcx = f_n * nx + f_tc * tx, fcy = f_n * ny + f_tc * ty;
     // Eq. 10: R_i x f = -a_i f_t, R_j x (-f) = -a_j f_t (a = l for Cundall-Strack).
-    sink.Pair(c, i, j, fcx, fcy, arm.a_i * f_t, arm.a_j * f_t, kFriction || tangential_damping);
+    if constexpr (kRolling) {  // + M_r on i, - M_r on j (rolling_law.h), capped at mu_r R_r f_n^e
+      const double r_r = RollingResistance::Radius(r_i, r_j);
+      std::uint8_t at_limit = 0;
+      const double m_r = RollingResistance::Torque(u_scale * (uphi[i] - uphi[j]),
+                                                   RollingResistance::Limit(in.mu_r, r_r, f_el),
+                                                   RollingResistance::Stiffness(k_t, r_r),
+                                                   &theta[c], &fric, &at_limit);
+      sink.Pair(c, i, j, fcx, fcy, arm.a_i * f_t - m_r, arm.a_j * f_t + m_r, true);
+    } else {
+      sink.Pair(c, i, j, fcx, fcy, arm.a_i * f_t, arm.a_j * f_t, kFriction || tangential_damping);
+    }
     fn_out[c] = f_n;
     ft_out[c] = f_tc;
     sl_out[c] = sliding;
@@ -282,7 +306,8 @@ void PairForcesChunk(const KernelInput& in,
 // chunks of kPairChunk candidates (PairForcesChunk: for a law with kListTouchingFirst two passes,
 // TouchingCandidates then the force of each listed one; else one). The energy terms are one running sum over the range, in list order,
 // then added to *out: the same additions as a single pass.
-template <typename Law, typename TLaw, bool kFriction, bool kDamping, typename Sink>
+template <typename Law, typename TLaw, bool kFriction, bool kDamping, bool kRolling = false,
+          typename Sink>
 void PairForces(const KernelInput& in,
                 ContactList* cl,
                 std::size_t begin,
@@ -291,7 +316,7 @@ void PairForces(const KernelInput& in,
                 KernelOutput* out) {
   double visc = 0.0, fric = 0.0;
   for (std::size_t c = begin; c < end; c += kPairChunk) {
-    PairForcesChunk<Law, TLaw, kFriction, kDamping>(
+    PairForcesChunk<Law, TLaw, kFriction, kDamping, kRolling>(
         in, cl, c, std::min(end, c + kPairChunk), sink, &visc, &fric);
   }
   out->viscous_power += visc;
@@ -299,7 +324,7 @@ void PairForces(const KernelInput& in,
 }
 
 // Disk-wall contacts, Eq. 9 (+ optional wall friction). Adds each wall's F_particles.
-template <typename TLaw, bool kFriction, bool kDamping, typename Sink>
+template <typename TLaw, bool kFriction, bool kDamping, bool kRolling = false, typename Sink>
 void WallForces(const KernelInput& in,
                 std::vector<Wall>* walls,
                 ContactList* cl,
@@ -318,6 +343,11 @@ void WallForces(const KernelInput& in,
       if constexpr (kFriction) {
         fric += SpringEnergy(in.k_t, cl->xi[c]);
         cl->xi[c] = 0.0;
+      }
+      if constexpr (kRolling) {  // R_r = R_i on a wall (rolling_law.h)
+        fric += RollingResistance::Energy(
+            RollingResistance::Stiffness(in.k_t, in.radius[i]), cl->rolling[c]);
+        cl->rolling[c] = 0.0;
       }
       cl->normal_force[c] = 0.0;
       cl->tangential_force[c] = 0.0;
@@ -341,6 +371,15 @@ void WallForces(const KernelInput& in,
       const double du = in.u_scale * (in.ux[i] * tx + in.uy[i] * ty - arm * in.uphi[i]);
       f_t = CundallStrack(du, in.mu_wall * f_el, in.k_t, &cl->xi[c], &fric, &sliding);
       wall_torque = arm * f_t;
+    }
+    if constexpr (kRolling) {  // the wall does not turn: d theta_r = d phi_i, R_r = R_i
+      static_assert(kFriction, "rolling resistance at walls needs wall friction");
+      const double r_r = in.radius[i];
+      std::uint8_t at_limit = 0;
+      wall_torque -= RollingResistance::Torque(in.u_scale * in.uphi[i],
+                                               RollingResistance::Limit(in.mu_r, r_r, f_el),
+                                               RollingResistance::Stiffness(in.k_t, r_r),
+                                               &cl->rolling[c], &fric, &at_limit);
     }
     sink.Wall(c, i, f_n * nx + f_t * tx, f_n * ny + f_t * ty, wall_torque, kFriction);
     w.particle_force += f_n;

@@ -57,16 +57,23 @@ void PermuteParticles(const std::vector<std::uint32_t>& order, Particles* p) {
 void RelabelContacts(const std::vector<std::uint32_t>& new_of_old, bool pairs, ContactList* cl) {
   const std::size_t nc = cl->size();
   const bool history = !cl->xi.empty();
+  const bool rolling = !cl->rolling.empty();  // rolling_law.h
   struct Entry {
     std::uint64_t key;
     std::uint32_t i, j;
-    double xi;
+    double xi, theta;
   };
   std::vector<Entry> e(nc);
   for (std::size_t c = 0; c < nc; ++c) {
     std::uint32_t i = new_of_old[cl->i[c]], j = pairs ? new_of_old[cl->j[c]] : cl->j[c];
-    if (pairs && i > j) std::swap(i, j);
-    e[c] = {PairKey(i, j), i, j, history ? cl->xi[c] : 0.0};
+    double theta = rolling ? cl->rolling[c] : 0.0;
+    // The tangential spring is symmetric in i and j (du = (u_i - u_j).t with t turning with n,
+    // which points from j to i); the rolling rotation theta_r = phi_i - phi_j is not.
+    if (pairs && i > j) {
+      std::swap(i, j);
+      theta = -theta;
+    }
+    e[c] = {PairKey(i, j), i, j, history ? cl->xi[c] : 0.0, theta};
   }
   std::sort(e.begin(), e.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; });
   for (std::size_t c = 0; c < nc; ++c) {
@@ -74,6 +81,7 @@ void RelabelContacts(const std::vector<std::uint32_t>& new_of_old, bool pairs, C
     cl->i[c] = e[c].i;
     cl->j[c] = e[c].j;
     if (history) cl->xi[c] = e[c].xi;
+    if (rolling) cl->rolling[c] = e[c].theta;
   }
 }
 

@@ -16,3 +16,5 @@ ratchet_add_test(NAME dem_tangential_law_test SOURCES tangential_law_test.cc LIB
                  LABELS unit verification)
 ratchet_add_test(NAME dem_threads_test SOURCES threads_test.cc LIBS dem LABELS unit)
 ratchet_add_test(NAME dem_spatial_sort_test SOURCES spatial_sort_test.cc LIBS dem LABELS unit)
+ratchet_add_test(NAME dem_rolling_law_test SOURCES rolling_law_test.cc LIBS dem
+                 LABELS unit verification)

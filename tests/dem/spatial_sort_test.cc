@@ -113,6 +113,33 @@ TEST(SpatialSort, KeepsEachDisksIdentityAndFollowsTheUnsortedRun) {
   EXPECT_GT(sticking, 100u) << "too few loaded springs to test their carry-over";
 }
 
+// Rolling resistance (rolling_law.h): theta_r = phi_i - phi_j changes sign when re-labelling
+// swaps a pair's i and j (RelabelContacts); a sign lost there would turn the rolling torque of
+// every such contact around at the next step and the sorted run would leave the unsorted one.
+TEST(SpatialSort, CarriesTheRollingSpringsWithTheirSign) {
+  Scene sc = ShuffledScene(IntegratorType::kGear5, NormalLaw::kOverlapArea);
+  sc.def.contact.rolling_friction = 0.5;
+  WorldDef plain_def = sc.def;
+  plain_def.spatial_sort = false;
+  World sorted(sc.def, sc.s.particles, sc.s.walls);
+  World plain(plain_def, sc.s.particles, sc.s.walls);
+  Drive(&sorted, 600);
+  Drive(&plain, 600);
+  ASSERT_GE(sorted.neighbor_rebuilds(), 3) << "too few rebuilds to test the re-sorting";
+  ASSERT_EQ(sorted.neighbor_rebuilds(), plain.neighbor_rebuilds());
+  const Particles& s = sorted.particles();
+  const Particles& u = plain.particles();
+  double omega_scale = 0.0;
+  for (double w : u.omega) omega_scale = std::max(omega_scale, std::abs(w));
+  ASSERT_GT(omega_scale, 0.0);
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const std::uint32_t id = s.id[k];
+    EXPECT_NEAR(s.x[k], u.x[id], 1e-10);
+    EXPECT_NEAR(s.y[k], u.y[id], 1e-10);
+    EXPECT_NEAR(s.omega[k], u.omega[id], 1e-7 * omega_scale) << "disk " << id;
+  }
+}
+
 TEST(SpatialSort, StorageIsInCellOrderAfterEachRebuild) {
   const Scene sc = ShuffledScene(IntegratorType::kVelocityVerlet, NormalLaw::kHooke);
   World w(sc.def, sc.s.particles, sc.s.walls);
