@@ -7,6 +7,7 @@ add_library(dem_biaxial
   rate_trend.cc
   cycle_analysis.cc
   monotonic_analysis.cc
+  protocol_stage.cc
   driver.cc)
 target_include_directories(dem_biaxial PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dem_biaxial PUBLIC dem GSL::gsl)

@@ -15,6 +15,7 @@ std::string ToString(StageKind k) {
     case StageKind::kCyclic: return "cyclic";
     case StageKind::kHold: return "hold";
     case StageKind::kMonotonic: return "monotonic";
+    case StageKind::kProtocol: return "protocol";
   }
   return "compression";
 }
@@ -99,6 +100,57 @@ void ValidateMonotonic(const StageDef& s,
          << "max_inertial_number " << s.max_inertial_number << "; at most "
          << s.strain_rate * s.max_inertial_number / i0 << " [1/t_s] at this P0_over_kn";
     problems->push_back(Got(key + ".strain_rate", rule.str(), s.strain_rate));
+  }
+}
+
+// The checks of a protocol stage (docs/scenes.md, "Protocol replay"): a mapping of the table's
+// stresses to P0, a pulse of at least 100 steps, enough cycles per sequence for the table's
+// M_R (its last cycles), a positive confinement and a peak axial stress within the range of
+// loading.P0_over_kn.
+template <typename Require>
+void ValidateProtocol(const ProtocolStageDef& pr,
+                      const std::string& key,
+                      double p0_over_kn,
+                      double dt,
+                      const Require& require,
+                      std::vector<std::string>* problems) {
+  require(pr.stress_scale > 0 && std::isfinite(pr.stress_scale), key + ".stress_scale",
+          "must be > 0 [" + pr.unit + "]: the table stress that is P0", pr.stress_scale);
+  require(pr.pulse >= 100.0 * dt && std::isfinite(pr.pulse), key + ".pulse",
+          "must be >= 100 time steps [t_s]", pr.pulse);
+  require(pr.rest >= 0 && std::isfinite(pr.rest), key + ".rest",
+          "must be >= 0 [t_s] (0: a quarter of the pulse)", pr.rest);
+  require(pr.Rest() >= dt, key + ".rest", "must be at least one time step [t_s]", pr.Rest());
+  require(pr.cycles_per_sequence == 0 || pr.cycles_per_sequence >= pr.last_cycles_averaged,
+          key + ".cycles_per_sequence",
+          "must be 0 (the table's) or at least the " + std::to_string(pr.last_cycles_averaged) +
+              " last cycles the table's M_R averages",
+          pr.cycles_per_sequence);
+  require(pr.max_permanent_strain > 0 && pr.max_permanent_strain < 1,
+          key + ".max_permanent_strain", "must be in (0, 1)", pr.max_permanent_strain);
+  if (pr.rows.empty()) problems->push_back(key + ".protocol: the table has no sequences");
+  if (!(pr.stress_scale > 0)) return;
+  double peak = 0;
+  for (const ProtocolRowDef& r : pr.rows) {
+    if (!(r.sigma3 > 0)) {
+      problems->push_back(Got(key + ".protocol",
+                              "sequence " + std::to_string(r.sequence) +
+                                  " has no confining stress (the lab's servo needs sigma3 > 0)",
+                              r.sigma3));
+    }
+    if (!(r.sigma_cyclic > 0) || r.sigma_contact < 0) {
+      problems->push_back(Got(key + ".protocol",
+                              "sequence " + std::to_string(r.sequence) +
+                                  " needs sigma_cyclic > 0 and sigma_contact >= 0",
+                              r.sigma_cyclic));
+    }
+    peak = std::max(peak, (r.sigma3 + r.sigma_contact + r.sigma_cyclic) / pr.stress_scale);
+  }
+  if (!(peak * p0_over_kn <= 0.1)) {
+    std::ostringstream rule;
+    rule << "maps the table's largest axial stress to " << peak << " P0 = " << peak * p0_over_kn
+         << " k_n, above the 0.1 k_n loading.P0_over_kn allows: raise stress_scale";
+    problems->push_back(Got(key + ".stress_scale", rule.str(), pr.stress_scale));
   }
 }
 
@@ -221,6 +273,13 @@ std::vector<std::string> BiaxialDef::Validate() const {
       budget(s.period * std::max(1, s.cycles), key + ".period", "period x cycles", s.period);
     } else if (s.kind == StageKind::kHold) {
       budget(s.duration, key + ".duration", "the duration", s.duration);
+    } else if (s.kind == StageKind::kProtocol) {
+      double total = 0;
+      for (const ProtocolRowDef& r : s.protocol.rows) {
+        total += s.protocol.Rest() +
+                 static_cast<double>(s.protocol.CyclesRun(r)) * (s.protocol.pulse + s.protocol.Rest());
+      }
+      budget(total, key + ".pulse", "the whole replay", s.protocol.pulse);
     } else if (s.kind == StageKind::kMonotonic) {
       if (s.strain_rate > 0) {
         budget(s.axial_strain / s.strain_rate, key + ".strain_rate",
@@ -239,6 +298,8 @@ std::vector<std::string> BiaxialDef::Validate() const {
       require(s.duration > 0, key + ".duration", "must be > 0", s.duration);
     } else if (s.kind == StageKind::kMonotonic) {
       ValidateMonotonic(s, key, p0_over_kn, dt, require, &p);
+    } else if (s.kind == StageKind::kProtocol) {
+      ValidateProtocol(s.protocol, key, p0_over_kn, dt, require, &p);
     } else {
       require(s.until.max_time > 0, key + ".until.max_time", "must be > 0", s.until.max_time);
       require(s.until.check_every >= dt, key + ".until.check_every",

@@ -101,8 +101,56 @@ struct PreparationDef {
   bool active() const { return friction > 0.0 || solid_fraction > 0.0; }
 };
 
-enum class StageKind { kCompression, kCyclic, kHold, kMonotonic };
+enum class StageKind { kCompression, kCyclic, kHold, kMonotonic, kProtocol };
 std::string ToString(StageKind k);
+
+// One row of a laboratory protocol table (AASHTO T 307 and the like; the scene reader fills it
+// from data/protocols/*.yaml through app/formats/protocol.h). Stresses in the table's unit.
+struct ProtocolRowDef {
+  int sequence = 0;            // 0 = conditioning
+  double sigma3 = 0.0;         // confining stress
+  double sigma_max = 0.0;      // maximum axial (deviator) stress
+  double sigma_cyclic = 0.0;   // cyclic deviator stress (the haversine's amplitude)
+  double sigma_contact = 0.0;  // contact (seating) stress kept between pulses
+  long cycles = 0;             // load applications the table asks for
+};
+
+// A protocol stage: the table replayed sequence by sequence (docs/scenes.md, "Protocol
+// replay"). Each sequence starts with a linear ramp of `rest` from the previous sequence's rest
+// state (P0, P0 before the first) to its own, then runs its cycles: sigma_1 = sigma3, sigma_2 =
+// sigma3 + sigma_contact + sigma_cyclic sin^2(pi t / pulse) over the pulse, then sigma3 +
+// sigma_contact over the rest. A table stress s is s / stress_scale in units of P0.
+struct ProtocolStageDef {
+  std::string source;  // the scene's `protocol`: a built-in name or a file path (for outputs)
+  std::string name;    // the table's name ("AASHTO T 307 Table 1, base/subbase materials")
+  std::string standard;      // the standard the table is from (for outputs)
+  std::string check;         // what the table file says is to be checked against the standard
+  std::string unit = "kPa";  // the table's stress unit
+  std::vector<ProtocolRowDef> rows;
+  int last_cycles_averaged = 5;   // M_R of a sequence: its last cycles (T 307: 5)
+  double standard_load_s = 0.0;   // the standard's pulse [s] (0: the table does not say)
+  double standard_rest_s = 0.0;   // the standard's rest between pulses [s]
+  double relative_tolerance = 0.05;  // the table's tolerance on a stress (app/formats/protocol.h)
+  double absolute_tolerance = 1.0;   // [unit]
+  double stress_scale = 0.0;      // [unit]: the table stress that is P0 (required, > 0)
+  double pulse = 0.0;             // the haversine pulse [t_s] (required)
+  double rest = 0.0;              // rest after each pulse [t_s]; 0 = pulse * kDefaultRestFraction
+  int cycles_per_sequence = 0;    // at most this many cycles per sequence; 0 = the table's
+  // The test ends at the end of the cycle whose permanent axial strain exceeds this (T 307:
+  // 5 %, from secondary sources like the tables).
+  double max_permanent_strain = 0.05;
+
+  // A rest of a quarter of the pulse: long against the walls' and contacts' damping times
+  // (100 and 400 t_s by default) once the pulse is quasi-static (>= 3000 t_s), and 25 % on top
+  // of the pulses where the standard's 0.9 s rest would cost 900 % (docs/scenes.md).
+  static constexpr double kDefaultRestFraction = 0.25;
+  double Rest() const { return rest > 0 ? rest : kDefaultRestFraction * pulse; }
+  // The cycles run of a row: the table's, capped by cycles_per_sequence.
+  long CyclesRun(const ProtocolRowDef& r) const {
+    return cycles_per_sequence > 0 && cycles_per_sequence < r.cycles ? cycles_per_sequence
+                                                                     : r.cycles;
+  }
+};
 
 // One stage of the protocol: an ordered list of these is the test (STYLE Part 2 §2).
 struct StageDef {
@@ -133,6 +181,7 @@ struct StageDef {
   // this (dem/biaxial/monotonic_analysis.h): a rate whose I at P0 exceeds it is refused, and a
   // run whose measured I exceeds it is warned about.
   double max_inertial_number = 1.0e-3;
+  ProtocolStageDef protocol;  // protocol: the table replayed (docs/scenes.md, "Protocol replay")
   // Time step of this stage [t_s]; 0 = numerics.dt. The state carries over unchanged (both
   // integrators keep unscaled derivatives), so a compression at one dt can be cycled at
   // another: `ratchet study convergence` uses it to give every dt rung the same packing.

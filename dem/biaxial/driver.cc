@@ -26,6 +26,18 @@ struct BiaxialTest::CycleAccumulator {
   double eps1_peak = 0, eps2_peak = 0;  // strains where the measured sigma_2 peaked
   double sigma2_peak = -1e300;          // the largest measured sigma_2 so far in the cycle [P0]
 };
+// The running sums of the protocol cycle under way (saved in checkpoints as plain bytes).
+struct BiaxialTest::ProtocolAccumulator {
+  double sigma1_sum = 0;         // sum over the cycle's steps of the measured sigma_1 [P0]
+  double sigma1_error = 0;       // running max |sigma_1 - sigma3| / sigma3
+  double sigma2_peak = -1e300;   // the largest measured sigma_2 so far in the cycle [P0]
+  double eps_peak = 0;           // eps_a where it peaked
+  // Least-squares sums of the measured sigma_2 (y) against the commanded haversine shape
+  // x = sin^2(pi t / t_pulse) over the pulse's steps: sigma_2 = c + a x (protocol_stage.h).
+  double sx = 0, sxx = 0, sy = 0, sxy = 0;
+  std::int64_t pulse_steps = 0;
+};
+static_assert(std::is_trivially_copyable_v<ProtocolCycle>);
 static_assert(std::is_trivially_copyable_v<CycleRecord>);
 static_assert(std::is_trivially_copyable_v<dem::EnergyLedger>);
 
@@ -36,6 +48,8 @@ namespace {
 // existed ends with the world (and has none), so it still resumes.
 constexpr char kCheckpointMagic[8] = {'R', 'C', 'H', 'K', 'L', 'A', 'B', '2'};
 constexpr std::uint32_t kMonotonicTag = 0x4f4e4f4d;  // "MONO"
+// The protocol stages' state follows the monotonic block (none in an older checkpoint).
+constexpr std::uint32_t kProtocolTag = 0x544f5250;  // "PROT"
 static_assert(std::is_trivially_copyable_v<MonotonicPoint>);
 // A wall that has moved this far (relative to the initial box) has run away.
 constexpr double kRunawayShrink = 0.2;
@@ -75,6 +89,19 @@ MonotonicSteps StepsOf(const StageDef& s, double dt) {
   return m;
 }
 
+// The steps of a protocol stage's pulse and rest (protocol_stage.h).
+ProtocolSteps ProtocolStepsOf(const ProtocolStageDef& p, double dt) {
+  return {Steps(p.pulse, dt), Steps(p.Rest(), dt)};
+}
+
+// All the steps of a protocol stage: per row a ramp and its cycles.
+std::int64_t ProtocolTotalSteps(const ProtocolStageDef& p, double dt) {
+  const ProtocolSteps st = ProtocolStepsOf(p, dt);
+  std::int64_t n = 0;
+  for (const ProtocolRowDef& r : p.rows) n += st.Ramp() + p.CyclesRun(r) * st.Cycle();
+  return n;
+}
+
 template <typename T>
 void Put(std::ostream& out, const T& v) {
   static_assert(std::is_trivially_copyable_v<T>);
@@ -102,7 +129,8 @@ std::string GetString(std::istream& in) {
 
 }  // namespace
 
-BiaxialTest::BiaxialTest(const BiaxialDef& def) : def_(def), acc_(new CycleAccumulator) {
+BiaxialTest::BiaxialTest(const BiaxialDef& def)
+    : def_(def), acc_(new CycleAccumulator), proto_acc_(new ProtocolAccumulator) {
   const Sample sample = def.sample.particle_file.empty()
                             ? GenerateSample(def.sample, def.seed)
                             : ReadSampleFile(def.sample.particle_file);
@@ -184,6 +212,7 @@ std::int64_t BiaxialTest::steps_remaining() const {
     if (s.kind == StageKind::kCyclic) total = Steps(s.period, dt) * s.cycles;
     if (s.kind == StageKind::kHold) total = Steps(s.duration, dt);
     if (s.kind == StageKind::kMonotonic) total = StepsOf(s, dt).total;
+    if (s.kind == StageKind::kProtocol) total = ProtocolTotalSteps(s.protocol, dt);
     n += k == stage_ ? std::max<std::int64_t>(0, total - stage_step_) : total;
   }
   return n;
@@ -261,7 +290,7 @@ void BiaxialTest::CheckHealth() const {
 
 void BiaxialTest::CheckKineticGrowth() {
   const StageKind kind = def_.stages[static_cast<std::size_t>(stage_)].kind;
-  if (kind == StageKind::kCyclic) {  // the load changes: no bound of this form
+  if (kind == StageKind::kCyclic || kind == StageKind::kProtocol) {  // the load changes
     ke_ref_valid_ = false;
     return;
   }
@@ -618,6 +647,118 @@ bool BiaxialTest::RunMonotonic(const StageDef& s, BiaxialObserver* obs) {
   return true;
 }
 
+bool BiaxialTest::RunProtocol(const StageDef& s, BiaxialObserver* obs) {
+  const ProtocolStageDef& pr = s.protocol;
+  const ProtocolSteps st = ProtocolStepsOf(pr, StageDt());
+  const std::int64_t stride =
+      std::max<std::int64_t>(1, st.Cycle() / def_.output.samples_per_cycle);
+  if (stage_step_ == 0) {
+    proto_h0_ = Ly();  // the specimen height of T 307's strains
+    *proto_acc_ = ProtocolAccumulator{};
+    TakeSample(obs);
+  }
+  const int every = def_.output.checkpoint_every_cycles;
+  std::int64_t offset = 0;  // the stage step at which row r starts
+  for (std::size_t r = 0; r < pr.rows.size(); ++r) {
+    const ProtocolRowDef& row = pr.rows[r];
+    const std::int64_t n_cycles = pr.CyclesRun(row);
+    const std::int64_t length = st.Ramp() + n_cycles * st.Cycle();
+    const ProtocolTargets from = RestTargets(pr, r > 0 ? &pr.rows[r - 1] : nullptr);
+    const ProtocolTargets to = RestTargets(pr, &row);
+    const double sigma3 = to.sigma1;
+    while (stage_step_ < offset + length) {
+      const std::int64_t k = stage_step_ - offset;
+      const bool ramp = k < st.Ramp();
+      const std::int64_t j = ramp ? k : (k - st.Ramp()) % st.Cycle();  // step in ramp or cycle
+      ProtocolTargets t;
+      if (ramp) {  // linearly from the previous rest state to this row's
+        const double f = static_cast<double>(k + 1) / static_cast<double>(st.Ramp());
+        t = {from.sigma1 + f * (to.sigma1 - from.sigma1), from.sigma2 + f * (to.sigma2 - from.sigma2)};
+      } else {
+        t = CycleTargets(pr, row, st, j);
+      }
+      ProtocolAccumulator& a = *proto_acc_;
+      if (!ramp && j == 0) a = ProtocolAccumulator{};
+      ApplyTargets(t.sigma1, t.sigma2);
+      world_->Step();
+      ++stage_step_;
+      if (!ramp) {
+        const double lx = Lx(), ly = Ly();
+        const double s1 = 0.5 * (world_->WallForce(0) + world_->WallForce(1)) / (ly * p0_);
+        const double s2 = 0.5 * (world_->WallForce(2) + world_->WallForce(3)) / (lx * p0_);
+        const double eps_a = (proto_h0_ - ly) / proto_h0_;
+        a.sigma1_sum += s1;
+        a.sigma1_error = std::max(a.sigma1_error, std::fabs(s1 - sigma3) / sigma3);
+        // The recoverable strain is read from where the measured sigma_2 peaks (the end of
+        // loading), as in a cyclic stage (docs/design.md §3).
+        if (s2 > a.sigma2_peak) {
+          a.sigma2_peak = s2;
+          a.eps_peak = eps_a;
+        }
+        if (j < st.pulse) {
+          const double x = std::sin(M_PI * static_cast<double>(j + 1) / static_cast<double>(st.pulse));
+          a.sx += x * x;
+          a.sxx += x * x * x * x;
+          a.sy += s2;
+          a.sxy += x * x * s2;
+          ++a.pulse_steps;
+        }
+      }
+      // A sample that flows under the load is stopped at once: an axial strain of twice the
+      // limit cannot be mostly recoverable, so the permanent strain is beyond the limit too.
+      if (const double eps_now = (proto_h0_ - Ly()) / proto_h0_;
+          eps_now > 2.0 * pr.max_permanent_strain) {
+        TakeSample(obs);
+        std::ostringstream how;
+        how << "terminated: axial strain " << eps_now << " above twice max_permanent_strain "
+            << pr.max_permanent_strain << " within sequence " << row.sequence
+            << (ramp ? ", in the ramp to it" : ", cycle " + std::to_string(
+                                                   (k - st.Ramp()) / st.Cycle() + 1))
+            << " (the sample failed under the load)";
+        EndStage(how.str(), obs);
+        return true;
+      }
+      const bool cycle_end = !ramp && j + 1 == st.Cycle();
+      if (stage_step_ % stride == 0 || cycle_end) {
+        TakeSample(obs);
+        if (obs && !obs->KeepGoing()) return false;
+      }
+      if (!cycle_end) continue;
+      ProtocolCycle c;
+      c.stage = stage_;
+      c.sequence = row.sequence;
+      c.cycle = static_cast<int>((k - st.Ramp()) / st.Cycle()) + 1;
+      c.t_end = static_cast<double>(stage_step_) * StageDt();
+      c.sigma3 = a.sigma1_sum / static_cast<double>(st.Cycle());
+      const double np = static_cast<double>(a.pulse_steps);
+      c.sigma_d = (np * a.sxy - a.sx * a.sy) / (np * a.sxx - a.sx * a.sx);
+      c.sigma3_target = sigma3;
+      c.sigma_d_target = row.sigma_cyclic / pr.stress_scale;
+      c.sigma_contact_target = row.sigma_contact / pr.stress_scale;
+      const double eps_end = (proto_h0_ - Ly()) / proto_h0_;
+      c.eps_r = a.eps_peak - eps_end;
+      c.eps_p = eps_end;
+      c.sigma1_error = a.sigma1_error;
+      protocol_.push_back(c);
+      if (c.eps_p > pr.max_permanent_strain) {
+        // AASHTO T 307: the test stops when the permanent axial strain exceeds 5 %.
+        std::ostringstream how;
+        how << "terminated: permanent axial strain " << c.eps_p << " above "
+            << pr.max_permanent_strain << " at sequence " << row.sequence << ", cycle " << c.cycle;
+        EndStage(how.str(), obs);
+        return true;
+      }
+      const bool stage_end = stage_step_ == ProtocolTotalSteps(pr, StageDt());
+      std::int64_t done_in_stage = 0;
+      for (const ProtocolCycle& q : protocol_) done_in_stage += q.stage == stage_ ? 1 : 0;
+      if (obs && every > 0 && !stage_end && done_in_stage % every == 0) obs->OnCheckpoint(*this);
+    }
+    offset += length;
+  }
+  EndStage("protocol done", obs);
+  return true;
+}
+
 void BiaxialTest::UseStageWalls() {
   const bool strain_controlled =
       !done() && def_.stages[static_cast<std::size_t>(stage_)].kind == StageKind::kMonotonic;
@@ -731,6 +872,7 @@ bool BiaxialTest::Run(BiaxialObserver* obs) {
       case StageKind::kCyclic: finished = RunCyclic(s, obs); break;
       case StageKind::kHold: finished = RunHold(s, obs); break;
       case StageKind::kMonotonic: finished = RunMonotonic(s, obs); break;
+      case StageKind::kProtocol: finished = RunProtocol(s, obs); break;
     }
     if (!finished) return false;
   }
@@ -764,6 +906,11 @@ void BiaxialTest::Save(std::ostream& out) const {
   Put(out, mono_w0_);
   Put(out, static_cast<std::uint64_t>(monotonic_.size()));
   for (const MonotonicPoint& m : monotonic_) Put(out, m);
+  Put(out, kProtocolTag);
+  Put(out, proto_h0_);
+  Put(out, *proto_acc_);
+  Put(out, static_cast<std::uint64_t>(protocol_.size()));
+  for (const ProtocolCycle& c : protocol_) Put(out, c);
 }
 
 void BiaxialTest::Restore(std::istream& in) { RestoreImpl(in, 0.0); }
@@ -823,6 +970,20 @@ void BiaxialTest::RestoreImpl(std::istream& in, double saved_dt) {
     monotonic_.resize(n);
     for (MonotonicPoint& m : monotonic_) Get(in, &m);
   }
+  proto_h0_ = 0;
+  *proto_acc_ = ProtocolAccumulator{};
+  protocol_.clear();
+  if (in.peek() != std::char_traits<char>::eof()) {  // (none in an older checkpoint)
+    std::uint32_t tag = 0;
+    Get(in, &tag);
+    if (tag != kProtocolTag) throw std::runtime_error("checkpoint: corrupt protocol block");
+    Get(in, &proto_h0_);
+    Get(in, proto_acc_.get());
+    Get(in, &n);
+    if (n > (std::uint64_t{1} << 32)) throw std::runtime_error("checkpoint: corrupt protocol block");
+    protocol_.resize(n);
+    for (ProtocolCycle& c : protocol_) Get(in, &c);
+  }
   ke_ref_valid_ = false;
 }
 
@@ -835,6 +996,7 @@ std::uint64_t BiaxialTest::StateHash() const {
   h.Value(static_cast<std::uint64_t>(stage_step_));
   h.Value(static_cast<std::uint64_t>(cycles_.size()));
   h.Value(static_cast<std::uint64_t>(monotonic_.size()));
+  h.Value(static_cast<std::uint64_t>(protocol_.size()));
   return h.digest();
 }
 

@@ -23,6 +23,7 @@
 #include "dem/biaxial/definition.h"
 #include "dem/biaxial/cycle_analysis.h"
 #include "dem/biaxial/monotonic_analysis.h"
+#include "dem/biaxial/protocol_stage.h"
 #include "dem/biaxial/timeseries.h"
 #include "dem/world.h"
 
@@ -81,6 +82,8 @@ class BiaxialTest {
   const std::vector<StageEnd>& stage_ends() const { return stage_ends_; }
   // The samples of every monotonic stage so far, in order (monotonic_analysis.h).
   const std::vector<MonotonicPoint>& monotonic_points() const { return monotonic_; }
+  // The load cycles of every protocol stage so far, in order (protocol_stage.h).
+  const std::vector<ProtocolCycle>& protocol_cycles() const { return protocol_; }
   int current_stage() const { return stage_; }
   double time() const;  // [t_s] since the start of the run
   // Fraction of the protocol's steps done, with compression counted by its elapsed time.
@@ -121,6 +124,7 @@ class BiaxialTest {
 
  private:
   struct CycleAccumulator;
+  struct ProtocolAccumulator;
   void ApplyTargets(double sigma1, double sigma2);
   bool RunCompression(const StageDef& s, BiaxialObserver* obs);
   // Compresses isotropically to `until` at the world's current friction; `how` gets the outcome
@@ -150,6 +154,12 @@ class BiaxialTest {
   // every tenth of the stage (unless
   // output.checkpoint_every_cycles = 0: only at its end).
   bool RunMonotonic(const StageDef& s, BiaxialObserver* obs);
+  // A laboratory protocol table replayed (protocol_stage.h): per sequence a ramp to its rest
+  // state, then its cycles of a haversine pulse and a rest on the top wall, sigma_1 = sigma3 by
+  // the servo. A ProtocolCycle per cycle; a checkpoint every output.checkpoint_every_cycles
+  // cycles; the stage ends early, at the end of a cycle, when the permanent axial strain exceeds
+  // max_permanent_strain (T 307).
+  bool RunProtocol(const StageDef& s, BiaxialObserver* obs);
   // The top wall's motion for the stage under way: prescribed in a monotonic stage, else mobile
   // (stress-controlled). Set whenever the stage changes and before a restore (the motion is
   // part of the world's checkpoint fingerprint).
@@ -183,6 +193,9 @@ class BiaxialTest {
   std::unique_ptr<CycleAccumulator> acc_;
   double mono_h0_ = 0, mono_w0_ = 0;  // the box at the start of the monotonic stage [m]
   std::vector<MonotonicPoint> monotonic_;
+  double proto_h0_ = 0;  // the box height at the start of the protocol stage [m]
+  std::unique_ptr<ProtocolAccumulator> proto_acc_;
+  std::vector<ProtocolCycle> protocol_;
   // --- not saved: the kinetic-growth guard's last check (re-taken after a restore)
   bool ke_ref_valid_ = false;
   double ke_ref_kinetic_ = 0, ke_ref_elastic_ = 0, ke_ref_work_ = 0, ke_ref_t_ = 0;

@@ -6,3 +6,4 @@ ratchet_add_test(NAME biaxial_regime_slow_test SOURCES regime_slow_test.cc LIBS 
 ratchet_add_test(NAME biaxial_sample_file_formats_test SOURCES sample_file_formats_test.cc LIBS dem_biaxial LABELS unit)
 ratchet_add_test(NAME biaxial_monotonic_analysis_test SOURCES monotonic_analysis_test.cc LIBS dem_biaxial LABELS unit)
 ratchet_add_test(NAME biaxial_monotonic_test SOURCES monotonic_test.cc LIBS dem_biaxial LABELS verification)
+ratchet_add_test(NAME biaxial_protocol_test SOURCES protocol_test.cc LIBS dem_biaxial LABELS verification)

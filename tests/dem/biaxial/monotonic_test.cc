@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "dem/biaxial/driver.h"
+#include "tests/dem/biaxial/stop_at_checkpoint.h"
 #include "dem/biaxial/monotonic_analysis.h"
 
 namespace biaxial {
@@ -186,15 +187,7 @@ TEST(MonotonicStage, ACheckpointInsideTheStageResumesBitForBit) {
   EXPECT_EQ(straight.world().wall(3).motion, dem::WallMotion::kMobile);
 
   // Checkpoints: the compression's end, then every tenth of the monotonic stage.
-  struct Stop : BiaxialObserver {
-    int after, seen = 0;
-    std::stringstream blob{std::ios::in | std::ios::out | std::ios::binary};
-    explicit Stop(int n) : after(n) {}
-    void OnCheckpoint(const BiaxialTest& t) override {
-      if (++seen == after) t.Save(blob);
-    }
-    bool KeepGoing() override { return seen < after; }
-  };
+  using Stop = testing::StopAtCheckpoint;
   for (int after : {1, 4}) {
     BiaxialTest first(d);
     Stop stop(after);
