@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <type_traits>
@@ -11,6 +12,7 @@
 #include "app/io/atomic_file.h"
 #include "app/io/csv.h"
 #include "app/io/yaml_reader.h"
+#include "app/formats/protocol.h"
 #include "app/formats/scene_schema.h"
 
 namespace app {
@@ -81,11 +83,55 @@ biaxial::PreparationDef ReadPreparation(const YamlNode& n, biaxial::PreparationD
   return d;
 }
 
-biaxial::StageDef ReadStage(const YamlNode& n) {
+// The table of a protocol stage: `protocol` names a built-in table (app/formats/protocol.h) or a
+// protocol file, relative to the scene's directory; a table that cannot be read is reported at
+// the key with the reader's reasons.
+void ReadProtocolTable(const YamlNode& n, const std::string& base_dir,
+                       biaxial::ProtocolStageDef* p) {
+  std::string names;
+  for (const std::string& b : records::BuiltInProtocolNames()) names += (names.empty() ? "" : ", ") + b;
+  if (!n.Has("protocol")) {
+    n.Error("missing required key 'protocol' (a built-in table: " + names +
+            "; or a protocol file, data/protocols format)");
+    return;
+  }
+  const YamlNode k = n.Child("protocol");
+  const std::string v = k.AsString();
+  const auto built_in = records::BuiltInProtocolNames();
+  const bool is_built_in = std::find(built_in.begin(), built_in.end(), v) != built_in.end();
+  std::filesystem::path path(v);
+  if (!is_built_in && path.is_relative()) path = std::filesystem::path(base_dir) / path;
+  records::Protocol t;
+  try {
+    t = is_built_in ? records::BuiltInProtocol(v) : records::ReadProtocol(path.string());
+  } catch (const rio::InputError& e) {
+    k.Error("cannot read the protocol '" + v + "' (built-in tables: " + names + "): " + e.what());
+    return;
+  }
+  p->source = is_built_in ? v : std::filesystem::absolute(path).lexically_normal().string();
+  p->name = t.name;
+  p->standard = t.standard;
+  p->check = t.check;
+  p->unit = std::string(models::ToString(t.unit));
+  p->last_cycles_averaged = t.last_cycles_averaged;
+  p->relative_tolerance = t.relative_tolerance;
+  p->absolute_tolerance = t.absolute_tolerance;
+  if (t.pulse) {
+    p->standard_load_s = t.pulse->load_s;
+    p->standard_rest_s = t.pulse->rest_s;
+  }
+  p->rows.clear();
+  for (const records::ProtocolSequence& q : t.sequences) {
+    p->rows.push_back({q.sequence, q.sigma3, q.sigma_max, q.sigma_cyclic, q.sigma_contact, q.cycles});
+  }
+}
+
+biaxial::StageDef ReadStage(const YamlNode& n, const std::string& base_dir) {
   biaxial::StageDef s;
-  const std::string type = n.Enum("type", "", {"compression", "cyclic", "hold", "monotonic"});
+  const std::string type =
+      n.Enum("type", "", {"compression", "cyclic", "hold", "monotonic", "protocol"});
   if (!n.Has("type")) {
-    n.Error("missing required key 'type' (compression, cyclic, hold or monotonic)");
+    n.Error("missing required key 'type' (compression, cyclic, hold, monotonic or protocol)");
   }
   s.name = n.String("name", type);
   s.dt = n.Double("dt", 0.0, Range::AtLeast(0.0));  // [t_s]; 0 = numerics.dt
@@ -103,6 +149,10 @@ biaxial::StageDef ReadStage(const YamlNode& n) {
   } else if (type == "monotonic") {
     s.kind = biaxial::StageKind::kMonotonic;
     ReadKeys(n, schema::MonotonicKeys(), &s);
+  } else if (type == "protocol") {
+    s.kind = biaxial::StageKind::kProtocol;
+    ReadProtocolTable(n, base_dir, &s.protocol);
+    ReadKeys(n, schema::ProtocolKeys(), &s.protocol);
   }
   n.Finish();
   return s;
@@ -149,12 +199,12 @@ void ReadNumerics(const YamlNode& root, biaxial::NumericsDef* nd) {
   nm.Finish();
 }
 
-void ReadLoading(const YamlNode& root, biaxial::BiaxialDef* d) {
+void ReadLoading(const YamlNode& root, const std::string& base_dir, biaxial::BiaxialDef* d) {
   const YamlNode ld = root.Child("loading");
   ReadKeys(ld, schema::LoadingKeys(), d);
   const YamlNode stages = ld.Child("stages");
   if (stages.IsDefined()) {
-    for (const YamlNode& st : stages.Items()) d->stages.push_back(ReadStage(st));
+    for (const YamlNode& st : stages.Items()) d->stages.push_back(ReadStage(st, base_dir));
     if (stages.IsSequence() && d->stages.empty()) stages.Error("at least one stage is needed");
   } else {
     d->stages = biaxial::DefaultBiaxial().stages;
@@ -209,7 +259,7 @@ biaxial::BiaxialDef FromYaml(rio::YamlFile& file, const std::string& base_dir) {
   ReadMaterial(root, &d.material);
   ReadNumerics(root, &d.numerics);
   ReadSection(root, "walls", schema::WallsKeys(), &d.walls);
-  ReadLoading(root, &d);
+  ReadLoading(root, base_dir, &d);
   ReadSection(root, "output", schema::OutputKeys(), &d.output);
   ReadSection(root, "analysis", schema::AnalysisKeys(), &d.analysis);
 
@@ -280,6 +330,9 @@ void WriteStage(YAML::Emitter& e, const biaxial::StageDef& s) {
     WriteKeys(e, schema::CyclicKeys(), s);
   } else if (s.kind == biaxial::StageKind::kMonotonic) {
     WriteKeys(e, schema::MonotonicKeys(), s);
+  } else if (s.kind == biaxial::StageKind::kProtocol) {
+    e << YAML::Key << "protocol" << YAML::Value << s.protocol.source;
+    WriteKeys(e, schema::ProtocolKeys(), s.protocol);
   } else {
     WriteKeys(e, schema::HoldKeys(), s);
   }

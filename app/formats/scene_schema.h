@@ -43,6 +43,7 @@ using biaxial::MaterialDef;
 using biaxial::NumericsDef;
 using biaxial::OutputDef;
 using biaxial::PreparationDef;
+using biaxial::ProtocolStageDef;
 using biaxial::SampleDef;
 using biaxial::StageDef;
 using biaxial::WallDef;
@@ -192,6 +193,23 @@ inline const std::vector<Key<StageDef>>& MonotonicKeys() {
   return k;
 }
 
+// loading.stages[i] of type protocol: (after `protocol`, by hand; docs/scenes.md, "Protocol
+// replay")
+inline const std::vector<Key<ProtocolStageDef>>& ProtocolKeys() {
+  static const std::vector<Key<ProtocolStageDef>> k = {
+      {"stress_scale", &ProtocolStageDef::stress_scale, Range::Above(0.0),
+       "[the table's unit] the table stress that is P0", true},
+      {"pulse", &ProtocolStageDef::pulse, Range::Above(0.0), "[t_s] the haversine pulse", true},
+      {"rest", &ProtocolStageDef::rest, Range::AtLeast(0),
+       "[t_s] rest after each pulse; 0 = a quarter of the pulse"},
+      {"cycles_per_sequence", &ProtocolStageDef::cycles_per_sequence, Range::Between(0, 1e9),
+       "at most this many cycles per sequence; 0 = the table's"},
+      {"max_permanent_strain", &ProtocolStageDef::max_permanent_strain,
+       Range{0.0, 1.0, true, true}, "the test ends above this permanent axial strain (T 307: 5 %)"},
+  };
+  return k;
+}
+
 // output:
 inline const std::vector<Key<OutputDef>>& OutputKeys() {
   static const std::vector<Key<OutputDef>> k = {
@@ -234,7 +252,8 @@ inline const std::vector<std::string>& HandWrittenKeys() {
       "name", "seed", "sample.file", "material.normal_law", "material.tangential_law",
       "numerics.integrator", "numerics.threads",
       "loading.stages", "loading.stages[].type", "loading.stages[].name", "loading.stages[].dt",
-      "loading.stages[].until", "loading.stages[].preparation", "program.name",
+      "loading.stages[].until", "loading.stages[].preparation", "loading.stages[].protocol",
+      "program.name",
       "program.version"};
   return k;
 }
@@ -256,6 +275,7 @@ inline std::vector<std::string> TableKeyPaths() {
   add("loading.stages[].", CyclicKeys());
   add("loading.stages[].", HoldKeys());
   add("loading.stages[].", MonotonicKeys());
+  add("loading.stages[].", ProtocolKeys());
   add("output.", OutputKeys());
   add("analysis.", AnalysisKeys());
   return out;

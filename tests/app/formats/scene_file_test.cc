@@ -177,6 +177,49 @@ TEST(SceneYaml, AMonotonicStageIsReadAndItsBadKeysNamed) {
                         "inertial number at P0 is 0.0112838"));
 }
 
+TEST(SceneYaml, AProtocolStageReadsItsTableAndItsBadKeysAreNamed) {
+  const biaxial::BiaxialDef d = ParseScene(
+      "loading:\n  stages:\n    - type: compression\n    - type: protocol\n"
+      "      protocol: t307-base\n      stress_scale: 103.4\n      pulse: 4000\n"
+      "      cycles_per_sequence: 10\n",
+      "scene.yaml");
+  ASSERT_EQ(d.stages.size(), 2u);
+  const biaxial::ProtocolStageDef& p = d.stages[1].protocol;
+  EXPECT_EQ(d.stages[1].kind, biaxial::StageKind::kProtocol);
+  EXPECT_EQ(p.source, "t307-base");
+  EXPECT_EQ(p.unit, "kPa");
+  ASSERT_EQ(p.rows.size(), 16u);  // conditioning and 15 sequences (data/protocols)
+  EXPECT_EQ(p.rows[15].sigma3, 137.9);
+  EXPECT_EQ(p.rows[15].sigma_cyclic, 248.2);
+  EXPECT_EQ(p.rows[0].cycles, 500);
+  EXPECT_EQ(p.standard_load_s, 0.1);
+  EXPECT_EQ(p.standard_rest_s, 0.9);
+  EXPECT_EQ(p.Rest(), 1000.0);  // the default: a quarter of the pulse
+  EXPECT_EQ(ResolvedSceneYaml(ParseScene(ResolvedSceneYaml(d), "resolved")), ResolvedSceneYaml(d));
+  // The stress mapping is required: no scale, no run.
+  EXPECT_THAT(ErrorOf("loading:\n  stages:\n    - {type: protocol, protocol: t307-base, "
+                      "pulse: 4000}\n"),
+              HasSubstr("scene.yaml:3:7: loading.stages[0]: missing required key 'stress_scale'"));
+  EXPECT_THAT(ErrorOf("loading:\n  stages:\n    - {type: protocol, stress_scale: 100, "
+                      "pulse: 4000}\n"),
+              HasSubstr("loading.stages[0]: missing required key 'protocol'"));
+  EXPECT_THAT(ErrorOf("loading:\n  stages:\n    - type: protocol\n      protocol: t307-bse\n"
+                      "      stress_scale: 100\n      pulse: 4000\n"),
+              HasSubstr("scene.yaml:4:17: loading.stages[0].protocol: cannot read the protocol "
+                        "'t307-bse'"));
+  EXPECT_THAT(ErrorOf("loading:\n  stages:\n    - type: protocol\n      protocol: t307-base\n"
+                      "      stress_scale: 100\n      pulse: 4000\n      cycles_per_sequence: 3\n"),
+              HasSubstr("scene.yaml:7:28: loading.stages[0].cycles_per_sequence: must be 0 (the "
+                        "table's) or at least the 5 last cycles"));
+  EXPECT_THAT(ErrorOf("loading:\n  stages:\n    - type: protocol\n      protocol: t307-base\n"
+                      "      stress_scale: -1\n      pulse: 4000\n"),
+              HasSubstr("scene.yaml:5:21: loading.stages[0].stress_scale: must be > 0, got -1"));
+  EXPECT_THAT(ErrorOf("loading:\n  stages:\n    - type: protocol\n      protocol: t307-base\n"
+                      "      stress_scale: 100\n      pulse: 4000\n      puls: 3\n"),
+              HasSubstr("scene.yaml:7:7: loading.stages[0]: unknown key 'puls' (did you mean "
+                        "'pulse'?)"));
+}
+
 // --- the schema (app/formats/scene_schema.h): reader, writer and docs against one list ---
 
 // A scene that has every optional part: a particle file, a compression that searches a solid
@@ -201,6 +244,13 @@ biaxial::BiaxialDef EveryPart() {
   monotonic.kind = biaxial::StageKind::kMonotonic;
   monotonic.name = "shear";
   d.stages.push_back(monotonic);
+  biaxial::StageDef protocol;
+  protocol.kind = biaxial::StageKind::kProtocol;
+  protocol.name = "t307";
+  protocol.protocol = ParseScene(
+      "loading:\n  stages:\n    - {type: protocol, protocol: t307-base, stress_scale: 103.4, "
+      "pulse: 2000, rest: 500, cycles_per_sequence: 5}\n", "protocol.yaml").stages[0].protocol;
+  d.stages.push_back(protocol);
   return d;
 }
 
@@ -306,6 +356,9 @@ TEST(SceneSchema, EveryTableKeyIsReadIntoItsOwnField) {
                           "hold");
   ExpectEachKeyRoundTrips(
       s::MonotonicKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.stages[4]; }, "monotonic");
+  ExpectEachKeyRoundTrips(
+      s::ProtocolKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.stages[5].protocol; },
+      "protocol");
   ExpectEachKeyRoundTrips(s::OutputKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.output; },
                           "output");
   ExpectEachKeyRoundTrips(s::AnalysisKeys(), [](biaxial::BiaxialDef& d) -> auto& { return d.analysis; },
