@@ -72,13 +72,15 @@ struct FitOutcome {
 FitOutcome Fit(models::ResilientModel model,
                const std::vector<const SequenceResult*>& seqs,
                models::StressUnit unit,
+               models::StressBasis basis,
                bool force) {
   FitOutcome out;
   out.model = std::string(models::ToString(model));
   std::vector<calib::ResilientPoint> pts;
   std::vector<double> s3, sd, th, tau;
   for (const SequenceResult* s : seqs) {
-    pts.push_back(calib::TriaxialPoint(s->sigma3, s->sigma_d, s->M_R));
+    // The sequence's invariants in the records' basis (records.h: triaxial, or biaxial-2d).
+    pts.push_back({s->sigma3, s->sigma_d, s->theta, s->tau_oct, s->M_R});
     s3.push_back(s->sigma3);
     sd.push_back(s->sigma_d);
     th.push_back(s->theta);
@@ -102,6 +104,12 @@ FitOutcome Fit(models::ResilientModel model,
                                 material::Estimate{r.fit.parameters[i], r.fit.standard_errors[i]});
   }
   e.units = material::Units::Of(unit);
+  e.stress_basis = basis;
+  if (basis == models::StressBasis::kBiaxial2d) {
+    e.theta_definition =
+        "theta = 2 sigma3 + sigma_d (biaxial-2d: the 2D trace without the contact stress, "
+        "sigma_d the cyclic deviator; a DEM protocol record)";
+  }
   e.constants[calib::NormalisingStressName(model)] = r.normalising_stress;
   e.residual_space = calib::ToString(r.fit.residual_space);
   e.r2 = r.fit.r2;
@@ -162,6 +170,9 @@ const FitOutcome* BestFit(const std::vector<FitOutcome>& fits) {
 }
 
 double ModelAt(const material::ModelEntry& e, double sigma3, double sigma_d) {
+  // A biaxial-2d law at (sigma3, sigma_d): the triaxial state of the same theta and sigma_d,
+  // 3 s + sigma_d = 2 sigma3 + sigma_d (models::ResilientModulusAt takes triaxial states).
+  if (e.stress_basis == models::StressBasis::kBiaxial2d) sigma3 = 2.0 * sigma3 / 3.0;
   models::ModelCoefficients c;
   c.form = &e.Info();
   c.values = e.Values();
@@ -447,7 +458,8 @@ void SummaryInputs(const std::string& records_path,
   if (rec.metadata.empty()) y << " []";
   for (const auto& l : rec.metadata) y << "\n    - " << Quote(l);
   y << "\n  kind: " << KindName(rec.kind) << "\n  units: " << models::ToString(rec.unit)
-    << "\n  cycles: " << rec.cycles.size() << "\n  sequences: " << red.sequences.size() << "\n";
+    << "\n  cycles: " << rec.cycles.size() << "\n  sequences: " << red.sequences.size()
+    << "\n  stress_basis: " << models::ToString(rec.basis) << "\n";
   y << "protocol:\n  name: " << Quote(protocol.name) << "\n  standard: " << Quote(protocol.standard)
     << "\n  chosen: " << (o.protocol == "auto" ? "auto (fewest deviations)" : Quote(o.protocol))
     << "\n  material: " << Quote(protocol.material)
@@ -638,7 +650,7 @@ LabOutcome RunLab(const std::string& records_path, const LabOptions& o) {
   std::vector<FitOutcome> fits;
   if (rec.kind != RecordKind::kDemCycles) {
     for (const models::ResilientModel m : o.models)
-      fits.push_back(Fit(m, usable, rec.unit, o.force));
+      fits.push_back(Fit(m, usable, rec.unit, rec.basis, o.force));
     out.attempted_fits = static_cast<int>(fits.size());
   }
   if (const std::string w = MagnitudeWarning(red); !w.empty()) {

@@ -121,13 +121,17 @@ LabRecords PerCycle(const Columns& c, const RecordOptions& o) {
     const double cyc = rr.Get(r, "cycle", rio::Range::Between(1.0, 1e12));
     cy.sigma3 = rr.Get(r, "sigma3", rio::Range::AtLeast(0.0));
     cy.sigma_d = rr.Get(r, "sigma_d", rio::Range::Positive());
+    // Conditioning (sequence 0) gives no M_R (protocol.h), so its resilient strain need not be
+    // positive: a specimen that compacts through its first conditioning cycles deforms more
+    // after the peak than it recovers (a DEM protocol record's first cycle does).
+    const rio::Range eps_range = seq == 0 ? rio::Range::Any() : rio::Range::Positive();
     if (two_lvdt) {
-      const double e1 = fr * rr.Get(r, "eps_r_1", rio::Range::Positive());
-      const double e2 = fr2 * rr.Get(r, "eps_r_2", rio::Range::Positive());
+      const double e1 = fr * rr.Get(r, "eps_r_1", eps_range);
+      const double e2 = fr2 * rr.Get(r, "eps_r_2", eps_range);
       cy.eps_r = 0.5 * (e1 + e2);
       if (std::fabs(e1 - e2) > 0.1 * cy.eps_r && disagree++ == 0) first_disagree = t.lines[r];
     } else {
-      cy.eps_r = fr * rr.Get(r, "eps_r", rio::Range::Positive());
+      cy.eps_r = fr * rr.Get(r, "eps_r", eps_range);
     }
     if (rec.has_eps_p) cy.eps_p = fp * rr.Get(r, "eps_p");
     cy.line = t.lines[r];
@@ -622,10 +626,30 @@ LabRecords FromKind(const Columns& c, const RecordOptions& o) {
   return PerCycle(c, o);  // reports its missing columns
 }
 
+// The stress basis a metadata line `stress_basis: NAME[; ...]` declares (triaxial without one);
+// an unknown NAME is an error.
+models::StressBasis BasisOf(const Columns& c) {
+  const std::string key = "stress_basis:";
+  for (const std::string& line : c.metadata) {
+    if (line.rfind(key, 0) != 0) continue;
+    std::string name = rio::Trim(line.substr(key.size()));
+    name = rio::Trim(name.substr(0, name.find_first_of("; ")));
+    if (const auto b = models::ParseStressBasis(name)) return *b;
+    throw rio::InputError(c.table.file, "metadata line '" + line +
+                                            "': the stress basis must be triaxial or biaxial-2d");
+  }
+  return models::StressBasis::kTriaxial;
+}
+
 LabRecords FromTable(const Columns& c, const RecordOptions& o) {
   LabRecords rec = FromKind(c, o);
   rec.notes.insert(rec.notes.begin(), c.notes.begin(), c.notes.end());
   rec.metadata = c.metadata;
+  rec.basis = BasisOf(c);
+  if (rec.basis == models::StressBasis::kBiaxial2d) {
+    rec.notes.push_back("stress basis biaxial-2d (from the metadata): theta = 2 sigma3 + sigma_d, "
+                        "tau_oct = sqrt(2)/3 sigma_d");
+  }
   return rec;
 }
 
@@ -747,6 +771,13 @@ std::optional<ShakedownResult> ShakedownFromSeries(const std::vector<double>& cy
 }
 
 namespace {
+
+// The bulk stress of a sequence in the records' basis (docs/design.md §5): triaxial
+// sigma_d + 3 sigma3, biaxial-2d (the 2D trace) sigma_d + 2 sigma3; sigma_d the cyclic deviator.
+double Theta(models::StressBasis b, double sigma3, double sigma_d) {
+  return b == models::StressBasis::kBiaxial2d ? 2.0 * sigma3 + sigma_d
+                                              : models::BulkStressTriaxial(sigma3, sigma_d);
+}
 
 // "off by" text with the psi/kPa and MPa/kPa factors recognised.
 std::string Deviation(const std::string& what, double got, double want, const std::string& unit) {
@@ -880,7 +911,7 @@ void ReducePerSequence(const LabRecords& records,
     r.cycles_used = protocol.last_cycles_averaged;
     r.sigma3 = q.sigma3;
     r.sigma_d = q.sigma_d;
-    r.theta = models::BulkStressTriaxial(r.sigma3, r.sigma_d);
+    r.theta = Theta(records.basis, r.sigma3, r.sigma_d);
     r.tau_oct = models::OctahedralShearTriaxial(r.sigma_d);
     r.M_R = q.M_R;
     r.M_R_sd = std::isnan(q.M_R_sd) ? 0.0 : q.M_R_sd;
@@ -919,7 +950,8 @@ void FlagCycleNumbering(const std::vector<const CycleRecord*>& rows, SequenceRes
 // a sequence with fewer cycles is flagged and not usable.
 SequenceResult ReduceSequence(int sequence,
                               const std::vector<const CycleRecord*>& rows,
-                              int last_n) {
+                              int last_n,
+                              models::StressBasis basis) {
   SequenceResult r;
   r.sequence = sequence;
   r.cycles = static_cast<long>(rows.size());
@@ -936,7 +968,7 @@ SequenceResult ReduceSequence(int sequence,
   const double k = static_cast<double>(r.cycles_used);
   r.sigma3 = s3 / k;
   r.sigma_d = sd / k;
-  r.theta = models::BulkStressTriaxial(r.sigma3, r.sigma_d);
+  r.theta = Theta(basis, r.sigma3, r.sigma_d);
   r.tau_oct = models::OctahedralShearTriaxial(r.sigma_d);
   r.M_R = std::accumulate(mr.begin(), mr.end(), 0.0) / k;
   double ss = 0.0;
@@ -1001,7 +1033,8 @@ Reduction Reduce(const LabRecords& records, const Protocol& protocol) {
   }
   long longest = 0;
   for (int s : g.order) {
-    SequenceResult r = ReduceSequence(s, g.by_seq.at(s), protocol.last_cycles_averaged);
+    SequenceResult r =
+        ReduceSequence(s, g.by_seq.at(s), protocol.last_cycles_averaged, records.basis);
     longest = std::max(longest, r.cycles);
     CompareWithProtocol(&r, protocol, f, unit);
     red.sequences.push_back(std::move(r));

@@ -34,6 +34,7 @@
 #include "app/formats/protocol.h"
 #include "models/numbers.h"
 #include "models/permanent.h"
+#include "models/stress_mapping.h"
 #include "models/units.h"
 
 namespace records {
@@ -67,6 +68,10 @@ struct LabRecords {
   models::StressUnit unit = models::StressUnit::kKPa;  // of every stress below
   bool has_eps_p = false;
   bool sequences_detected = false;  // time series without a sequence column (see AlignSequences)
+  // The invariants theta and tau_oct of the reduction (docs/design.md §5): triaxial, unless the
+  // metadata block holds a line `stress_basis: biaxial-2d` (a DEM protocol record,
+  // app/run/protocol_record.h), whose theta is 2 sigma3 + sigma_d.
+  models::StressBasis basis = models::StressBasis::kTriaxial;
   std::vector<CycleRecord> cycles;
   std::vector<SequenceSummary> summaries;  // kPerSequence only
   std::vector<std::string> notes;    // what was detected (time series), units found
@@ -108,7 +113,7 @@ struct SequenceResult {
   int cycles_used = 0;   // cycles averaged (the last `last_cycles_averaged`)
   double sigma3 = 0.0;   // means over the cycles used
   double sigma_d = 0.0;
-  double theta = 0.0;    // sigma_d + 3 sigma3
+  double theta = 0.0;    // sigma_d + 3 sigma3 (biaxial-2d records: sigma_d + 2 sigma3)
   double tau_oct = 0.0;  // sqrt(2)/3 sigma_d
   double M_R = 0.0;      // mean of sigma_d / eps_r over the cycles used (AASHTO T 307)
   double M_R_sd = 0.0;   // sample standard deviation of those values (0 for one cycle)

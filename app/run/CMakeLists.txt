@@ -8,6 +8,7 @@ add_library(ratchet_run
   stop_signals.cc
   summary.cc
   monotonic_summary.cc
+  protocol_record.cc
   plots.cc
   field_outputs.cc
   vtk_series.cc

@@ -23,11 +23,13 @@
 #include "app/io/atomic_file.h"
 #include "app/io/csv.h"
 #include "app/io/plot.h"
+#include "app/io/version.h"
 #include "app/run/run_dir.h"
 #include "app/run/run_lock.h"
 #include "app/run/plots.h"
 #include "app/run/summary.h"
 #include "app/run/monotonic_summary.h"
+#include "app/run/protocol_record.h"
 #include "app/formats/scene_file.h"
 #include "app/run/stop_signals.h"
 #include "dem/biaxial/driver.h"
@@ -294,6 +296,12 @@ RunFacts FactsOf(const biaxial::BiaxialTest& test, const RunWriter& writer, cons
   facts.particles = static_cast<int>(test.world().num_particles());
   facts.solid_fraction_start = test.CyclingStartSolidFraction();
   facts.monotonic = biaxial::AnalyseMonotonic(biaxial::LastMonotonicStage(test.monotonic_points()));
+  for (const biaxial::StageEnd& e : test.stage_ends()) {  // the last protocol stage
+    if (def.stages[static_cast<std::size_t>(e.stage)].kind != biaxial::StageKind::kProtocol) continue;
+    facts.protocol_stage = e.stage;
+    facts.protocol_ended = e.ended;
+  }
+  facts.protocol = ProtocolStageCycles(test.protocol_cycles(), facts.protocol_stage);
   const auto& ends = test.stage_ends();
   for (std::size_t i = 0; i < ends.size(); ++i) {
     const biaxial::StageEnd& e = ends[i];
@@ -331,6 +339,13 @@ void WriteResults(const biaxial::BiaxialDef& def, const biaxial::BiaxialTest& te
                   const SimulateOptions& opt, SimulateOutcome* outcome) {
   const fs::path dir(opt.out_dir);
   rio::WriteFileAtomically((dir / "cycles.csv").string(), CyclesCsv(test.cycles()));
+  if (facts.protocol_stage >= 0) {  // the record and the table it was run to (protocol_record.h)
+    rio::WriteFileAtomically((dir / "protocol_record.csv").string(),
+                             ProtocolRecordCsv(def, facts.protocol_stage, facts.protocol,
+                                               facts.protocol_ended, Version()));
+    rio::WriteFileAtomically((dir / "protocol_run.yaml").string(),
+                             ProtocolRunYaml(def, facts.protocol_stage));
+  }
   std::string summary = SummaryYaml(def, test.cycles(), facts, &outcome->unmeasured);
   if (def.output.plots) WriteRunPlots(opt.out_dir);
   if (def.output.plots && facts.monotonic.stage >= 0) {

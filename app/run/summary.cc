@@ -8,6 +8,7 @@
 #include "app/io/version.h"
 #include "app/io/csv.h"
 #include "app/run/monotonic_summary.h"
+#include "app/run/protocol_record.h"
 
 namespace app {
 
@@ -226,6 +227,10 @@ std::string SummaryYaml(const biaxial::BiaxialDef& def,
   e << YAML::Key << "hysteresis" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::EndMap;
   CheckBlocks(e, emit, ss, sc);
   if (facts.monotonic.stage >= 0) WriteMonotonicBlock(e, def, facts.monotonic, unmeasured);
+  if (facts.protocol_stage >= 0) {
+    WriteProtocolBlock(e, def, facts.protocol_stage, facts.protocol, facts.protocol_ended,
+                       unmeasured);
+  }
   e << YAML::Key << "stages" << YAML::Value << YAML::BeginSeq;
   for (const auto& s : facts.stage_lines) e << s;
   e << YAML::EndSeq;

@@ -10,6 +10,7 @@
 #include "dem/biaxial/definition.h"
 #include "dem/biaxial/cycle_analysis.h"
 #include "dem/biaxial/monotonic_analysis.h"
+#include "dem/biaxial/protocol_stage.h"
 
 namespace app {
 
@@ -24,6 +25,10 @@ struct RunFacts {
   int preparation_trials = 0;               // trial compressions of a solid-fraction search
   // The last monotonic stage's results (stage < 0: none ran): the `monotonic` block.
   biaxial::MonotonicResult monotonic;
+  // The last protocol stage that ran (-1: none) and its cycles: the `protocol` block.
+  int protocol_stage = -1;
+  std::vector<biaxial::ProtocolCycle> protocol;
+  std::string protocol_ended;  // how that stage ended (its stages.csv line)
 };
 
 // The steady-state analysis of the last cyclic stage of `cycles` (empty when none ran).

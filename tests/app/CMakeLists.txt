@@ -20,6 +20,8 @@ ratchet_add_program_test(NAME simulate_test SOURCES run/simulate_test.cc LIBS ra
                          LABELS verification)
 ratchet_add_program_test(NAME compression_cache_test SOURCES run/compression_cache_test.cc
                          LIBS ratchet_app LABELS verification)
+ratchet_add_program_test(NAME protocol_record_test SOURCES run/protocol_record_test.cc
+                         LIBS ratchet_app yaml-cpp LABELS verification)
 ratchet_add_test(NAME vtk_series_test SOURCES run/vtk_series_test.cc LIBS ratchet_run LABELS unit)
 ratchet_add_test(NAME fit_loops_test SOURCES run/fit_loops_test.cc LIBS ratchet_run LABELS unit)
 # app/records
