@@ -15,8 +15,15 @@ using rio::FormatDouble;
 // The 2D invariants the record's reduction uses (docs/design.md §5, basis biaxial-2d).
 constexpr const char* kStressDefinitions =
     "theta = 2 sigma3 + sigma_d (the 2D trace sigma1 + sigma2 at the peak without the contact "
-    "stress, as the triaxial theta = 3 sigma3 + sigma_d leaves it out); tau_oct = sqrt(2)/3 "
+    "stress as the triaxial theta = 3 sigma3 + sigma_d leaves it out); tau_oct = sqrt(2)/3 "
     "sigma_d; sigma_d the cyclic deviator";
+
+// A metadata line without commas: the lab-table reader takes the first line with two known
+// column names for the header, and a comma would make cells of a line (app/formats/lab_table.h).
+std::string MetadataLine(std::string s) {
+  std::replace(s.begin(), s.end(), ',', ';');
+  return s + "\n";
+}
 
 const biaxial::ProtocolStageDef& TableOf(const biaxial::BiaxialDef& def, int stage) {
   return def.stages[static_cast<std::size_t>(stage)].protocol;
@@ -86,22 +93,22 @@ std::string ProtocolRecordCsv(const biaxial::BiaxialDef& def, int stage,
   // A metadata block (lines before the header, kept by the lab-table reader as provenance; no
   // commas, which the header search would read as cells).
   o << "# ratchet " << version << " protocol record (docs/models.md: DEM protocol records)\n";
-  o << "ratchet protocol record: stage '" << st.name << "' of scene '" << def.name << "'; table "
-    << p.name << " (" << p.source << ")\n";
-  o << "stress_basis: biaxial-2d; " << kStressDefinitions << "\n";
-  o << "stress_scale: 1 P0 = " << FormatDouble(k) << " " << u << " (P0 = "
-    << FormatDouble(def.p0_over_kn) << " k_n); stresses in " << u << "; axial strains from the "
-    << "height at the stage start\n";
-  o << "loading: haversine pulse " << FormatDouble(p.pulse) << " t_s and rest "
-    << FormatDouble(p.Rest()) << " t_s (standard: " << FormatDouble(p.standard_load_s) << " s and "
-    << FormatDouble(p.standard_rest_s) << " s)\n";
-  o << "cycles run: " << Sum(p, true) << " of the table's " << Sum(p, false)
-    << (p.cycles_per_sequence > 0 ? " (at most " + std::to_string(p.cycles_per_sequence) +
-                                        " per sequence)"
-                                  : std::string())
-    << "\n";
+  o << MetadataLine("ratchet protocol record: stage '" + st.name + "' of scene '" + def.name +
+                    "'; table " + p.name + " (" + p.source + ")");
+  o << MetadataLine(std::string("stress_basis: biaxial-2d; ") + kStressDefinitions);
+  o << MetadataLine("stress_scale: 1 P0 = " + FormatDouble(k) + " " + u + " (P0 = " +
+                    FormatDouble(def.p0_over_kn) + " k_n); stresses in " + u +
+                    "; axial strains from the height at the stage start");
+  o << MetadataLine("loading: haversine pulse " + FormatDouble(p.pulse) + " t_s and rest " +
+                    FormatDouble(p.Rest()) + " t_s (standard: " + FormatDouble(p.standard_load_s) +
+                    " s and " + FormatDouble(p.standard_rest_s) + " s)");
+  o << MetadataLine("cycles run: " + std::to_string(Sum(p, true)) + " of the table's " +
+                    std::to_string(Sum(p, false)) +
+                    (p.cycles_per_sequence > 0
+                         ? " (at most " + std::to_string(p.cycles_per_sequence) + " per sequence)"
+                         : std::string()));
   const std::string why = Termination(ended);
-  o << "status: " << (why.empty() ? "every sequence ran" : why) << "\n";
+  o << MetadataLine("status: " + (why.empty() ? std::string("every sequence ran") : why));
   o << rio::CsvLine({"sequence", "cycle", "sigma3 [" + u + "]", "sigma_d [" + u + "]", "eps_r",
                      "eps_p", "sigma3_target [" + u + "]", "sigma_d_target [" + u + "]",
                      "sigma_contact [" + u + "]", "sigma1_error", "t_end [t_s]"})

@@ -47,11 +47,14 @@ constexpr char kTable[] = R"(protocol:
     - [6, 150, 90, 81, 9, 100]
 )";
 
+// 64 disks, 5 cycles per sequence, a 2000 t_s pulse: quasi-static enough for every cycle's
+// sigma_d to be within the table's 5 % (measured: at 1000 t_s one cycle was 6.3 % off, at 400 t_s
+// 44 %; docs/numerics.md asks t0 >~ 3000 t_s for a converged M_R).
 std::string Scene(const std::string& protocol, double friction) {
   std::ostringstream s;
   s << "name: protocol-test\nsample: {particles: 64}\nmaterial: {friction: " << friction
     << "}\nloading:\n  stages:\n    - type: compression\n    - type: protocol\n"
-    << "      protocol: " << protocol << "\n      stress_scale: 100\n      pulse: 400\n"
+    << "      protocol: " << protocol << "\n      stress_scale: 100\n      pulse: 2000\n"
     << "      cycles_per_sequence: 5\noutput: {plots: false}\n";
   return s.str();
 }
