@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <utility>
 
@@ -43,6 +44,19 @@ Scene ShuffledScene(IntegratorType it, NormalLaw law) {
 
 void Drive(World* w, int steps) { testing::DriveAtStress(w, steps); }
 
+// The scene's world with its disks re-sorted and the same world without, each driven 600 steps.
+struct SortedAndPlain {
+  explicit SortedAndPlain(const Scene& sc) {
+    WorldDef plain_def = sc.def;
+    plain_def.spatial_sort = false;
+    sorted = std::make_unique<World>(sc.def, sc.s.particles, sc.s.walls);
+    plain = std::make_unique<World>(plain_def, sc.s.particles, sc.s.walls);
+    Drive(sorted.get(), 600);
+    Drive(plain.get(), 600);
+  }
+  std::unique_ptr<World> sorted, plain;
+};
+
 double CellSide(const World& w) {
   const std::vector<double>& r = w.particles().radius;
   return 2.0 * *std::max_element(r.begin(), r.end()) + w.def().skin;
@@ -67,12 +81,9 @@ TEST(SpatialSort, IsBitIdenticalForOneTwoAndThreeThreads) {
 
 TEST(SpatialSort, KeepsEachDisksIdentityAndFollowsTheUnsortedRun) {
   const Scene sc = ShuffledScene(IntegratorType::kGear5, NormalLaw::kOverlapArea);
-  WorldDef plain_def = sc.def;
-  plain_def.spatial_sort = false;
-  World sorted(sc.def, sc.s.particles, sc.s.walls);
-  World plain(plain_def, sc.s.particles, sc.s.walls);
-  Drive(&sorted, 600);
-  Drive(&plain, 600);
+  SortedAndPlain runs(sc);
+  World& sorted = *runs.sorted;
+  World& plain = *runs.plain;
   ASSERT_EQ(sorted.neighbor_rebuilds(), plain.neighbor_rebuilds());
   const Particles& s = sorted.particles();
   const Particles& u = plain.particles();
@@ -119,12 +130,9 @@ TEST(SpatialSort, KeepsEachDisksIdentityAndFollowsTheUnsortedRun) {
 TEST(SpatialSort, CarriesTheRollingSpringsWithTheirSign) {
   Scene sc = ShuffledScene(IntegratorType::kGear5, NormalLaw::kOverlapArea);
   sc.def.contact.rolling_friction = 0.5;
-  WorldDef plain_def = sc.def;
-  plain_def.spatial_sort = false;
-  World sorted(sc.def, sc.s.particles, sc.s.walls);
-  World plain(plain_def, sc.s.particles, sc.s.walls);
-  Drive(&sorted, 600);
-  Drive(&plain, 600);
+  SortedAndPlain runs(sc);
+  World& sorted = *runs.sorted;
+  World& plain = *runs.plain;
   ASSERT_GE(sorted.neighbor_rebuilds(), 3) << "too few rebuilds to test the re-sorting";
   ASSERT_EQ(sorted.neighbor_rebuilds(), plain.neighbor_rebuilds());
   const Particles& s = sorted.particles();
