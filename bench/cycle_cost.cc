@@ -23,6 +23,7 @@
 // Options: --n N (1000), --cycles K (2), --warmup-cycles W (1), --old SETTING (gear5:0.05:4000),
 // --new SETTING (verlet:0.2:4000), --threads T (threads of the new setting; the old one runs on 1),
 // --seed S.
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -145,6 +146,15 @@ void Print(const char* name, const Setting& s, int n, int cycles, const Result& 
   std::fflush(stdout);
 }
 
+// A whole number flag value, or nullopt for anything else ("12x", "", out of range).
+std::optional<long long> ParseWhole(const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (end == text.c_str() || *end != '\0' || errno != 0) return std::nullopt;
+  return v;
+}
+
 [[noreturn]] void Usage(int code) {
   std::fprintf(
       code == 0 ? stdout : stderr,
@@ -167,16 +177,28 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") Usage(0);
     if (i + 1 >= argc) Usage(2);
     const std::string v = argv[++i];
+    const bool whole = a == "--n" || a == "--cycles" || a == "--warmup-cycles" || a == "--seed" ||
+                       a == "--threads";
+    long long number = 0;
+    if (whole) {
+      const std::optional<long long> parsed = ParseWhole(v);
+      if (!parsed || *parsed < 0 || *parsed > 1000000000) {
+        std::fprintf(
+            stderr, "cycle_cost: %s: expected a whole number, got %s\n", a.c_str(), v.c_str());
+        return 2;
+      }
+      number = *parsed;
+    }
     if (a == "--n") {
-      n = std::atoi(v.c_str());
+      n = static_cast<int>(number);
     } else if (a == "--cycles") {
-      cycles = std::atoi(v.c_str());
+      cycles = static_cast<int>(number);
     } else if (a == "--warmup-cycles") {
-      warmup = std::atoi(v.c_str());
+      warmup = static_cast<int>(number);
     } else if (a == "--seed") {
-      seed = std::strtoull(v.c_str(), nullptr, 10);
+      seed = static_cast<std::uint64_t>(number);
     } else if (a == "--threads") {
-      new_setting.threads = std::atoi(v.c_str());
+      new_setting.threads = static_cast<int>(number);
     } else if (a == "--old" || a == "--new") {
       const std::optional<Setting> s = ParseSetting(v);
       if (!s) {
@@ -207,8 +229,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   const double ratio = old_r.cpu_per_cycle / new_r.cpu_per_cycle;
-  if (!std::isfinite(ratio) || !std::isfinite(old_r.m_r) || !std::isfinite(new_r.m_r)) {
-    std::fprintf(stderr, "cycle_cost: a setting did not measure its cycles\n");
+  // A cycle that did not measure an elastic response (M_R not > 0, e.g. too few disks or too
+  // short a period) is no converged cycle: its cost is not a figure.
+  if (!std::isfinite(ratio) || !(old_r.m_r > 0) || !(new_r.m_r > 0)) {
+    std::fprintf(stderr, "cycle_cost: a setting did not measure its cycles (M_R not > 0)\n");
     return 1;
   }
   std::printf("cycle_cost_ratio=%.3g target=5\n", ratio);
