@@ -187,13 +187,18 @@ double ModelAt(const material::ModelEntry& e, double sigma3, double sigma_d) {
 // curve in theta. Empty when no sequence is usable.
 rio::PlotSpec MrThetaPlot(const Reduction& red,
                           const FitOutcome* best,
-                          const StressUnitShown& shown) {
+                          const StressUnitShown& shown,
+                          models::StressBasis basis) {
   const std::string unit(models::ToString(shown.unit));
   rio::PlotSpec spec;
   spec.title =
       "Resilient modulus (AASHTO T 307, mean of the last 5 cycles)" +
       (best ? "; lines: " + best->model + " at each sequence (lowest AICc)" : std::string());
-  spec.x_label = "bulk stress theta = sigma_d + 3 sigma_3 [" + unit + "]";
+  // The records' basis (records.h): a DEM protocol record's theta is the 2D trace (Eq. 25).
+  spec.x_label = std::string(basis == models::StressBasis::kBiaxial2d
+                                 ? "bulk stress theta = sigma_d + 2 sigma_3 (biaxial-2d) ["
+                                 : "bulk stress theta = sigma_d + 3 sigma_3 [") +
+                 unit + "]";
   spec.y_label = "M_R [" + unit + "]";
   spec.log_x = spec.log_y = true;
   std::map<long, std::vector<const SequenceResult*>> by_s3;
@@ -296,7 +301,7 @@ void WritePlots(const LabRecords& rec,
   }
   const StressUnitShown shown = Shown(rec.unit);
   if (!red.sequences.empty()) {
-    const rio::PlotSpec mr = MrThetaPlot(red, BestFit(fits), shown);
+    const rio::PlotSpec mr = MrThetaPlot(red, BestFit(fits), shown, rec.basis);
     if (!mr.series.empty()) WritePlot(mr, dir + "/mr_theta.png", out);
     const rio::PlotSpec pm = PredictedMeasuredPlot(red, fits, shown);
     if (!pm.series.empty()) WritePlot(pm, dir + "/predicted_measured.png", out);
@@ -382,7 +387,7 @@ void WriteCyclesTable(const LabRecords& rec, const std::string& dir, LabOutcome*
                        FormatDouble(r.sigma_d),
                        FormatDouble(r.eps_r),
                        FormatDouble(r.eps_p),
-                       FormatDouble(r.sigma_d / r.eps_r),
+                       FormatDouble(r.eps_r > 0.0 ? r.sigma_d / r.eps_r : models::kNaN),  // no modulus
                        std::to_string(r.line)})
       << '\n';
   }

@@ -121,10 +121,12 @@ LabRecords PerCycle(const Columns& c, const RecordOptions& o) {
     const double cyc = rr.Get(r, "cycle", rio::Range::Between(1.0, 1e12));
     cy.sigma3 = rr.Get(r, "sigma3", rio::Range::AtLeast(0.0));
     cy.sigma_d = rr.Get(r, "sigma_d", rio::Range::Positive());
-    // Conditioning (sequence 0) gives no M_R (protocol.h), so its resilient strain need not be
-    // positive: a specimen that compacts through its first conditioning cycles deforms more
-    // after the peak than it recovers (a DEM protocol record's first cycle does).
-    const rio::Range eps_range = seq == 0 ? rio::Range::Any() : rio::Range::Positive();
+    // The resilient strain need only be finite here: M_R is the mean over the last cycles of a
+    // sequence (ReduceSequence), and a cycle outside that window may recover less than it
+    // deformed after the peak (conditioning, or the first cycle after a stress change, as a
+    // DEM protocol record's first cycles do). A non-positive eps_r inside the window refuses
+    // that sequence's M_R, with the line, in ReduceSequence.
+    const rio::Range eps_range = rio::Range::Any();
     if (two_lvdt) {
       const double e1 = fr * rr.Get(r, "eps_r_1", eps_range);
       const double e2 = fr2 * rr.Get(r, "eps_r_2", eps_range);
@@ -957,10 +959,39 @@ SequenceResult ReduceSequence(int sequence,
   r.cycles = static_cast<long>(rows.size());
   FlagCycleNumbering(rows, &r);
   r.cycles_used = static_cast<int>(std::min<long>(last_n, r.cycles));
+  const std::size_t first_used = rows.size() - static_cast<std::size_t>(r.cycles_used);
+  // eps_r <= 0 gives no modulus: inside the window the sequence has no M_R (flagged, not
+  // usable, reported as nan); before it the cycle is not used, and the flag says so.
+  const CycleRecord* bad_in = nullptr;
+  const CycleRecord* bad_before = nullptr;
+  int before = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i]->eps_r > 0.0) continue;
+    if (i >= first_used) {
+      if (!bad_in) bad_in = rows[i];
+    } else if (before++ == 0) {
+      bad_before = rows[i];
+    }
+  }
+  if (bad_before) {
+    r.flags.push_back(std::to_string(before) + " cycle(s) before the last " +
+                      std::to_string(last_n) + " with eps_r <= 0 (first: cycle " +
+                      std::to_string(bad_before->cycle) + ", line " +
+                      std::to_string(bad_before->line) + ", eps_r " +
+                      models::FormatSignificant(bad_before->eps_r, 4) + "); not used for M_R");
+  }
+  if (bad_in) {
+    r.usable = false;
+    r.M_R = r.M_R_sd = kNaN;
+    r.flags.push_back("cycle " + std::to_string(bad_in->cycle) + " (line " +
+                      std::to_string(bad_in->line) + ") has eps_r " +
+                      models::FormatSignificant(bad_in->eps_r, 4) + " <= 0 within the last " +
+                      std::to_string(last_n) +
+                      " cycles: no M_R (excluded from fits; a flipped sign convention?)");
+  }
   std::vector<double> mr;
   double s3 = 0.0, sd = 0.0;
-  for (std::size_t i = rows.size() - static_cast<std::size_t>(r.cycles_used); i < rows.size();
-       ++i) {
+  for (std::size_t i = first_used; i < rows.size(); ++i) {
     mr.push_back(rows[i]->sigma_d / rows[i]->eps_r);
     s3 += rows[i]->sigma3;
     sd += rows[i]->sigma_d;
@@ -970,11 +1001,13 @@ SequenceResult ReduceSequence(int sequence,
   r.sigma_d = sd / k;
   r.theta = Theta(basis, r.sigma3, r.sigma_d);
   r.tau_oct = models::OctahedralShearTriaxial(r.sigma_d);
-  r.M_R = std::accumulate(mr.begin(), mr.end(), 0.0) / k;
-  double ss = 0.0;
-  for (double x : mr) ss += (x - r.M_R) * (x - r.M_R);
-  r.M_R_sd = mr.size() > 1 ? std::sqrt(ss / (k - 1.0)) : 0.0;
   r.eps_p_end = rows.back()->eps_p;
+  if (!bad_in) {
+    r.M_R = std::accumulate(mr.begin(), mr.end(), 0.0) / k;
+    double ss = 0.0;
+    for (double x : mr) ss += (x - r.M_R) * (x - r.M_R);
+    r.M_R_sd = mr.size() > 1 ? std::sqrt(ss / (k - 1.0)) : 0.0;
+  }
   if (r.cycles_used < last_n) {
     r.usable = false;
     r.flags.push_back("only " + std::to_string(r.cycles) + " cycle(s): M_R needs the last " +

@@ -155,8 +155,6 @@ TEST(LabRecords, NanAndTextCellsAreErrorsOrWithSkipListedNeverLost) {
   ASSERT_EQ(r.skipped.size(), 2u);
   EXPECT_THAT(r.skipped[0], HasSubstr("r.csv:8: column 'eps_r'"));
   EXPECT_THAT(r.skipped[0], HasSubstr("(row excluded)"));
-  // Zero resilient strain would give an infinite modulus: refused.
-  EXPECT_THAT(ErrorOf(std::string(kSmall) + "1,7,20.7,18.6,0,1e-4\n"), HasSubstr("column 'eps_r': must be > 0"));
 }
 
 TEST(LabRecords, RaggedTruncatedLastLineIsAnError) {
@@ -180,6 +178,60 @@ std::string FullRecord(int last_cycles, double scale7 = 1.0) {
     }
   }
   return o.str();
+}
+
+// Replaces the eps_r of (sequence, cycle) in a FullRecord by `eps_r`; *line gets its line number.
+std::string WithStrain(std::string text, int sequence, int cycle, const std::string& eps_r, int* line) {
+  std::istringstream in(text);
+  std::ostringstream out;
+  std::string row;
+  const std::string key = std::to_string(sequence) + "," + std::to_string(cycle) + ",";
+  for (int n = 1; std::getline(in, row); ++n) {
+    if (row.rfind(key, 0) == 0) {
+      row = row.substr(0, row.rfind(',') + 1) + eps_r;
+      *line = n;
+    }
+    out << row << '\n';
+  }
+  return out.str();
+}
+
+TEST(LabReduction, NonPositiveResilientStrainRefusesTheModulusOnlyWhereItIsAveraged) {
+  // Sequence 3, cycle 1 (a first cycle after a stress change that recovers less than it
+  // deformed, as in a DEM protocol record) is outside the last 5 cycles: read, not used, flagged.
+  // Sequence 5, cycle 98 is inside them: that sequence has no M_R. Zero strain (an infinite
+  // modulus) and a negative one are both refused there.
+  int line3 = 0, line5 = 0, line7 = 0;
+  std::string text = WithStrain(FullRecord(100), 3, 1, "-1.9e-4", &line3);
+  text = WithStrain(text, 5, 98, "0", &line5);
+  text = WithStrain(text, 7, 100, "-2e-5", &line7);
+  const auto r = ParseRecords(text, "r.csv", {});
+  EXPECT_TRUE(r.skipped.empty());
+  const auto red = records::Reduce(r, records::BuiltInProtocol("t307-base"));
+  ASSERT_EQ(red.sequences.size(), 16u);
+  const auto& s3 = red.sequences[3];
+  EXPECT_TRUE(s3.usable);
+  EXPECT_GT(s3.M_R, 0.0);
+  EXPECT_THAT(s3.flags, testing::Contains(HasSubstr("1 cycle(s) before the last 5 with eps_r <= 0 "
+                                                   "(first: cycle 1, line " + std::to_string(line3))));
+  for (int q : {5, 7}) {
+    const auto& s = red.sequences[static_cast<std::size_t>(q)];
+    EXPECT_FALSE(s.usable) << q;
+    EXPECT_TRUE(std::isnan(s.M_R)) << q;
+    EXPECT_TRUE(std::isnan(s.M_R_sd)) << q;
+  }
+  EXPECT_THAT(red.sequences[5].flags,
+              testing::Contains(HasSubstr("cycle 98 (line " + std::to_string(line5) +
+                                          ") has eps_r 0 <= 0 within the last 5 cycles: no M_R")));
+  EXPECT_THAT(red.sequences[7].flags,
+              testing::Contains(HasSubstr("cycle 100 (line " + std::to_string(line7) + ") has eps_r -2e-05")));
+  for (std::size_t i = 1; i < 16; ++i) {
+    if (i == 5 || i == 7) continue;
+    EXPECT_TRUE(red.sequences[i].usable) << i;
+    if (i != 3) {
+      EXPECT_TRUE(red.sequences[i].flags.empty()) << i;
+    }
+  }
 }
 
 TEST(LabReduction, TruncatedLastSequenceIsFlaggedAndExcludedButReported) {
