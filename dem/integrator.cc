@@ -258,4 +258,24 @@ void Integrator::InitialAccelerations(const Particles& p, std::vector<Wall>* wal
   }
 }
 
+void Integrator::SwitchTo(IntegratorType type, std::size_t n, std::vector<Wall>* walls) {
+  if (type == type_) return;
+  // ax_, ay_, aphi_ hold x'' at the current state in both schemes: Gear's corrected
+  // acceleration (c_2 = 1: the force of the last evaluation over the mass) and Verlet's a_new.
+  type_ = type;
+  if (type_ == IntegratorType::kGear5) {
+    for (auto* v : {&bx_, &by_, &bphi_, &cx_, &cy_, &cphi_, &ex_, &ey_, &ephi_, &dx_, &dy_, &dphi_})
+      v->assign(n, 0.0);
+    for (auto* v : {&hx_, &hy_, &hphi_}) v->clear();
+  } else {
+    for (auto* v : {&hx_, &hy_, &hphi_}) v->assign(n, 0.0);
+    for (auto* v : {&bx_, &by_, &bphi_, &cx_, &cy_, &cphi_, &ex_, &ey_, &ephi_, &dx_, &dy_, &dphi_})
+      v->clear();
+  }
+  for (Wall& w : *walls) {
+    w.deriv[1] = w.deriv[2] = w.deriv[3] = 0.0;  // Gear's third to fifth derivatives; s'' kept
+    w.v_half = 0.0;
+  }
+}
+
 }  // namespace dem

@@ -66,6 +66,11 @@ class Integrator {
   void CorrectWalls(double dt, std::vector<Wall>* walls);
   // Sets accelerations from the current forces (after the initial force evaluation).
   void InitialAccelerations(const Particles& p, std::vector<Wall>* walls);
+  // Continues with the other scheme from the state after a step (a stage that cycles with
+  // another integrator than it compressed with): positions, velocities and the accelerations
+  // of the last force evaluation carry over; Gear's higher derivatives start at zero (as at the
+  // start of a run) or are dropped. n disks; the walls' extra derivatives likewise.
+  void SwitchTo(IntegratorType type, std::size_t n, std::vector<Wall>* walls);
 
   IntegratorType type() const { return type_; }
 

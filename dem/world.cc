@@ -414,6 +414,11 @@ void World::SetTimeStep(double dt) {
   def_.time_step = dt;
 }
 
+void World::SetIntegrator(IntegratorType type) {
+  def_.integrator = type;
+  integrator_.SwitchTo(type, particles_.size(), &walls_);
+}
+
 void World::SetFrictionCoefficient(double mu) {
   if (!def_.contact.HasFriction() || !(std::isfinite(mu) && mu > 0)) {
     throw InputError({"World::SetFrictionCoefficient: mu must be finite and > 0 in a world built "

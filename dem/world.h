@@ -123,6 +123,10 @@ class World {
   // state needs no conversion: both integrators keep unscaled derivatives. Check the new value
   // with stability.h; throws InputError unless finite and > 0.
   void SetTimeStep(double dt);
+  // Changes the integrator from the next step on (Integrator::SwitchTo: the state carries
+  // over). Check the time step against the new scheme's limit with stability.h.
+  void SetIntegrator(IntegratorType type);
+  IntegratorType integrator() const { return def_.integrator; }
   double time_step() const { return def_.time_step; }  // [s]
   // Changes the Coulomb coefficient mu of disk-disk contacts (Eq. 5) from the next step on: a
   // sample prepared at one friction and tested at another (paper Sec. VI: samples of a stated

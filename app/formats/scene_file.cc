@@ -135,6 +135,9 @@ biaxial::StageDef ReadStage(const YamlNode& n, const std::string& base_dir) {
   }
   s.name = n.String("name", type);
   s.dt = n.Double("dt", 0.0, Range::AtLeast(0.0));  // [t_s]; 0 = numerics.dt
+  if (n.Has("integrator")) {  // none = numerics.integrator
+    s.integrator = EnumKey(n, "integrator", dem::IntegratorType::kGear5, dem::kIntegratorTypeNames);
+  }
   if (type == "compression") {
     s.kind = biaxial::StageKind::kCompression;
     s.until = ReadUntil(n.Child("until"), s.until);
@@ -315,7 +318,8 @@ void WriteSample(YAML::Emitter& e, const biaxial::SampleDef& s) {
   e << YAML::EndMap;
 }
 
-void WriteStage(YAML::Emitter& e, const biaxial::StageDef& s) {
+// `scene_integrator`: numerics.integrator (a stage's own is written only when it differs).
+void WriteStage(YAML::Emitter& e, const biaxial::StageDef& s, dem::IntegratorType scene_integrator) {
   e << YAML::BeginMap;
   e << YAML::Key << "type" << YAML::Value << biaxial::ToString(s.kind);
   e << YAML::Key << "name" << YAML::Value << s.name;
@@ -337,6 +341,9 @@ void WriteStage(YAML::Emitter& e, const biaxial::StageDef& s) {
     WriteKeys(e, schema::HoldKeys(), s);
   }
   if (s.dt > 0) e << YAML::Key << "dt" << YAML::Value << rio::FormatDouble(s.dt);  // its own dt
+  if (s.integrator && *s.integrator != scene_integrator) {
+    e << YAML::Key << "integrator" << YAML::Value << std::string(dem::ToString(*s.integrator));
+  }
   e << YAML::EndMap;
 }
 
@@ -385,7 +392,7 @@ std::string ResolvedSceneYaml(const biaxial::BiaxialDef& d) {
   e << YAML::Key << "loading" << YAML::Value << YAML::BeginMap;
   WriteKeys(e, schema::LoadingKeys(), d);
   e << YAML::Key << "stages" << YAML::Value << YAML::BeginSeq;
-  for (const biaxial::StageDef& s : d.stages) WriteStage(e, s);
+  for (const biaxial::StageDef& s : d.stages) WriteStage(e, s, d.numerics.integrator);
   e << YAML::EndSeq << YAML::EndMap;
   WriteSection(e, "output", schema::OutputKeys(), d.output);
   WriteSection(e, "analysis", schema::AnalysisKeys(), d.analysis);

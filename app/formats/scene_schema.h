@@ -9,7 +9,7 @@
 // The keys that are not a number or a flag are read and written by hand in scene_file.cc and
 // listed in kHandWrittenKeys: the label, the seed, the particle file (a path resolved against
 // the scene's directory), the three enums (their spellings are the engine's string tables), the
-// stage list and its common keys (type, name, dt), and the program block. A test
+// stage list and its common keys (type, name, dt, integrator), and the program block. A test
 // (tests/app/formats/scene_file_test.cc) checks that the writer emits exactly the keys of the
 // tables and of that list, that the reader reads them back, and that docs/scenes.md names each.
 #pragma once
@@ -257,6 +257,7 @@ inline const std::vector<std::string>& HandWrittenKeys() {
       "name", "seed", "sample.file", "material.normal_law", "material.tangential_law",
       "numerics.integrator", "numerics.threads",
       "loading.stages", "loading.stages[].type", "loading.stages[].name", "loading.stages[].dt",
+      "loading.stages[].integrator",
       "loading.stages[].until", "loading.stages[].preparation", "loading.stages[].protocol",
       "program.name",
       "program.version"};

@@ -241,6 +241,14 @@ std::optional<CompressionKey> SharedCompressionKey(const biaxial::BiaxialDef& de
   if (!def.sample.particle_file.empty()) {
     text += "sample_file_fnv1a: " + Hex(Fnv(rio::ReadWholeFile(def.sample.particle_file))) + "\n";
   }
+  // The entry's state is saved after the switch to the loading stage's integrator (the engine
+  // drops or zeroes Gear's higher derivatives there, dem/integrator.h), so a loading stage that
+  // changes the integrator has its own entry. (Absent from the text otherwise: the keys of
+  // scenes without a stage integrator are those of before it existed.)
+  const dem::IntegratorType loading = def.StageIntegrator(first);
+  if (loading != def.StageIntegrator(first - 1)) {
+    text += "loading_stage_integrator: " + std::string(dem::ToString(loading)) + "\n";
+  }
   text += "scene:\n" + ResolvedSceneYaml(cut);
   CompressionKey key;
   key.stages = first;

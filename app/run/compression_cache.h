@@ -11,7 +11,9 @@
 // timeseries.csv during the compression and the steps its health checks run at) set to their
 // defaults; the bytes of a `sample.file`; and the program version. Not the time step of the
 // first loading stage: the entry records the one in force when its state was saved, and a run
-// of another time step restores it with BiaxialTest::RestoreSavedAt. The whole text is stored
+// of another time step restores it with BiaxialTest::RestoreSavedAt. The first loading stage's
+// integrator is in the text when it differs from the compression's (the state is saved after
+// the switch). The whole text is stored
 // in the entry and compared on reading, so a hash collision cannot pass.
 //
 // The entry DIR/<key>.bin is a run checkpoint (app/run/checkpoint_file.h: CRC-32 framed) whose

@@ -78,6 +78,10 @@ double CyclePeriod(const biaxial::BiaxialDef& d) { return d.stages[LastCyclicSta
 
 double CycleDt(const biaxial::BiaxialDef& d) { return d.StageDt(LastCyclicStage(d)); }
 
+dem::IntegratorType CycleIntegrator(const biaxial::BiaxialDef& d) {
+  return d.StageIntegrator(LastCyclicStage(d));
+}
+
 std::string ToString(Knob k) {
   switch (k) {
     case Knob::kDt:
@@ -166,28 +170,22 @@ class PlanBuilder {
     plan_.entries.push_back(e);
   }
 
-  // The dt ladder of one integrator changes the time step of every stage after the compression
-  // (StageDef::dt): its rungs cycle the same compressed packing, the scene's own when the
-  // integrator is the scene's. (A dt that also changed the compression would give every rung
-  // another realisation of the packing, and its differences would be the seed-to-seed spread.)
+  // The dt ladder of one integrator changes the time step, and for the other integrator the
+  // integrator, of every stage after the compression (StageDef::dt, StageDef::integrator): the
+  // rungs of both ladders cycle the scene's own compressed packing. (A dt or an integrator that
+  // also changed the compression would give every rung another realisation of the packing, and
+  // its differences would be the seed-to-seed spread, ±12 % in M_R at N = 400.)
   void AddDtLadder(dem::IntegratorType in) {
     const biaxial::BiaxialDef& scene = plan_.scene;
     biaxial::BiaxialDef d = scene;
-    d.numerics.integrator = in;
-    const double limit = d.DtLimit();  // [t_s]
-    if (in != scene.numerics.integrator) {
-      // Compress within this integrator's own limit (a Verlet scene's dt may exceed Gear's).
-      d.numerics.dt = std::min(d.numerics.dt, 0.7 * limit);
-      for (biaxial::StageDef& st : d.stages) {
-        if (st.kind == biaxial::StageKind::kCompression && st.dt > 0) {
-          st.dt = std::min(st.dt, 0.7 * limit);
-        }
-      }
-    }
+    const bool own = in == scene.numerics.integrator;
+    const double limit = d.DtLimit(in);  // [t_s]
     for (double f : plan_.ladders.dt_fractions) {
       const double dt = f * limit;
       for (biaxial::StageDef& st : d.stages) {
-        if (st.kind != biaxial::StageKind::kCompression) st.dt = dt == d.numerics.dt ? 0.0 : dt;
+        if (st.kind == biaxial::StageKind::kCompression) continue;
+        st.dt = own && dt == d.numerics.dt ? 0.0 : dt;
+        st.integrator = own ? std::nullopt : std::optional<dem::IntegratorType>(in);
       }
       AddRung(Knob::kDt, in, f, dt, "dt-" + std::string(dem::ToString(in)) + "-" + Setting(f), d);
     }
@@ -356,7 +354,7 @@ std::map<dem::IntegratorType, double> StepCosts(const ConvergencePlan& plan,
     for (std::size_t i = 0; i < plan.cases.size(); ++i) {
       const CaseResult& c = cases[i];
       const biaxial::BiaxialDef& d = plan.cases[i].def;
-      if (d.numerics.integrator == in && c.status == "done" && c.wall_time_s > 0 && c.steps > 0) {
+      if (CycleIntegrator(d) == in && c.status == "done" && c.wall_time_s > 0 && c.steps > 0) {
         v.push_back(c.wall_time_s / (c.steps * d.sample.particles));
       }
     }
@@ -397,7 +395,7 @@ EntryResult RungResult(const ConvergencePlan& plan, const LadderEntry& e,
   r.wall_time_s = r.seeds ? r.wall_time_s / r.seeds : kNaN;
   r.steps = r.seeds ? r.steps / r.seeds : kNaN;
   const biaxial::BiaxialDef& d0 = plan.cases[e.case_index()].def;
-  const auto it = rate.find(d0.numerics.integrator);
+  const auto it = rate.find(CycleIntegrator(d0));
   r.cost_s = it == rate.end() ? kNaN : r.steps * d0.sample.particles * it->second;
   const double size = std::sqrt(static_cast<double>(plan.scene.sample.particles) /
                                 plan.cases[e.case_index()].def.sample.particles);

@@ -48,10 +48,11 @@ constexpr std::array<double, kNumResults> NoValues() {
 }
 
 // The stage the results come from (the last cyclic one; summary.yaml analyses it), its loading
-// period t0 and its time step [t_s]: what the t0 and dt ladders vary.
+// period t0, its time step [t_s] and its integrator: what the t0 and dt ladders vary.
 std::size_t LastCyclicStage(const biaxial::BiaxialDef& d);
 double CyclePeriod(const biaxial::BiaxialDef& d);
 double CycleDt(const biaxial::BiaxialDef& d);
+dem::IntegratorType CycleIntegrator(const biaxial::BiaxialDef& d);
 
 enum class Knob { kDt, kT0, kN, kReplica };
 std::string ToString(Knob k);

@@ -200,7 +200,7 @@ std::string StudyYaml(const ConvergencePlan& plan, double tolerance) {
   for (const ConvergenceCase& c : plan.cases) {
     e << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "id" << YAML::Value << c.id;
-    e << YAML::Key << "integrator" << YAML::Value << std::string(dem::ToString(c.def.numerics.integrator));
+    e << YAML::Key << "integrator" << YAML::Value << std::string(dem::ToString(CycleIntegrator(c.def)));
     e << YAML::Key << "dt" << YAML::Value << F(CycleDt(c.def));
     e << YAML::Key << "t0" << YAML::Value << F(CyclePeriod(c.def));
     e << YAML::Key << "particles" << YAML::Value << c.def.sample.particles;
@@ -229,7 +229,7 @@ std::string RecommendationYaml(const ConvergencePlan& plan,
       const LadderEntry& en = plan.entries[p.entry];
       const ConvergenceCase& c = plan.cases[en.case_index()];
       e << YAML::Key << "case" << YAML::Value << c.id;
-      e << YAML::Key << "integrator" << YAML::Value << std::string(dem::ToString(c.def.numerics.integrator));
+      e << YAML::Key << "integrator" << YAML::Value << std::string(dem::ToString(CycleIntegrator(c.def)));
       e << YAML::Key << "setting" << YAML::Value << F(en.setting);
       e << YAML::Key << "dt" << YAML::Value << F(CycleDt(c.def));
       e << YAML::Key << "t0" << YAML::Value << F(CyclePeriod(c.def));
@@ -335,7 +335,7 @@ std::string ConvergenceReport(const ConvergencePlan& plan,
     const LadderEntry& en = plan.entries[p.entry];
     const ConvergenceCase& c = plan.cases[en.case_index()];
     o << (p.found ? "" : "NOT WITHIN TOLERANCE; tightest: ") << c.id << " ("
-      << std::string(dem::ToString(c.def.numerics.integrator)) << ", dt " << Short(CycleDt(c.def)) << " t_s, t0 "
+      << std::string(dem::ToString(CycleIntegrator(c.def))) << ", dt " << Short(CycleDt(c.def)) << " t_s, t0 "
       << Short(CyclePeriod(c.def)) << " t_s, N " << c.def.sample.particles << "): error "
       << Pct(p.error) << ", bound " << Pct(p.bound) << ", " << Short(a.entries[p.entry].cost_s)
       << " s a run\n";
@@ -397,15 +397,17 @@ SweepDef StudySweep(const biaxial::BiaxialDef& scene, const ConvergencePlan& pla
   const std::string stage = "loading.stages[" + std::to_string(last) + "]";
   sweep.axes.push_back({stage + ".period", {}, 0});
   sweep.axes.push_back({stage + ".dt", {}, 0});
+  sweep.axes.push_back({stage + ".integrator", {}, 0});  // the dt ladders' (AddDtLadder)
   for (const ConvergenceCase& c : plan.cases) {
     SweepMember m;
     m.id = c.id;
-    m.values = {std::string(dem::ToString(c.def.numerics.integrator)),
+    m.values = {std::string(dem::ToString(CycleIntegrator(c.def))),
                 F(c.def.numerics.dt),
                 std::to_string(c.def.sample.particles),
                 std::to_string(c.def.seed),
                 F(c.def.stages[last].period),
-                F(c.def.StageDt(last))};
+                F(c.def.StageDt(last)),
+                std::string(dem::ToString(c.def.StageIntegrator(last)))};
     for (std::size_t k = 0; k < sweep.axes.size(); ++k) sweep.axes[k].values.push_back(m.values[k]);
     m.seed = c.def.seed;
     m.scene_yaml = ResolvedSceneYaml(c.def);
@@ -638,6 +640,7 @@ biaxial::BiaxialDef ApplyTolerance(const biaxial::BiaxialDef& scene,
   d.numerics.dt = rung.numerics.dt;
   for (std::size_t i = 0; i < d.stages.size() && i < rung.stages.size(); ++i) {
     d.stages[i].dt = rung.stages[i].dt;
+    d.stages[i].integrator = rung.stages[i].integrator;
   }
   for (biaxial::StageDef& s : d.stages) {
     if (s.kind == biaxial::StageKind::kCyclic) s.period *= t0.setting;
@@ -645,7 +648,7 @@ biaxial::BiaxialDef ApplyTolerance(const biaxial::BiaxialDef& scene,
   if (chosen) {
     std::ostringstream o;
     o << "from " << study_dir << " at tolerance " << Pct(tol) << ": integrator "
-      << std::string(dem::ToString(d.numerics.integrator)) << ", dt " << Short(CycleDt(d))
+      << std::string(dem::ToString(CycleIntegrator(d))) << ", dt " << Short(CycleDt(d))
       << " t_s in the cycles (" << Short(dt.setting) << " of the limit; error " << Pct(r.dt.error)
       << ", bound " << Pct(r.dt.bound) << "), t0 " << Short(CyclePeriod(d)) << " t_s (x"
       << Short(t0.setting) << "; error " << Pct(r.t0.error) << ", bound " << Pct(r.t0.bound)

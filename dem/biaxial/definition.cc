@@ -253,9 +253,24 @@ std::vector<std::string> BiaxialDef::Validate() const {
          << limit << " t_s for the stiffest expected contact";
     if (numerics.dt > limit) p.push_back(Got("numerics.dt", rule.str(), numerics.dt));
     for (std::size_t i = 0; i < stages.size(); ++i) {
-      if (stages[i].dt > limit) {
-        p.push_back(Got("loading.stages[" + std::to_string(i) + "].dt", rule.str(),
-                        stages[i].dt));
+      // A stage with its own integrator is held to that scheme's limit, whichever dt it runs.
+      const dem::IntegratorType in = StageIntegrator(i);
+      const double stage_limit = DtLimit(in);
+      const bool own = stages[i].dt > 0 || stages[i].integrator.has_value();
+      if (own && StageDt(i) > stage_limit) {
+        std::ostringstream r;
+        r << "must be below the " << ToString(in) << " stability limit " << stage_limit
+          << " t_s for the stiffest expected contact";
+        const std::string key = "loading.stages[" + std::to_string(i) + "]." +
+                                (stages[i].dt > 0 ? "dt" : "integrator");
+        if (stages[i].dt > 0) {
+          p.push_back(Got(key, r.str(), StageDt(i)));
+        } else {
+          std::ostringstream m;
+          m << key << ": " << ToString(in) << " runs at numerics.dt = " << StageDt(i)
+            << " t_s, which " << r.str() << " (give the stage its own dt)";
+          p.push_back(m.str());
+        }
       }
     }
   }
@@ -332,7 +347,7 @@ std::vector<std::string> BiaxialDef::Validate() const {
   return p;
 }
 
-double BiaxialDef::DtLimit() const {
+double BiaxialDef::DtLimit(dem::IntegratorType integrator) const {
   // A mobile wall carries about one linear k_n contact per mean diameter, so it acts like a
   // body of `walls.mass` mean-disk masses on one k_n; a tangential spring acts on translation
   // and rotation, about 3 k_t on the translational mass of a disk. The rolling spring
@@ -342,7 +357,7 @@ double BiaxialDef::DtLimit() const {
       MeanDiskMass() * std::min(sample.radius_min * sample.radius_min, walls.mass);
   const double k_tan = material.rolling_friction > 0 ? 5.0 : 3.0;
   const double k_max = std::max(material.kn, k_tan * material.kt_over_kn * material.kn);
-  return dem::StableTimeStepBound(numerics.integrator, k_max, m_min) / CharacteristicTime();
+  return dem::StableTimeStepBound(integrator, k_max, m_min) / CharacteristicTime();
 }
 
 BiaxialDef DefaultBiaxial() {

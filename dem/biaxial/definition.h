@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -188,6 +189,11 @@ struct StageDef {
   // integrators keep unscaled derivatives), so a compression at one dt can be cycled at
   // another: `ratchet study convergence` uses it to give every dt rung the same packing.
   double dt = 0.0;
+  // Integrator of this stage; none = numerics.integrator. The state carries over at the change
+  // (dem::Integrator::SwitchTo), so a packing compressed by one scheme can be cycled by the
+  // other: `ratchet study convergence` uses it to give the dt rungs of both integrators the
+  // scene's own packing (docs/numerics.md).
+  std::optional<dem::IntegratorType> integrator;
 };
 
 struct OutputDef {
@@ -236,9 +242,14 @@ struct BiaxialDef {
   // (dem/stability.h) for the stiffest contact expected (a linear disk-wall contact, Eq. 9, or
   // a tangential spring on translation and rotation, about 3 k_t) on the lightest disk the
   // radius truncation allows or a mobile wall (`walls.mass` mean-disk masses on one k_n).
-  double DtLimit() const;
+  double DtLimit() const { return DtLimit(numerics.integrator); }
+  double DtLimit(dem::IntegratorType integrator) const;
   // The time step of stage k [t_s]: its own dt, or numerics.dt.
   double StageDt(std::size_t k) const { return stages[k].dt > 0 ? stages[k].dt : numerics.dt; }
+  // The integrator of stage k: its own, or numerics.integrator.
+  dem::IntegratorType StageIntegrator(std::size_t k) const {
+    return stages[k].integrator.value_or(numerics.integrator);
+  }
 
   // Physics and consistency checks (the shape of the input is checked by the reader). Each
   // problem is "key.path: must ..., got x"; empty when the scene can run. dt is checked against

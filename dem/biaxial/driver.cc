@@ -396,7 +396,7 @@ void BiaxialTest::EndStage(const std::string& how, BiaxialObserver* obs, const S
   ++stage_;
   stage_step_ = 0;
   stage_start_step_ = world_->step_count();
-  if (!done()) UseStageDt();  // before the checkpoint below: it records the next stage's dt
+  if (!done()) UseStageNumerics();  // before the checkpoint below: it records the next stage's dt
   UseStageWalls();
   if (obs) {
     obs->OnStageEnd(*this, e);
@@ -862,12 +862,16 @@ double BiaxialTest::StageDt() const {
   return def_.StageDt(static_cast<std::size_t>(std::min(stage_, last)));
 }
 
-void BiaxialTest::UseStageDt() { world_->SetTimeStep(StageDt() * t_s_); }
+void BiaxialTest::UseStageNumerics() {
+  const int last = static_cast<int>(def_.stages.size()) - 1;
+  world_->SetIntegrator(def_.StageIntegrator(static_cast<std::size_t>(std::min(stage_, last))));
+  world_->SetTimeStep(StageDt() * t_s_);
+}
 
 bool BiaxialTest::Run(BiaxialObserver* obs) {
   while (!done()) {
     const StageDef& s = def_.stages[static_cast<std::size_t>(stage_)];
-    UseStageDt();
+    UseStageNumerics();
     UseStageWalls();
     bool finished = false;
     switch (s.kind) {
@@ -953,13 +957,14 @@ void BiaxialTest::RestoreImpl(std::istream& in, double saved_dt) {
   // The world was saved running the stage under way, at its dt (or at the writer's saved_dt),
   // and with its wall motion.
   if (saved_dt > 0) {
+    UseStageNumerics();  // the stage's integrator
     world_->SetTimeStep(saved_dt * t_s_);
   } else {
-    UseStageDt();
+    UseStageNumerics();
   }
   UseStageWalls();
   world_->Restore(in);
-  UseStageDt();
+  UseStageNumerics();
   mono_h0_ = mono_w0_ = 0;
   monotonic_.clear();
   if (in.peek() != std::char_traits<char>::eof()) {  // (none in an older checkpoint)

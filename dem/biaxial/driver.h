@@ -175,7 +175,7 @@ class BiaxialTest {
   // The time step of the stage under way [t_s] (StageDef::dt or numerics.dt), and putting it
   // into the world.
   double StageDt() const;
-  void UseStageDt();
+  void UseStageNumerics();
   void RestoreImpl(std::istream& in, double saved_dt);  // saved_dt [t_s]; 0 = the stage's own
 
   BiaxialDef def_;

@@ -16,6 +16,16 @@ namespace {
 
 constexpr double kRadius = 0.5, kMass = 1.0, kStiffness = 1.0, kPreload = 0.1, kAmplitude = 0.05;
 
+// The two fixed walls `length` apart, at x = 0 and x = length, facing each other.
+std::vector<WallDef> Walls(double length) {
+  std::vector<WallDef> walls(2);
+  walls[0].normal = {1, 0};
+  walls[0].position = 0;
+  walls[1].normal = {-1, 0};
+  walls[1].position = -length;
+  return walls;
+}
+
 struct OscillatorResult {
   double position_error;  // |x - x_exact| at the end
   double energy_error;    // max |E + D - E0| / E0 over the run
@@ -45,11 +55,7 @@ OscillatorResult RunOscillator(
   p[0].radius = kRadius;
   p[0].position = {length / 2 + kAmplitude, 0};
   p[0].velocity = {v0, 0};
-  std::vector<WallDef> walls(2);
-  walls[0].normal = {1, 0};
-  walls[0].position = 0;
-  walls[1].normal = {-1, 0};
-  walls[1].position = -length;
+  const std::vector<WallDef> walls = Walls(length);
   World w(def, p, walls);
   const double e0 = w.Stored().Total();
   OscillatorResult r{0, 0, 0, 0};
@@ -101,6 +107,57 @@ TEST(Convergence, Gear5IsFifthOrderOrBetterInPosition) {
     EXPECT_GT(Order(e2, e3), 4.7) << "gamma_b = " << gamma;
     EXPECT_LT(Order(e2, e3), 6.5) << "gamma_b = " << gamma;
   }
+}
+
+// World::SetIntegrator mid-run (a stage cycled by another scheme than it compressed with,
+// Integrator::SwitchTo): Gear-5 for 3 periods, then Verlet. The switched run must follow a fresh
+// Verlet run started from the Gear state at the switch (whose accelerations are F(x)/m) far
+// closer than Verlet's own error: a state that lost its accelerations at the switch would be
+// off by a dt^2/2 at once, a fifth of that error here. And back to Gear: its higher derivatives
+// start from zero, as at the start of a run, and it keeps its order from there.
+TEST(SwitchTo, TheStateCarriesOverBetweenTheSchemes) {
+  WorldDef def;
+  def.contact.normal_law = NormalLaw::kHooke;
+  def.contact.tangential_law = TangentialLaw::kNone;
+  def.contact.normal_stiffness = kStiffness;
+  def.skin = 0.1;
+  def.density = kMass / (M_PI * kRadius * kRadius);
+  const double length = 2 * kRadius - 2 * kPreload, w0 = std::sqrt(2 * kStiffness / kMass);
+  def.time_step = 2 * M_PI / w0 / 100;
+  std::vector<ParticleDef> p(1);
+  p[0].radius = kRadius;
+  p[0].position = {length / 2 + kAmplitude, 0};
+  const std::vector<WallDef> walls = Walls(length);
+  World w(def, p, walls);
+  w.Run(300);
+  EXPECT_EQ(w.integrator(), IntegratorType::kGear5);
+  WorldDef vdef = def;
+  vdef.integrator = IntegratorType::kVelocityVerlet;
+  std::vector<ParticleDef> at = p;
+  at[0].position = {w.particles().x[0], w.particles().y[0]};
+  at[0].velocity = {w.particles().vx[0], w.particles().vy[0]};
+  World fresh(vdef, at, walls);
+  w.SetIntegrator(IntegratorType::kVelocityVerlet);
+  EXPECT_EQ(w.integrator(), IntegratorType::kVelocityVerlet);
+  w.Run(725);
+  fresh.Run(725);
+  const double t = w.time();
+  const double exact = kAmplitude * std::cos(w0 * t);  // undamped, from rest at +A
+  const double verlet_error = std::abs(fresh.particles().x[0] - length / 2 - exact);
+  ASSERT_GT(verlet_error, 1e-6);
+  EXPECT_LT(std::abs(w.particles().x[0] - fresh.particles().x[0]), 0.01 * verlet_error);
+  EXPECT_LT(std::abs(w.particles().vx[0] - fresh.particles().vx[0]), 0.01 * w0 * verlet_error);
+  // Back to Gear for the rest: the error stays Verlet's (Gear adds little over a period).
+  w.SetIntegrator(IntegratorType::kGear5);
+  fresh.Run(100);
+  w.Run(100);
+  EXPECT_EQ(w.integrator(), IntegratorType::kGear5);
+  const double exact2 = kAmplitude * std::cos(w0 * w.time());
+  EXPECT_NEAR(w.particles().x[0] - length / 2, exact2, 2 * verlet_error);
+  // A second switch to the same scheme changes nothing.
+  const std::uint64_t h = w.StateHash();
+  w.SetIntegrator(IntegratorType::kGear5);
+  EXPECT_EQ(w.StateHash(), h);
 }
 
 TEST(EnergyConservation, DriftShrinksAtTheIntegratorsOrderWithoutDamping) {

@@ -57,12 +57,16 @@ TEST(SceneYaml, ResolvedSceneReadsBackToTheSameDefinition) {
   hold.name = "rest";
   hold.duration = 12.5;
   hold.dt = 0.025;  // a stage with its own time step
+  hold.integrator = dem::IntegratorType::kGear5;  // and its own integrator
   d.stages.push_back(hold);
   const std::string y = ResolvedSceneYaml(d);
   const biaxial::BiaxialDef back = ParseScene(y, "resolved");
   EXPECT_EQ(ResolvedSceneYaml(back), y);
   EXPECT_EQ(back.stages.back().dt, 0.025);
   EXPECT_EQ(back.StageDt(0), d.numerics.dt);  // the others keep numerics.dt
+  EXPECT_EQ(back.StageIntegrator(back.stages.size() - 1), dem::IntegratorType::kGear5);
+  EXPECT_FALSE(back.stages[0].integrator.has_value());  // the others keep numerics.integrator
+  EXPECT_EQ(back.StageIntegrator(0), dem::IntegratorType::kVelocityVerlet);
   EXPECT_EQ(back.material.friction, 0.3);
   EXPECT_EQ(back.numerics.integrator, dem::IntegratorType::kVelocityVerlet);
   EXPECT_EQ(back.stages.back().duration, 12.5);
@@ -260,6 +264,7 @@ biaxial::BiaxialDef EveryPart() {
   hold.kind = biaxial::StageKind::kHold;
   hold.name = "rest";
   hold.dt = 0.025;
+  hold.integrator = dem::IntegratorType::kVelocityVerlet;  // written only when set
   d.stages.push_back(hold);
   biaxial::StageDef monotonic;
   monotonic.kind = biaxial::StageKind::kMonotonic;
@@ -310,6 +315,8 @@ TEST(SceneSchema, TheWriterWritesExactlyTheSchemasKeys) {
   std::set<std::string> written;
   LeafPaths(YAML::Load(ResolvedSceneYaml(EveryPart())), "", &written);
   EXPECT_EQ(written, SchemaLeaves());
+  for (const std::string& k : SchemaLeaves()) EXPECT_TRUE(written.count(k)) << "not written: " << k;
+  for (const std::string& k : written) EXPECT_TRUE(SchemaLeaves().count(k)) << "not in the schema: " << k;
   // The default scene writes a subset (no particle file, no preparation).
   std::set<std::string> plain;
   LeafPaths(YAML::Load(ResolvedSceneYaml(biaxial::DefaultBiaxial())), "", &plain);

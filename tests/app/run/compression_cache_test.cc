@@ -99,7 +99,9 @@ TEST(SharedCompressionKey, IgnoresTheCyclicStagesTheOutputsAndTheNames) {
            // bit-identical at any thread count (tests/dem/threads_test.cc)
            [](biaxial::BiaxialDef* d) { d->numerics.threads = 2; },
            // the entry records the time step it was saved at (BiaxialTest::RestoreSavedAt)
-           [](biaxial::BiaxialDef* d) { d->stages[1].dt = 0.04; }}) {
+           [](biaxial::BiaxialDef* d) { d->stages[1].dt = 0.04; },
+           // a loading stage that names the compression's own integrator switches nothing
+           [](biaxial::BiaxialDef* d) { d->stages[1].integrator = dem::IntegratorType::kGear5; }}) {
     biaxial::BiaxialDef b = a;
     change(&b);
     EXPECT_EQ(Key(a), Key(b)) << ResolvedSceneYaml(b);
@@ -120,7 +122,11 @@ TEST(SharedCompressionKey, ChangesWithEverythingTheCompressionDependsOn) {
            [](biaxial::BiaxialDef* d) { d->stages[0].until.check_every = 20; },
            [](biaxial::BiaxialDef* d) { d->stages[0].ramp_time = 100; },
            // the rows of timeseries.csv during the compression, and its health checks
-           [](biaxial::BiaxialDef* d) { d->output.sample_interval = 5; }}) {
+           [](biaxial::BiaxialDef* d) { d->output.sample_interval = 5; },
+           // the state is saved after the switch to the loading stage's integrator
+           [](biaxial::BiaxialDef* d) {
+             d->stages[1].integrator = dem::IntegratorType::kVelocityVerlet;
+           }}) {
     biaxial::BiaxialDef b = a;
     change(&b);
     EXPECT_NE(Key(a), Key(b)) << ResolvedSceneYaml(b);
@@ -169,6 +175,20 @@ TEST(SharedCompression, ATestStartedFromTheEntryEndsInTheStateOfTheStraightRun) 
   ASSERT_TRUE(test.Run(nullptr));
   EXPECT_EQ(test.StateHash(), other_straight.StateHash());
   EXPECT_NE(test.StateHash(), straight.StateHash());
+  // A run that cycles the same packing with Verlet has its own entry, and ends as alone.
+  biaxial::BiaxialDef verlet = d;
+  verlet.stages[1].integrator = dem::IntegratorType::kVelocityVerlet;
+  verlet.stages[1].dt = 0.1;
+  biaxial::BiaxialTest verlet_straight(verlet);
+  ASSERT_TRUE(verlet_straight.Run(nullptr));
+  for (bool computed : {true, false}) {
+    biaxial::BiaxialTest t(verlet);
+    const auto v = StartFromSharedCompression(verlet, *SharedCompressionKey(verlet), root, false, &t);
+    ASSERT_TRUE(v);
+    EXPECT_EQ(v->computed, computed);
+    ASSERT_TRUE(t.Run(nullptr));
+    EXPECT_EQ(t.StateHash(), verlet_straight.StateHash());
+  }
 }
 
 // ---------------------------------------------------------------- in a sweep

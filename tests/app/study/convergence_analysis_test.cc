@@ -146,12 +146,12 @@ TEST(ConvergencePlan, LaddersAroundTheSceneShareItsRun) {
     if (e.case_index() == 0) ++base_uses;
     switch (e.knob) {
       case Knob::kDt: {
-        biaxial::BiaxialDef like = scene;
-        like.numerics.integrator = e.integrator;
-        EXPECT_EQ(d.numerics.integrator, e.integrator);
-        // The rung's dt is that of the cyclic stage; the compression keeps the scene's dt
-        // (0.05 t_s, within both integrators' limits), so every rung has the same packing.
-        EXPECT_DOUBLE_EQ(d.StageDt(1), e.setting * like.DtLimit());
+        // The rung's integrator and dt are those of the cyclic stage; the compression keeps
+        // the scene's integrator and dt, so every rung of both ladders has the same packing.
+        EXPECT_EQ(CycleIntegrator(d), e.integrator);
+        EXPECT_EQ(d.StageIntegrator(0), scene.numerics.integrator);
+        EXPECT_EQ(d.numerics.integrator, scene.numerics.integrator);
+        EXPECT_DOUBLE_EQ(d.StageDt(1), e.setting * scene.DtLimit(e.integrator));
         EXPECT_DOUBLE_EQ(e.h, d.StageDt(1));
         EXPECT_EQ(d.StageDt(0), scene.numerics.dt);
         break;

@@ -235,6 +235,39 @@ TEST(BiaxialTest, SameSceneSameNumbersAndRestoreContinuesBitForBit) {
   EXPECT_NE(other.StateHash(), straight.StateHash());
 }
 
+// A checkpoint saved where `ratchet simulate` saves it, in OnCheckpoint at the compression's
+// end (the stage boundary, where a stage's own dt or integrator takes over), and one saved
+// after stopping inside cycles 1 and 2, each restored into a fresh test: the run `straight`
+// of `def`, bit for bit.
+void ExpectCheckpointsResumeTheRun(const BiaxialDef& def, const BiaxialTest& straight) {
+  struct SaveAtFirstCheckpoint : BiaxialObserver {
+    std::stringstream blob{std::ios::in | std::ios::out | std::ios::binary};
+    bool saved = false;
+    void OnCheckpoint(const BiaxialTest& t) override {
+      if (!saved) t.Save(blob);
+      saved = true;
+    }
+  } at_boundary;
+  BiaxialTest boundary(def);
+  ASSERT_TRUE(boundary.Run(&at_boundary));
+  BiaxialTest from_boundary(def);
+  from_boundary.Restore(at_boundary.blob);
+  ASSERT_TRUE(from_boundary.Run(nullptr));
+  EXPECT_EQ(from_boundary.StateHash(), straight.StateHash());
+  for (int stop_after : {1, 2}) {
+    BiaxialTest again(def);
+    Recorder stop(stop_after);
+    ASSERT_FALSE(again.Run(&stop));
+    std::stringstream blob(std::ios::in | std::ios::out | std::ios::binary);
+    again.Save(blob);
+    BiaxialTest resumed(def);
+    resumed.Restore(blob);
+    ASSERT_TRUE(resumed.Run(nullptr));
+    EXPECT_EQ(resumed.StateHash(), straight.StateHash()) << "stopped after checkpoint " << stop_after;
+    EXPECT_EQ(resumed.cycles().back().M_R, straight.cycles().back().M_R);
+  }
+}
+
 // A stage with its own dt: the compression is the same run as without it, bit for bit; the
 // cycles take period / dt steps each; Save and Restore in the middle of such a stage continue
 // bit for bit (the world's dt is the stage's at both ends).
@@ -270,35 +303,8 @@ TEST(BiaxialTest, AStageWithItsOwnTimeStepCyclesTheSameCompressedPacking) {
   EXPECT_NE(f.cycles()[2].M_R, p.cycles()[2].M_R);
   EXPECT_NEAR(f.cycles()[2].M_R, p.cycles()[2].M_R, 0.2 * std::abs(p.cycles()[2].M_R));
 
-  // A checkpoint saved where `ratchet simulate` saves it, in OnCheckpoint at the compression's
-  // end (the stage boundary, where the dt changes), then restored: the same run.
-  struct SaveAtFirstCheckpoint : BiaxialObserver {
-    std::stringstream blob{std::ios::in | std::ios::out | std::ios::binary};
-    bool saved = false;
-    void OnCheckpoint(const BiaxialTest& t) override {
-      if (!saved) t.Save(blob);
-      saved = true;
-    }
-  } at_boundary;
-  BiaxialTest boundary(fine);
-  ASSERT_TRUE(boundary.Run(&at_boundary));
-  BiaxialTest from_boundary(fine);
-  from_boundary.Restore(at_boundary.blob);
-  ASSERT_TRUE(from_boundary.Run(nullptr));
-  EXPECT_EQ(from_boundary.StateHash(), f.StateHash());
-  // Stopped and saved inside cycles 1 and 2, then restored: the same run.
-  for (int stop_after : {1, 2}) {
-    BiaxialTest again(fine);
-    Recorder stop(stop_after);
-    ASSERT_FALSE(again.Run(&stop));
-    std::stringstream blob(std::ios::in | std::ios::out | std::ios::binary);
-    again.Save(blob);
-    BiaxialTest resumed(fine);
-    resumed.Restore(blob);
-    ASSERT_TRUE(resumed.Run(nullptr));
-    EXPECT_EQ(resumed.StateHash(), f.StateHash()) << "stopped after checkpoint " << stop_after;
-    EXPECT_EQ(resumed.cycles()[2].M_R, f.cycles()[2].M_R);
-  }
+  // Saved at the stage boundary, where the dt changes, or inside the cycles: the same run.
+  ExpectCheckpointsResumeTheRun(fine, f);
 }
 
 TEST(BiaxialTest, AStageTimeStepAboveTheLimitIsRefused) {
@@ -312,6 +318,68 @@ TEST(BiaxialTest, AStageTimeStepAboveTheLimitIsRefused) {
   p = d.Validate();
   ASSERT_FALSE(p.empty());
   EXPECT_EQ(p[0].rfind("loading.stages[1].dt: must be >= 0", 0), 0u) << p[0];
+}
+
+// A stage with its own integrator: a Gear-5 compression cycled by velocity Verlet. The
+// compression is the plain run's bit for bit; the cycles run the same packing with the other
+// scheme (close, not the same bits); a checkpoint at the switch or inside the Verlet cycles
+// continues bit for bit; and the same scene cycled by Verlet from a Verlet compression is
+// another packing.
+TEST(BiaxialTest, AStageWithItsOwnIntegratorCyclesTheSameCompressedPacking) {
+  const BiaxialDef plain = SmallScene(64, 0.2, 400, 3);
+  BiaxialDef switched = plain;
+  switched.stages[1].integrator = dem::IntegratorType::kVelocityVerlet;
+  switched.stages[1].dt = 0.2;  // [t_s]: 0.4 of Verlet's limit, above Gear's
+  switched.output.checkpoint_every_cycles = 1;
+  ASSERT_TRUE(switched.Validate().empty()) << switched.Validate()[0];
+  Recorder a, b;
+  BiaxialTest p(plain), s(switched);
+  ASSERT_TRUE(p.Run(&a));
+  ASSERT_TRUE(s.Run(&b));
+  std::vector<SampleRow> pc, sc;
+  for (const SampleRow& r : a.rows) if (r.stage == 0) pc.push_back(r);
+  for (const SampleRow& r : b.rows) if (r.stage == 0) sc.push_back(r);
+  ASSERT_EQ(pc.size(), sc.size());
+  for (std::size_t k = 0; k < pc.size(); ++k) {
+    EXPECT_EQ(pc[k].eps1, sc[k].eps1);
+    EXPECT_EQ(pc[k].kinetic_energy, sc[k].kinetic_energy);
+  }
+  const double t_compressed = p.stage_ends()[0].t_end;
+  EXPECT_EQ(s.stage_ends()[0].t_end, t_compressed);
+  EXPECT_EQ(s.steps_done(), std::llround(t_compressed / 0.05) + std::llround(3 * 400 / 0.2));
+  ASSERT_EQ(s.cycles().size(), 3u);
+  EXPECT_NE(s.cycles()[2].M_R, p.cycles()[2].M_R);
+  EXPECT_NEAR(s.cycles()[2].M_R, p.cycles()[2].M_R, 0.2 * std::abs(p.cycles()[2].M_R));
+  EXPECT_NEAR(s.cycles()[2].gamma_p, p.cycles()[2].gamma_p, 0.5 * std::abs(p.cycles()[2].gamma_p) + 1e-6);
+
+  // Saved at the switch or inside the Verlet cycles: the same run.
+  ExpectCheckpointsResumeTheRun(switched, s);
+  // Verlet throughout: it compresses another packing.
+  BiaxialDef verlet = switched;
+  verlet.numerics.integrator = dem::IntegratorType::kVelocityVerlet;
+  verlet.stages[1].integrator.reset();
+  BiaxialTest v(verlet);
+  ASSERT_TRUE(v.Run(nullptr));
+  EXPECT_NE(v.stage_ends()[0].t_end, t_compressed);
+}
+
+TEST(BiaxialTest, AStageIntegratorIsHeldToItsOwnTimeStepLimit) {
+  BiaxialDef d = SmallScene(64, 0.2, 400, 3);
+  d.numerics.integrator = dem::IntegratorType::kVelocityVerlet;
+  d.numerics.dt = 0.2;  // [t_s]: within Verlet's limit (0.5), above Gear's (0.075)
+  ASSERT_TRUE(d.Validate().empty());
+  d.stages[1].integrator = dem::IntegratorType::kGear5;  // at numerics.dt
+  std::vector<std::string> p = d.Validate();
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].rfind("loading.stages[1].integrator: gear5 runs at numerics.dt = 0.2 t_s, which "
+                       "must be below the gear5 stability limit", 0), 0u) << p[0];
+  EXPECT_NE(p[0].find("(give the stage its own dt)"), std::string::npos) << p[0];
+  d.stages[1].dt = 0.05;
+  EXPECT_TRUE(d.Validate().empty());
+  d.stages[1].dt = 0.08;
+  p = d.Validate();
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].rfind("loading.stages[1].dt: must be below the gear5 stability limit", 0), 0u) << p[0];
 }
 
 TEST(BiaxialTest, ExcessiveOverlapStopsTheRunWithADiagnostic) {
