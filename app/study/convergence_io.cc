@@ -401,7 +401,7 @@ SweepDef StudySweep(const biaxial::BiaxialDef& scene, const ConvergencePlan& pla
   for (const ConvergenceCase& c : plan.cases) {
     SweepMember m;
     m.id = c.id;
-    m.values = {std::string(dem::ToString(CycleIntegrator(c.def))),
+    m.values = {std::string(dem::ToString(c.def.numerics.integrator)),  // the compression's
                 F(c.def.numerics.dt),
                 std::to_string(c.def.sample.particles),
                 std::to_string(c.def.seed),
