@@ -2,26 +2,28 @@
 // The cost of one converged cycle (issue 14, "one figure that sums it up"; a program, not a test).
 // The default scene of the lab (dem/biaxial/definition.h DefaultBiaxial: area law, mu = 0.1,
 // k_t/k_n = 0.33, P0 = 1e-4 k_n, Delta sigma = 0.14) at N = 1000, run twice from the same seed:
-// once with the old setting and once with the new, side by side in one process. Each run
-// compresses its own packing and loads it through --warmup-cycles cycles of Eq. 11 (the first
-// cycle of a fresh packing carries the post-compaction transient), both untimed (the
-// integrator is a property of the whole run), then through --cycles timed cycles; the figure is
-// the CPU time of those cycles divided by their number [CPU s per cycle], and the ratio old / new.
+// once with the old setting and once with the new, side by side in one process. Both runs
+// compress the same packing with the old setting's integrator and dt (the lab's default
+// numerics), then cycle it with their own (the cyclic stage's `integrator` and `dt`,
+// docs/scenes.md): --warmup-cycles cycles of Eq. 11 (the first cycle of a fresh packing carries
+// the post-compaction transient), untimed, then --cycles timed cycles; the figure is the CPU
+// time of those cycles divided by their number [CPU s per cycle], and the ratio old / new.
 //
 // A setting is INTEGRATOR:DT:T0 (dt and the loading period t0 in t_s). The old setting is the
-// lab's default numerics (Gear-5 at dt = 0.05 t_s) at the loading period docs/numerics.md
-// recommends for 1 % in M_R and zeta (t0 = 4000 t_s); the new one is what the integrator study
-// recommends (docs/numerics.md, "The integrator study"), given with --new. The mean M_R and zeta
+// lab's default numerics (Gear-5 at dt = 0.05 t_s) at the loading period the integrator study
+// finds within 1 % in M_R and zeta (t0 = 8000 t_s; docs/numerics.md, "The integrator study");
+// the new one is what that study recommends, velocity Verlet at 0.8 of its limit in the cycles
+// (dt = 0.4 t_s), at the same t0 (--new to try another). The mean M_R and zeta
 // of the timed cycles are printed for both, as a check that the two settings measure the same
-// material (they are two packings of one seed: expect them within the seed-to-seed spread of
-// docs/numerics.md, about 12 % and 17 % at N = 400, not bit for bit).
+// material on the same packing (the integrator study of docs/numerics.md finds them within its
+// 1 % for the recommended setting; not bit for bit: the trajectories differ).
 //
 // Output (stdout), one line per setting and one for the ratio:
 //   setting=<old|new> integrator=<i> dt=<dt> t0=<t0> N=<n> cycles=<k> steps_per_cycle=<s>
 //     cpu_s_per_cycle=<c> M_R=<m> zeta=<z> threads=<t>
 //   cycle_cost_ratio=<old / new> target=5
-// Options: --n N (1000), --cycles K (2), --warmup-cycles W (1), --old SETTING (gear5:0.05:4000),
-// --new SETTING (verlet:0.2:4000), --threads T (threads of the new setting; the old one runs on 1),
+// Options: --n N (1000), --cycles K (2), --warmup-cycles W (1), --old SETTING (gear5:0.05:8000),
+// --new SETTING (verlet:0.4:8000), --threads T (threads of the new setting; the old one runs on 1),
 // --seed S.
 #include <cerrno>
 #include <cmath>
@@ -90,13 +92,17 @@ struct Result {
   long long steps_per_cycle = 0;
 };
 
-Result Run(const Setting& s, int n, int warmup, int cycles, std::uint64_t seed) {
+// `s` cycles the packing that `compress` compresses (its integrator and dt).
+Result Run(const Setting& s, const Setting& compress, int n, int warmup, int cycles,
+           std::uint64_t seed) {
   biaxial::BiaxialDef def = biaxial::DefaultBiaxial();
   def.name = "cycle_cost";
   def.seed = seed;
   def.sample.particles = n;
-  def.numerics.integrator = s.integrator;
-  def.numerics.dt = s.dt;
+  def.numerics.integrator = compress.integrator;
+  def.numerics.dt = compress.dt;
+  def.stages[1].integrator = s.integrator;
+  def.stages[1].dt = s.dt;
   def.numerics.threads = s.threads;
   def.stages[1].period = s.t0;
   def.stages[1].cycles = warmup + cycles;
@@ -170,8 +176,8 @@ std::optional<long long> ParseWhole(const std::string& text) {
 int main(int argc, char** argv) {
   int n = 1000, warmup = 1, cycles = 2;
   std::uint64_t seed = 1;
-  Setting old_setting = *ParseSetting("gear5:0.05:4000");
-  Setting new_setting = *ParseSetting("verlet:0.2:4000");
+  Setting old_setting = *ParseSetting("gear5:0.05:8000");
+  Setting new_setting = *ParseSetting("verlet:0.4:8000");
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") Usage(0);
@@ -219,10 +225,10 @@ int main(int argc, char** argv) {
   Result old_r, new_r;
   try {
     std::fprintf(stderr, "cycle_cost: old setting\n");
-    old_r = Run(old_setting, n, warmup, cycles, seed);
+    old_r = Run(old_setting, old_setting, n, warmup, cycles, seed);
     Print("old", old_setting, n, cycles, old_r);
     std::fprintf(stderr, "cycle_cost: new setting\n");
-    new_r = Run(new_setting, n, warmup, cycles, seed);
+    new_r = Run(new_setting, old_setting, n, warmup, cycles, seed);
     Print("new", new_setting, n, cycles, new_r);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cycle_cost: the run broke down: %s\n", e.what());

@@ -13,8 +13,9 @@
 # after the compression), t0 x 1, 2, 4, 8 (Gear-5 at the scene's dt), no N ladder (x 1 is the
 # scene's own run), 2 replicas (the least the study takes; the seed-to-seed spread is measured on
 # the default scene already, docs/numerics.md). 13 runs per scene, 52 in all, of which 3 per scene
-# compress (the Gear-5 rungs share one packing, the Verlet rungs another, the replica has its
-# own); about 4 CPU-hours in all (docs/numerics.md, "The integrator study").
+# compress (the Gear-5 rungs share one packing; the Verlet rungs cycle the same packing, switching
+# to Verlet at the cyclic stage, from a cache entry of their own; the replica has its own); about
+# 4 CPU-hours in all (docs/numerics.md, "The integrator study").
 # (tests/app/study/convergence_test.cc checks that every case of these ladders is valid.)
 ladders="--tolerance 0.01 --integrators gear5,verlet --dt-fractions 0.8,0.4,0.2,0.1 --t0-factors 1,2,4,8 --n-factors 1 --replicas 2"
 set -eu
