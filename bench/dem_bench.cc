@@ -229,7 +229,7 @@ int Run(const Packing& pack, const Config& cfg, long steps, long warmup, bool da
       stderr,
       "  %s: %.3f s wall, %.3f s cpu (%.3g particle-steps per cpu s), Z = %.3f, sliding %.3f, "
       "candidates/particle %.2f, rebuilds %lld, "
-      "top wall force %.4g, peak RSS %.1f MB, state hash %016llx\n",
+      "top wall force %.4g, peak RSS %.1f MB, state hash %016llx, pair kernel %s\n",
       cfg.Name().c_str(),
       seconds,
       cpu_seconds,
@@ -241,7 +241,8 @@ int Run(const Packing& pack, const Config& cfg, long steps, long warmup, bool da
       static_cast<long long>(world.neighbor_rebuilds() - rebuilds0),
       world.WallForce(3),
       PeakRssMb(),
-      static_cast<unsigned long long>(world.StateHash()));
+      static_cast<unsigned long long>(world.StateHash()),
+      std::string(dem::ToString(world.simd_path())).c_str());
   return 0;
 }
 

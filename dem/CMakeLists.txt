@@ -10,6 +10,7 @@ add_library(dem STATIC
   measurements.cc
   neighbor_search.cc
   particle_file.cc
+  simd.cc
   spatial_sort.cc
   stability.cc
   thread_team.cc
@@ -19,3 +20,8 @@ target_compile_features(dem PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)
 target_link_libraries(dem PUBLIC Threads::Threads)
 ratchet_warnings(dem)
+# No fused multiply-add anywhere in the engine: GCC contracts a * b + c by default in C++ (even
+# with -std=c++20) wherever FMA is enabled, which the AVX2 kernel's target does not, but
+# -march=native (RATCHET_NATIVE) would. The scalar and AVX2 kernels give the same numbers only
+# without contraction (simd.h, docs/engine.md "SIMD").
+target_compile_options(dem PRIVATE -ffp-contract=off)

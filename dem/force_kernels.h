@@ -29,39 +29,13 @@
 #include "dem/contact_list.h"
 #include "dem/contact_model.h"
 #include "dem/force_gather.h"
+#include "dem/kernel_input.h"
 #include "dem/rolling_law.h"
+#include "dem/simd_pair_kernel.h"
 #include "dem/tangential_law.h"
 #include "dem/walls.h"
 
 namespace dem::internal {
-
-struct KernelInput {
-  const double* __restrict x;
-  const double* __restrict y;
-  const double* __restrict vx;
-  const double* __restrict vy;
-  const double* __restrict omega;
-  const double* __restrict radius;
-  const double* __restrict inv_radius;
-  const double* __restrict mass;
-  const double* __restrict inv_mass;
-  // Step displacement of each DOF = u_scale * u*[k] (integrator.h).
-  const double* __restrict ux;
-  const double* __restrict uy;
-  const double* __restrict uphi;
-  double u_scale;
-  double* __restrict fx;
-  double* __restrict fy;
-  double* __restrict torque;
-  double k_n, k_t, mu, gamma_n, gamma_t;  // ContactModel, see contact_model.h for units
-  double mu_wall, gamma_wall;
-  double mu_r;  // rolling resistance mu_r [-] (rolling_law.h), read only by kRolling kernels
-};
-
-struct KernelOutput {
-  double viscous_power = 0.0;  // [W/m] at this evaluation
-  double friction = 0.0;       // sliding work this step [J/m]
-};
 
 // Turns two run-time flags into template arguments, once: returns
 // f(std::bool_constant<a>{}, std::bool_constant<b>{}) (all four instantiations of f must return
@@ -133,9 +107,10 @@ inline double Scaled(double alpha, double x) {
 // Candidates per pass of PairForces (the index buffer on the stack).
 inline constexpr std::size_t kPairChunk = 256;
 
-// Whether PairForces lists the touching candidates first (TouchingCandidates) for a law: it pays
-// where a touching contact is dear (the area law: +5 % per CPU second at N = 4000), not for Hooke
-// (-8 %: the extra pass costs more than the mispredicted jumps it saves). bench/README.md.
+// Whether the scalar PairForces lists the touching candidates first (TouchingCandidates) for a
+// law: it pays where a touching contact is dear (the area law: +5 % per CPU second at N = 4000),
+// not for Hooke (-8 %: the extra pass costs more than the mispredicted jumps it saves). The AVX2
+// kernel never lists (simd_pair_kernel.h). bench/README.md.
 template <typename Law>
 inline constexpr bool kListTouchingFirst = Law::kKind != NormalLaw::kHooke;
 
@@ -183,7 +158,10 @@ std::size_t TouchingCandidates(const KernelInput& in,
 }
 
 // The forces of the candidates TouchingCandidates lists; *visc and *fric are running sums.
-template <typename Law, typename TLaw, bool kFriction, bool kDamping, bool kRolling,
+// kSimd: one pass, the candidates four at a time through PairForcesAvx2 (simd_pair_kernel.h;
+// the caller has checked the CPU, simd.h), the last < 4 through the loop below; without the
+// list of touching candidates, which the vector kernel does not need (bench/README.md).
+template <typename Law, typename TLaw, bool kFriction, bool kDamping, bool kRolling, bool kSimd,
           typename Sink>
 void PairForcesChunk(const KernelInput& in,
                      ContactList* cl,
@@ -192,11 +170,20 @@ void PairForcesChunk(const KernelInput& in,
                      const Sink& sink,
                      double* visc_sum,
                      double* fric_sum) {
-  constexpr bool kList = kListTouchingFirst<Law>;
+  constexpr bool kList = kListTouchingFirst<Law> && !kSimd;
   std::uint32_t todo[kList ? kPairChunk : 1];
   const std::size_t n_todo =
       kList ? TouchingCandidates<kFriction, kRolling>(in, cl, begin, end, sink, todo)
             : end - begin;
+  std::size_t q_first = 0;  // the candidates [0, q_first) are done by the vector kernel
+#if RATCHET_HAVE_AVX2_KERNEL
+  if constexpr (kSimd && !kRolling) {
+    q_first = PairForcesAvx2<Law, TLaw, kFriction, kDamping>(in, cl, begin, n_todo, sink,
+                                                              visc_sum, fric_sum);
+  }
+#else
+  static_assert(!kSimd, "the AVX2 kernel is not built for this target");
+#endif
   // Everything in locals so that the compiler keeps pointers in registers (stores of doubles
   // through fx could otherwise be assumed to alias the KernelInput fields).
   const std::uint32_t* __restrict ci = cl->i.data();
@@ -222,7 +209,7 @@ void PairForcesChunk(const KernelInput& in,
   const double k_n = in.k_n, k_t = in.k_t, mu = in.mu, g_n = in.gamma_n, g_t = in.gamma_t;
   const bool tangential_damping = kDamping && g_t > 0.0;
   double visc = *visc_sum, fric = *fric_sum;
-  for (std::size_t q = 0; q < n_todo; ++q) {
+  for (std::size_t q = q_first; q < n_todo; ++q) {
     const std::size_t c = kList ? todo[q] : begin + q;
     const std::uint32_t i = ci[c], j = cj[c];
     const double dx = x[i] - x[j], dy = y[i] - y[j];
@@ -307,7 +294,7 @@ void PairForcesChunk(const KernelInput& in,
 // TouchingCandidates then the force of each listed one; else one). The energy terms are one running sum over the range, in list order,
 // then added to *out: the same additions as a single pass.
 template <typename Law, typename TLaw, bool kFriction, bool kDamping, bool kRolling = false,
-          typename Sink>
+          bool kSimd = false, typename Sink>
 void PairForces(const KernelInput& in,
                 ContactList* cl,
                 std::size_t begin,
@@ -316,7 +303,7 @@ void PairForces(const KernelInput& in,
                 KernelOutput* out) {
   double visc = 0.0, fric = 0.0;
   for (std::size_t c = begin; c < end; c += kPairChunk) {
-    PairForcesChunk<Law, TLaw, kFriction, kDamping, kRolling>(
+    PairForcesChunk<Law, TLaw, kFriction, kDamping, kRolling, kSimd>(
         in, cl, c, std::min(end, c + kPairChunk), sink, &visc, &fric);
   }
   out->viscous_power += visc;

@@ -11,6 +11,7 @@
 #include "dem/force_kernels.h"
 #include "dem/input_error.h"
 #include "dem/rolling_law.h"
+#include "dem/simd.h"
 #include "dem/spatial_sort.h"
 #include "dem/tangential_law.h"
 
@@ -140,7 +141,11 @@ World::World(const WorldDef& def,
   // damping.
   // Rolling resistance (rolling_law.h) adds one instantiation with friction, per damping flag.
   const ContactModel& c = def_.contact;
+  // The AVX2 pair kernel where the CPU has it (simd.h; not with rolling resistance): one more
+  // instantiation per flag pair.
   const bool fr = c.HasFriction(), dm = c.HasDamping();
+  simd_path_ = c.HasRolling() ? SimdPath::kScalar : SelectedSimdPath();
+  const bool simd = simd_path_ == SimdPath::kAvx2;
   pair_kernel_ = WithNormalLaw(c.normal_law, [&](auto law) {
     return WithTangentialLaw(c.tangential_law, [&](auto tlaw) {
       using L = decltype(law);
@@ -149,7 +154,12 @@ World::World(const WorldDef& def,
         return dm ? PairKernel{&PairKernelImpl<L, T, true, true, true>}
                   : PairKernel{&PairKernelImpl<L, T, true, false, true>};
       }
-      return internal::WithFlags(fr, dm, [](auto f, auto d) -> PairKernel {
+      return internal::WithFlags(fr, dm, [simd](auto f, auto d) -> PairKernel {
+#if RATCHET_HAVE_AVX2_KERNEL
+        if (simd) return &PairKernelImpl<L, T, decltype(f)::value, decltype(d)::value, false, true>;
+#else
+        (void)simd;
+#endif
         return &PairKernelImpl<L, T, decltype(f)::value, decltype(d)::value>;
       });
     });
@@ -208,17 +218,17 @@ internal::KernelInput MakeKernelInput(const WorldDef& def, Particles* p, const I
 }
 }  // namespace
 
-template <typename Law, typename TLaw, bool F, bool D, bool R>
+template <typename Law, typename TLaw, bool F, bool D, bool R, bool S>
 void World::PairKernelImpl(
     World* w, std::size_t begin, std::size_t end, bool to_slots, double* visc, double* fric) {
   const internal::KernelInput in = MakeKernelInput(w->def_, &w->particles_, w->integrator_);
   internal::KernelOutput out;
   if (to_slots) {
     const internal::SlotForces sink{&w->slots_};
-    internal::PairForces<Law, TLaw, F, D, R>(in, &w->pairs_, begin, end, sink, &out);
+    internal::PairForces<Law, TLaw, F, D, R, S>(in, &w->pairs_, begin, end, sink, &out);
   } else {
     const internal::ScatterForces sink{in.fx, in.fy, in.torque};
-    internal::PairForces<Law, TLaw, F, D, R>(in, &w->pairs_, begin, end, sink, &out);
+    internal::PairForces<Law, TLaw, F, D, R, S>(in, &w->pairs_, begin, end, sink, &out);
   }
   *visc = out.viscous_power;
   *fric = out.friction;

@@ -42,6 +42,7 @@
 #include "dem/integrator.h"
 #include "dem/neighbor_search.h"
 #include "dem/particles.h"
+#include "dem/simd.h"
 #include "dem/thread_team.h"
 #include "dem/vec2.h"
 #include "dem/walls.h"
@@ -181,6 +182,8 @@ class World {
   std::vector<ContactInfo> Contacts() const;
   const ContactList& pair_candidates() const { return pairs_; }
   std::int64_t neighbor_rebuilds() const { return neighbors_.rebuild_count(); }
+  // The pair kernel this World runs (simd.h): AVX2 or scalar, the same numbers either way.
+  SimdPath simd_path() const { return simd_path_; }
   // Memory held by the engine's arrays (disks, integrator, neighbour search, contact lists and
   // the threaded step's slots; capacities, not sizes) [bytes].
   std::size_t MemoryBytes() const;
@@ -234,10 +237,12 @@ class World {
                               double* visc, double* fric);
   using WallKernel = void (*)(World*, bool to_slots, double* visc, double* fric);
   PairKernel pair_kernel_ = nullptr;
+  SimdPath simd_path_ = SimdPath::kScalar;
   WallKernel wall_kernel_ = nullptr;
   // Law: a normal law of contact_law.h; TLaw: a tangential law of tangential_law.h; R: with
   // rolling resistance (rolling_law.h).
-  template <typename Law, typename TLaw, bool F, bool D, bool R = false>
+  // S: the AVX2 kernel (simd.h), chosen at construction.
+  template <typename Law, typename TLaw, bool F, bool D, bool R = false, bool S = false>
   static void PairKernelImpl(World* w, std::size_t begin, std::size_t end, bool to_slots,
                              double* visc, double* fric);
   template <typename TLaw, bool F, bool D, bool R = false>

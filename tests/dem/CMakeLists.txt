@@ -18,3 +18,4 @@ ratchet_add_test(NAME dem_threads_test SOURCES threads_test.cc LIBS dem LABELS u
 ratchet_add_test(NAME dem_spatial_sort_test SOURCES spatial_sort_test.cc LIBS dem LABELS unit)
 ratchet_add_test(NAME dem_rolling_law_test SOURCES rolling_law_test.cc LIBS dem
                  LABELS unit verification)
+ratchet_add_test(NAME dem_simd_test SOURCES simd_test.cc LIBS dem LABELS unit verification)

@@ -1,0 +1,179 @@
+// tests/dem/simd_test.cc
+// The AVX2 pair kernel (dem/simd_pair_kernel.h, issue 14) against the scalar one: a World that
+// runs it and one forced to the scalar kernel (ForceScalarKernels) end a run of busy steps in the
+// same state bit for bit (equal StateHash: one lane that computed one ulp differently anywhere
+// would change it), for both integrators, both normal laws, both tangential laws, with and
+// without friction and damping, one and two threads (the serial and the slot sinks), and
+// overlaps large enough to reach every tier of the area law's series and its closed form. Also:
+// RATCHET_SIMD=off selects the scalar kernel, an unknown value is refused, rolling resistance
+// keeps the scalar kernel.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+
+#include "dem/input_error.h"
+#include "dem/simd.h"
+#include "dem/world.h"
+#include "tests/dem/dem_test_util.h"
+
+namespace dem {
+namespace {
+
+using Scene = testing::MovingWallScene;
+
+// Restores the default kernel choice however a test ends.
+struct ScalarOff {
+  ~ScalarOff() { ForceScalarKernels(false); }
+};
+
+struct Run {
+  std::uint64_t hash;
+  SimdPath path;
+  std::size_t touching;
+  double max_overlap_ratio;  // max delta / min(R_i, R_j) over the pair contacts at the end
+  int sliding;
+};
+
+Run RunScene(const Scene& sc, bool scalar, int steps) {
+  ScalarOff restore;
+  ForceScalarKernels(scalar);
+  World w(sc.def, sc.s.particles, sc.s.walls);
+  w.SetExternalForce(7, {0.5, -0.2});
+  testing::DriveAtStress(&w, steps);
+  Run r{w.StateHash(), w.simd_path(), 0, 0.0, 0};
+  const std::vector<double>& radius = w.particles().radius;
+  for (const ContactInfo& c : w.Contacts()) {
+    if (c.with_wall) continue;
+    ++r.touching;
+    r.max_overlap_ratio =
+        std::max(r.max_overlap_ratio, c.overlap / std::min(radius[c.i], radius[c.j]));
+    r.sliding += c.sliding ? 1 : 0;
+  }
+  return r;
+}
+
+struct Case {
+  IntegratorType it;
+  NormalLaw law;
+  TangentialLaw tlaw;
+  bool friction, damping;
+  int threads;
+  double grow;  // radii x grow: 1.15 reaches the 6-, 9- and 14-term tiers, 1.3 the closed form
+};
+
+std::string Name(const Case& c) {
+  return std::string(ToString(c.it)) + "/" + std::string(ToString(c.law)) + "/" +
+         std::string(ToString(c.tlaw)) + (c.friction ? "/friction" : "/frictionless") +
+         (c.damping ? "/damped" : "/undamped") + "/" + std::to_string(c.threads) + " threads/x" +
+         std::to_string(c.grow);
+}
+
+Scene MakeScene(const Case& c) {
+  // > 512 disks and candidates: several blocks and chunks, tails of every length mod 4.
+  Scene sc = testing::MakeMovingWallScene(c.it, 700, 11, c.grow);
+  sc.def.contact.normal_law = c.law;
+  sc.def.contact.tangential_law = c.tlaw;
+  if (!c.friction) sc.def.contact.friction_coefficient = 0.0;
+  if (!c.damping) {
+    sc.def.contact.normal_damping = 0.0;
+    sc.def.contact.tangential_damping = 0.0;
+  }
+  sc.def.threads = c.threads;
+  return sc;
+}
+
+TEST(Simd, Avx2KernelIsBitIdenticalToTheScalarKernel) {
+  if (!CpuHasAvx2()) GTEST_SKIP() << "this CPU has no AVX2: only the scalar kernel runs";
+  const auto kG = IntegratorType::kGear5;
+  const auto kV = IntegratorType::kVelocityVerlet;
+  const auto kA = NormalLaw::kOverlapArea;
+  const auto kH = NormalLaw::kHooke;
+  const auto kCS = TangentialLaw::kCundallStrack;
+  const auto kPI = TangentialLaw::kPathIndependent;
+  const Case cases[] = {
+      {kG, kA, kCS, true, true, 1, 1.15},  {kG, kA, kCS, true, true, 1, 1.3},
+      {kV, kA, kCS, true, true, 1, 1.15},  {kV, kH, kCS, true, true, 1, 1.15},
+      {kG, kH, kCS, true, true, 1, 1.15},  {kG, kA, kCS, false, true, 1, 1.15},
+      {kV, kH, kCS, false, true, 1, 1.15}, {kG, kA, kCS, true, false, 1, 1.15},
+      {kV, kH, kCS, false, false, 1, 1.15}, {kG, kA, kPI, true, true, 1, 1.15},
+      {kV, kH, kPI, true, true, 1, 1.15},  {kG, kA, kCS, true, true, 2, 1.15},
+      {kV, kH, kCS, true, true, 2, 1.15},
+  };
+  for (const Case& c : cases) {
+    const Scene sc = MakeScene(c);
+    const Run vec = RunScene(sc, false, 300);
+    const Run sca = RunScene(sc, true, 300);
+    ASSERT_EQ(vec.path, SimdPath::kAvx2) << Name(c);
+    ASSERT_EQ(sca.path, SimdPath::kScalar) << Name(c);
+    EXPECT_EQ(vec.hash, sca.hash) << Name(c);
+    // The scene is busy: many contacts, some sliding (with friction), deep enough overlaps.
+    EXPECT_GT(sca.touching, 500u) << Name(c);
+    if (c.friction) EXPECT_GT(sca.sliding, 0) << Name(c);
+    // e = s / R ~ delta / (2 R): the 14-term tier starts at e = 2e-2, the closed form at 0.1.
+    EXPECT_GT(sca.max_overlap_ratio, c.grow > 1.2 ? 0.2 : 0.04) << Name(c);
+  }
+}
+
+// A run of the frictional Gear-5 area scene, once per kernel, differs from a run with one more
+// step (the hashes do see the state): the equality above is not vacuous.
+TEST(Simd, StateHashSeesOneStep) {
+  const Scene sc = MakeScene({IntegratorType::kGear5, NormalLaw::kOverlapArea,
+                              TangentialLaw::kCundallStrack, true, true, 1, 1.15});
+  EXPECT_NE(RunScene(sc, false, 300).hash, RunScene(sc, false, 301).hash);
+}
+
+class SimdEnv : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (const char* v = std::getenv("RATCHET_SIMD")) saved_ = v, had_ = true;
+  }
+  void TearDown() override {
+    if (had_) {
+      setenv("RATCHET_SIMD", saved_.c_str(), 1);
+    } else {
+      unsetenv("RATCHET_SIMD");
+    }
+  }
+  std::string saved_;
+  bool had_ = false;
+};
+
+TEST_F(SimdEnv, OffSelectsTheScalarKernelAndAutoTheCpus) {
+  setenv("RATCHET_SIMD", "off", 1);
+  EXPECT_EQ(SelectedSimdPath(), SimdPath::kScalar);
+  const SimdPath cpu = CpuHasAvx2() ? SimdPath::kAvx2 : SimdPath::kScalar;
+  setenv("RATCHET_SIMD", "auto", 1);
+  EXPECT_EQ(SelectedSimdPath(), cpu);
+  unsetenv("RATCHET_SIMD");
+  EXPECT_EQ(SelectedSimdPath(), cpu);
+  {
+    ScalarOff restore;
+    ForceScalarKernels(true);
+    EXPECT_EQ(SelectedSimdPath(), SimdPath::kScalar);
+  }
+  EXPECT_EQ(SelectedSimdPath(), cpu);
+}
+
+TEST_F(SimdEnv, AnUnknownValueIsRefusedNamingTheVariable) {
+  setenv("RATCHET_SIMD", "avx512", 1);
+  const Scene sc = testing::MakeMovingWallScene(IntegratorType::kGear5, 20, 3);
+  try {
+    World w(sc.def, sc.s.particles, sc.s.walls);
+    FAIL() << "RATCHET_SIMD=avx512 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("RATCHET_SIMD"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("avx512"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Simd, RollingResistanceRunsTheScalarKernel) {
+  Scene sc = testing::MakeMovingWallScene(IntegratorType::kGear5, 20, 3);
+  sc.def.contact.rolling_friction = 0.05;
+  World w(sc.def, sc.s.particles, sc.s.walls);
+  EXPECT_EQ(w.simd_path(), SimdPath::kScalar);
+}
+
+}  // namespace
+}  // namespace dem
