@@ -45,7 +45,9 @@
 #include <string>
 #include <vector>
 
+#include "dem/input_error.h"
 #include "dem/measurements.h"
+#include "dem/simd.h"
 #include "dem/world.h"
 
 namespace {
@@ -325,6 +327,12 @@ int main(int argc, char** argv) {
   }
   if (configs.empty()) {
     std::fprintf(stderr, "dem_bench: unknown config '%s' (see --help)\n", only_config.c_str());
+    return 2;
+  }
+  try {
+    (void)dem::SelectedSimdPath();  // refuses an unknown RATCHET_SIMD (dem/simd.h)
+  } catch (const dem::InputError& e) {
+    std::fprintf(stderr, "dem_bench: %s\n", e.what());
     return 2;
   }
   std::vector<std::string> dirs;
