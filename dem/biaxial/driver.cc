@@ -857,14 +857,15 @@ bool BiaxialTest::RunCyclic(const StageDef& s, BiaxialObserver* obs) {
   return true;
 }
 
-double BiaxialTest::StageDt() const {
+std::size_t BiaxialTest::StageIndex() const {
   const int last = static_cast<int>(def_.stages.size()) - 1;
-  return def_.StageDt(static_cast<std::size_t>(std::min(stage_, last)));
+  return static_cast<std::size_t>(std::min(stage_, last));
 }
 
+double BiaxialTest::StageDt() const { return def_.StageDt(StageIndex()); }
+
 void BiaxialTest::UseStageNumerics() {
-  const int last = static_cast<int>(def_.stages.size()) - 1;
-  world_->SetIntegrator(def_.StageIntegrator(static_cast<std::size_t>(std::min(stage_, last))));
+  world_->SetIntegrator(def_.StageIntegrator(StageIndex()));
   world_->SetTimeStep(StageDt() * t_s_);
 }
 
@@ -954,14 +955,10 @@ void BiaxialTest::RestoreImpl(std::istream& in, double saved_dt) {
     Get(in, &e.preparation_trials);
   }
   Get(in, acc_.get());
-  // The world was saved running the stage under way, at its dt (or at the writer's saved_dt),
-  // and with its wall motion.
-  if (saved_dt > 0) {
-    UseStageNumerics();  // the stage's integrator
-    world_->SetTimeStep(saved_dt * t_s_);
-  } else {
-    UseStageNumerics();
-  }
+  // The world was saved running the stage under way, with its integrator, at its dt (or at
+  // the writer's saved_dt), and with its wall motion.
+  UseStageNumerics();
+  if (saved_dt > 0) world_->SetTimeStep(saved_dt * t_s_);
   UseStageWalls();
   world_->Restore(in);
   UseStageNumerics();

@@ -175,6 +175,8 @@ class BiaxialTest {
   // The time step of the stage under way [t_s] (StageDef::dt or numerics.dt), and putting it
   // into the world.
   double StageDt() const;
+  // The stage under way (the last one once all are done): StageDt and the integrator read it.
+  std::size_t StageIndex() const;
   void UseStageNumerics();
   void RestoreImpl(std::istream& in, double saved_dt);  // saved_dt [t_s]; 0 = the stage's own
 

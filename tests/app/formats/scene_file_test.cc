@@ -314,9 +314,11 @@ std::set<std::string> SchemaLeaves() {
 TEST(SceneSchema, TheWriterWritesExactlyTheSchemasKeys) {
   std::set<std::string> written;
   LeafPaths(YAML::Load(ResolvedSceneYaml(EveryPart())), "", &written);
-  EXPECT_EQ(written, SchemaLeaves());
-  for (const std::string& k : SchemaLeaves()) EXPECT_TRUE(written.count(k)) << "not written: " << k;
-  for (const std::string& k : written) EXPECT_TRUE(SchemaLeaves().count(k)) << "not in the schema: " << k;
+  const std::set<std::string> schema = SchemaLeaves();
+  EXPECT_EQ(written, schema);
+  // The difference by name (EXPECT_EQ prints only the first 32 elements of each set).
+  for (const std::string& k : schema) EXPECT_TRUE(written.count(k)) << "not written: " << k;
+  for (const std::string& k : written) EXPECT_TRUE(schema.count(k)) << "not in the schema: " << k;
   // The default scene writes a subset (no particle file, no preparation).
   std::set<std::string> plain;
   LeafPaths(YAML::Load(ResolvedSceneYaml(biaxial::DefaultBiaxial())), "", &plain);
