@@ -43,7 +43,19 @@ std::vector<const std::vector<double>*> Integrator::StateArrays() const {
 
 namespace {
 
+// The four loops below are element by element (no sum across disks), so any vector width gives
+// every disk the same IEEE operations in the same order: GCC builds them for AVX-512, AVX2 and
+// the baseline and picks one per CPU at load time (target_clones), bit-identical to each other
+// (-ffp-contract=off on dem/: no FMA). Gear-5's 18 arrays made its predictor and corrector ~17 %
+// of a step at N = 4000 (bench/README.md, "Integrator loops").
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define RATCHET_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define RATCHET_VECTOR_CLONES
+#endif
+
 // Gear predictor on one DOF array: Taylor series to fifth order (unscaled derivatives).
+RATCHET_VECTOR_CLONES
 void GearPredict(double dt,
                  std::size_t n,
                  double* __restrict q,
@@ -66,6 +78,7 @@ void GearPredict(double dt,
 }
 
 // Gear corrector: r_k += c_k (dt^2/2) da with r_k = dt^k x^(k) / k!.
+RATCHET_VECTOR_CLONES
 void GearCorrect(const double* cc,
                  double dt,
                  std::size_t n,
@@ -91,6 +104,7 @@ void GearCorrect(const double* cc,
   }
 }
 
+RATCHET_VECTOR_CLONES
 void VerletPredict(double dt,
                    std::size_t n,
                    double* __restrict q,
@@ -106,6 +120,7 @@ void VerletPredict(double dt,
   }
 }
 
+RATCHET_VECTOR_CLONES
 void VerletCorrect(double dt,
                    std::size_t n,
                    const double* __restrict force,

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "dem/stability.h"
 #include "dem/world.h"
@@ -215,6 +216,50 @@ TEST(Stability, CriticalOmegaDtOfEachIntegrator) {
     // Gear-5's growth starts slowly past the limit (x1.5 per 1e5 steps at 1.2 x), hence 1.4 x.
     // Growth saturates once the amplitude exceeds the preload (a wall contact opens, E/E0 = 4).
     EXPECT_GT(max_energy(1.4 * critical), 3.0) << ToString(it);
+  }
+}
+
+// The predictor and corrector loops run in the widest vector form the CPU has (integrator.cc,
+// target_clones). They go disk by disk, so a disk must get the same bits whether it is one of a
+// long vector-processed range or integrated alone (a range of one runs the scalar remainder).
+// 1003 disks: the ranges have vector bodies and remainders of every width.
+TEST(VectorLoops, ADiskGetsTheSameBitsInALongRangeAsAlone) {
+  for (IntegratorType type : {IntegratorType::kGear5, IntegratorType::kVelocityVerlet}) {
+    constexpr std::size_t n = 1003;
+    constexpr double dt = 0.013;
+    std::uint64_t s = 0x2545f4914f6cdd1dull;
+    const auto uniform = [&s] {  // SplitMix64 on [-1, 1)
+      std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+      return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-52 - 1.0;
+    };
+    Particles p;
+    for (auto* a : {&p.x, &p.y, &p.angle, &p.vx, &p.vy, &p.omega, &p.fx, &p.fy, &p.torque,
+                    &p.inv_mass, &p.inv_inertia}) {
+      a->resize(n);
+      for (double& v : *a) v = uniform();
+    }
+    Integrator range;
+    range.Init(type, 3.0 / 16.0, n);
+    for (auto* a : range.StateArrays()) {
+      for (double& v : *a) v = uniform();
+    }
+    Integrator alone = range;
+    Particles q = p;
+    range.PredictDisks(dt, &p, 0, n);
+    range.CorrectDisks(dt, &p, 0, n);
+    for (std::size_t k = 0; k < n; ++k) alone.PredictDisks(dt, &q, k, k + 1);
+    for (std::size_t k = 0; k < n; ++k) alone.CorrectDisks(dt, &q, k, k + 1);
+    const auto same = [](const std::vector<double>& a, const std::vector<double>& b) {
+      return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+    };
+    EXPECT_TRUE(same(p.x, q.x) && same(p.y, q.y) && same(p.angle, q.angle));
+    EXPECT_TRUE(same(p.vx, q.vx) && same(p.vy, q.vy) && same(p.omega, q.omega));
+    const auto ra = range.StateArrays(), aa = alone.StateArrays();
+    for (std::size_t i = 0; i < ra.size(); ++i) {
+      EXPECT_TRUE(same(*ra[i], *aa[i])) << "integrator state array " << i;
+    }
   }
 }
 
