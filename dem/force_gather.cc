@@ -35,10 +35,8 @@ void ForceGather::Build(const ContactList& pairs,
   }
   Blocks(pairs.i, n, &i_begin, &i_end);
   Blocks(walls.i, n, &w_begin, &w_end);
-  for (auto* v : {&slots->fx, &slots->fy, &slots->torque_i, &slots->torque_j}) v->assign(nc, 0.0);
-  for (auto* v : {&slots->wall_fx, &slots->wall_fy, &slots->wall_torque}) {
-    v->assign(walls.size(), 0.0);
-  }
+  slots->pair.assign(nc, PairSlot{0.0, 0.0, 0.0, 0.0});
+  slots->wall.assign(walls.size(), WallSlot{0.0, 0.0, 0.0});
   stale = false;
 }
 

@@ -20,12 +20,21 @@
 
 namespace dem::internal {
 
+// One pair contact's slot: force f_c on disk i [N] (disk j receives -f_c), and the torque terms
+// l_i f_t, l_j f_t subtracted from disks i and j [N m] (Eq. 10). The four side by side: the
+// kernel writes a contact's slot with one store and the sums read it from one cache line (four
+// separate arrays cost the per-disk sums three lines per contact); aligned, a slot never straddles two.
+struct alignas(32) PairSlot {
+  double fx, fy, torque_i, torque_j;
+};
+// One disk-wall contact's slot: force on the disk [N] and the torque term gap f_t, subtracted
+// [N m].
+struct WallSlot {
+  double fx, fy, torque;
+};
 struct ForceSlots {
-  // Pair contact c: force f_c on disk i [N] (disk j receives -f_c), and the torque terms
-  // l_i f_t, l_j f_t subtracted from disks i and j [N m] (Eq. 10).
-  std::vector<double> fx, fy, torque_i, torque_j;
-  // Disk-wall contact c: force on the disk [N] and the torque term gap f_t, subtracted [N m].
-  std::vector<double> wall_fx, wall_fy, wall_torque;
+  std::vector<PairSlot> pair;  // by pair contact
+  std::vector<WallSlot> wall;  // by disk-wall contact
 };
 
 // Which contacts each disk slot sums, and in which order (rebuilt with the contact lists).
@@ -52,23 +61,25 @@ inline void SumContactForces(const ForceGather& g,
                              double* fy,
                              double* torque) {
   double f_x = *fx, f_y = *fy, t = *torque;
-  const double* __restrict sx = s.fx.data();
-  const double* __restrict sy = s.fy.data();
+  const PairSlot* __restrict ps = s.pair.data();
   for (std::uint32_t q = g.j_start[k]; q < g.j_start[k + 1]; ++q) {
-    const std::uint32_t c = g.j_items[q];
-    f_x -= sx[c];
-    f_y -= sy[c];
-    t -= s.torque_j[c];
+    const PairSlot& c = ps[g.j_items[q]];
+    f_x -= c.fx;
+    f_y -= c.fy;
+    t -= c.torque_j;
   }
-  for (std::uint32_t c = g.i_begin[k]; c < g.i_end[k]; ++c) {
-    f_x += sx[c];
-    f_y += sy[c];
-    t -= s.torque_i[c];
+  for (std::uint32_t q = g.i_begin[k]; q < g.i_end[k]; ++q) {
+    const PairSlot& c = ps[q];
+    f_x += c.fx;
+    f_y += c.fy;
+    t -= c.torque_i;
   }
-  for (std::uint32_t c = g.w_begin[k]; c < g.w_end[k]; ++c) {
-    f_x += s.wall_fx[c];
-    f_y += s.wall_fy[c];
-    t -= s.wall_torque[c];
+  const WallSlot* __restrict ws = s.wall.data();
+  for (std::uint32_t q = g.w_begin[k]; q < g.w_end[k]; ++q) {
+    const WallSlot& c = ws[q];
+    f_x += c.fx;
+    f_y += c.fy;
+    t -= c.torque;
   }
   *fx = f_x;
   *fy = f_y;

@@ -80,16 +80,11 @@ struct SlotForces {
   ForceSlots* slots;
   void Pair(std::size_t c, std::uint32_t, std::uint32_t, double f_x, double f_y, double t_i,
             double t_j, bool) const {
-    slots->fx[c] = f_x;
-    slots->fy[c] = f_y;
-    slots->torque_i[c] = t_i;
-    slots->torque_j[c] = t_j;
+    slots->pair[c] = PairSlot{f_x, f_y, t_i, t_j};
   }
   void Open(std::size_t c) const { Pair(c, 0, 0, 0.0, 0.0, 0.0, 0.0, false); }
   void Wall(std::size_t c, std::uint32_t, double f_x, double f_y, double t, bool) const {
-    slots->wall_fx[c] = f_x;
-    slots->wall_fy[c] = f_y;
-    slots->wall_torque[c] = t;
+    slots->wall[c] = WallSlot{f_x, f_y, t};
   }
   void OpenWall(std::size_t c) const { Wall(c, 0, 0.0, 0.0, 0.0, false); }
 };

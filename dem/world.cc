@@ -766,8 +766,7 @@ std::size_t World::MemoryBytes() const {
   for (const auto* a : integrator_.StateArrays()) b += Capacities(*a);
   b += neighbors_.Bytes() + ListBytes(pairs_) + ListBytes(wall_contacts_);
   b += Capacities(x_old_, y_old_, block_visc_, block_fric_, block_drag_, member_max2_);
-  b += Capacities(slots_.fx, slots_.fy, slots_.torque_i, slots_.torque_j, slots_.wall_fx,
-                  slots_.wall_fy, slots_.wall_torque);
+  b += Capacities(slots_.pair, slots_.wall);
   return b + gather_.Bytes();
 }
 
