@@ -33,6 +33,20 @@ run() {
 scrub() {
   case "$1" in
     *.png) cat "$1" ;;
+    # A run checkpoint (a shared compression's .bin): its header holds the run's wall time so
+    # far (app/run/checkpoint_file.cc: magic, u32 format, u64 scene hash, u64 timeseries bytes,
+    # f64 wall time, ...) and the file ends with a CRC-32 over it: both are blanked.
+    *.bin) python3 - "$1" <<'PY'
+import sys
+data = bytearray(open(sys.argv[1], "rb").read())
+magic = b"ratchet-run-checkpoint\n"
+if data.startswith(magic) and len(data) >= len(magic) + 28 + 4:
+    wall = len(magic) + 4 + 8 + 8
+    data[wall:wall + 8] = bytes(8)
+    data[-4:] = bytes(4)
+sys.stdout.buffer.write(bytes(data))
+PY
+    ;;
     *) python3 - "$1" "$2" "$here" <<'PY'
 import csv, io, re, sys
 path, root, here = sys.argv[1:4]
