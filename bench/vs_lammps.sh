@@ -7,7 +7,10 @@
 # Env: NS="400 4000" (N = 40000 too when its packing is in $RATCHET_BENCH_DATA), NSTEPS=20000,
 #      CONFIGS="" (all eight; or e.g. "verlet-hooke-friction gear5-area-friction"),
 #      THREADS=1, BENCH=./build/bench/dem_bench, PEERS=<repo>/../shared/peers/lammps,
-#      BENCH_ARGS="" (more dem_bench options, e.g. "--sort")
+#      BENCH_ARGS="" (more dem_bench options, e.g. "--sort"),
+#      ROUNDS=3 (LAMMPS, ours, LAMMPS repeated: each program's best round is compared, since
+#      these machines run a fixed loop at either of two speeds about 2x apart, run by run;
+#      the min-max of the rounds is printed beside it, bench/README.md)
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
 BENCH=${BENCH:-$here/build/bench/dem_bench}
@@ -17,6 +20,7 @@ NS=${NS:-"400 4000"}
 NSTEPS=${NSTEPS:-20000}
 CONFIGS=${CONFIGS:-""}
 THREADS=${THREADS:-1}
+ROUNDS=${ROUNDS:-3}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
 
 have_lammps=1
@@ -44,36 +48,47 @@ lammps_rate() {
     END {if (t > 0) {c = (c > 0 ? c : 100); printf "%.4g %.4g\n", n * s / t, n * s / t / (c / 100)}}' "$log"
 }
 
-printf "%-28s %7s %12s %12s %12s %12s %9s %9s\n" config N ours_wall ours_cpu lammps_wall \
-  lammps_cpu ratio_wall ratio_cpu
+printf "%-28s %7s %12s %12s %12s %12s %9s %9s  %s\n" config N ours_wall ours_cpu lammps_wall \
+  lammps_cpu ratio_wall ratio_cpu "rounds: ours_cpu min-max, lammps_cpu min-max"
 for n in $NS; do
   if [ $have_lammps = 1 ] && [ ! -f "$work/data/pack_$n.data" ]; then
     echo "note: N = $n: no pack_$n.data (make it with in.pack.lmp, bench/README.md): skipped"
     continue
   fi
-  l1="" l2=""
-  [ $have_lammps = 1 ] && l1=$(lammps_rate "$n" before)
   args=(--n "$n" --steps "$NSTEPS" --threads "$THREADS")
   [ -n "${BENCH_ARGS:-}" ] && read -r -a extra <<< "$BENCH_ARGS" && args+=("${extra[@]}")
   [ $have_lammps = 1 ] && args+=(--data-dir "$work/data")
-  out=$(mktemp -p "$work")
-  if [ -z "$CONFIGS" ]; then
-    "$BENCH" "${args[@]}" > "$out" 2> "$out.err"
-  else
-    for c in $CONFIGS; do "$BENCH" "${args[@]}" --config "$c" >> "$out" 2>> "$out.err"; done
-  fi
-  [ $have_lammps = 1 ] && l2=$(lammps_rate "$n" after)
-  # LAMMPS: the mean of the runs before and after ours.
-  read -r lw lc <<< "$(printf "%s\n%s\n" "$l1" "$l2" | awk 'NF == 2 {w += $1; c += $2; k++}
-    END {if (k) printf "%.4g %.4g\n", w / k, c / k}')"
-  # Ours: the wall rate from stdout, the per-CPU-second rate from stderr, line by line.
-  paste -d' ' <(grep '^config=' "$out") <(grep 'particle-steps per cpu s' "$out.err") |
-    awk -v n="$n" -v lw="${lw:-}" -v lc="${lc:-}" '{
-      split($1, c, "="); split($4, w, "=");
-      match($0, /\([0-9.e+-]+ particle-steps per cpu s\)/);
-      cpu = substr($0, RSTART + 1, RLENGTH - 1); split(cpu, cc, " ");
-      if (lw != "") printf "%-28s %7s %12s %12s %12s %12s %8.2fx %8.2fx\n", c[2], n, w[2], cc[1], lw, lc, w[2] / lw, cc[1] / lc;
-      else printf "%-28s %7s %12s %12s %12s %12s %9s %9s\n", c[2], n, w[2], cc[1], "-", "-", "-", "-";
-    }'
+  ours="$work/ours_$n" peer="$work/lammps_$n"
+  : > "$ours"
+  : > "$peer"
+  # Each round: LAMMPS, ours (every config), and LAMMPS again after the last round.
+  [ $have_lammps = 1 ] && lammps_rate "$n" r0 >> "$peer"
+  for r in $(seq "$ROUNDS"); do
+    out=$(mktemp -p "$work")
+    if [ -z "$CONFIGS" ]; then
+      "$BENCH" "${args[@]}" > "$out" 2> "$out.err"
+    else
+      for c in $CONFIGS; do "$BENCH" "${args[@]}" --config "$c" >> "$out" 2>> "$out.err"; done
+    fi
+    # Ours: config, wall rate (stdout), per-CPU-second rate (stderr), line by line.
+    paste -d' ' <(grep '^config=' "$out") <(grep 'particle-steps per cpu s' "$out.err") |
+      awk '{split($1, c, "="); split($4, w, "=");
+            match($0, /\([0-9.e+-]+ particle-steps per cpu s\)/);
+            cpu = substr($0, RSTART + 1, RLENGTH - 1); split(cpu, cc, " ");
+            print c[2], w[2], cc[1]}' >> "$ours"
+    [ $have_lammps = 1 ] && lammps_rate "$n" "r$r" >> "$peer"
+  done
+  # The best round of each program (the fastest wall rate; its per-CPU rate likewise).
+  read -r lw lc lcmin lcmax <<< "$(awk 'NF == 2 {if ($1 > w) w = $1; if ($2 > c) c = $2;
+      if (mn == "" || $2 < mn) mn = $2; if ($2 > mx) mx = $2}
+    END {if (w > 0) printf "%.4g %.4g %.3g %.3g\n", w, c, mn, mx}' "$peer")"
+  awk -v n="$n" -v lw="${lw:-}" -v lc="${lc:-}" -v lr="${lcmin:-}-${lcmax:-}" '
+    {if (!($1 in w)) order[++k] = $1;
+     if ($2 > w[$1]) w[$1] = $2; if ($3 > c[$1]) c[$1] = $3;
+     if (!($1 in mn) || $3 < mn[$1]) mn[$1] = $3; if ($3 > mx[$1]) mx[$1] = $3}
+    END {for (i = 1; i <= k; ++i) {x = order[i];
+      range = sprintf("%.3g-%.3g", mn[x], mx[x]);
+      if (lw != "") printf "%-28s %7s %12.4g %12.4g %12s %12s %8.2fx %8.2fx  %s, %s\n", x, n, w[x], c[x], lw, lc, w[x] / lw, c[x] / lc, range, lr;
+      else printf "%-28s %7s %12.4g %12.4g %12s %12s %9s %9s  %s\n", x, n, w[x], c[x], "-", "-", "-", "-", range}}' "$ours"
 done
-echo "load average: $(cut -d' ' -f1-3 /proc/loadavg); threads=$THREADS, $NSTEPS timed steps"
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg); threads=$THREADS, $NSTEPS timed steps, best of $ROUNDS rounds"
