@@ -4,10 +4,13 @@
 # ours / LAMMPS, wall clock and per CPU second (bench/README.md). Without `lmp` on the PATH or
 # without the peer folder, the LAMMPS columns are skipped with a note and dem_bench runs alone.
 #
-# Env: NS="400 4000" (N = 40000 too when its packing is in $RATCHET_BENCH_DATA), NSTEPS=20000,
+# Env: NS="400 4000" (N = 40000 too when its packing is in $RATCHET_BENCH_DATA),
+#      NSTEPS=auto (1.6e7 / N steps per run, at least 200: the same particle-steps at every N;
+#      or a number for every N),
 #      CONFIGS="" (all eight; or e.g. "verlet-hooke-friction gear5-area-friction"),
 #      THREADS=1, BENCH=./build/bench/dem_bench, PEERS=<repo>/../shared/peers/lammps,
-#      BENCH_ARGS="" (more dem_bench options, e.g. "--sort"),
+#      BENCH_ARGS="--sort" (dem_bench options; --sort re-sorts the disks by cell at rebuilds, as
+#      LAMMPS sorts its atoms by default, atom_modify sort; BENCH_ARGS="" turns it off),
 #      ROUNDS=3 (LAMMPS, ours, LAMMPS repeated: each program's best round is compared, since
 #      these machines run a fixed loop at either of two speeds about 2x apart, run by run;
 #      the min-max of the rounds is printed beside it, bench/README.md)
@@ -17,7 +20,11 @@ BENCH=${BENCH:-$here/build/bench/dem_bench}
 PEERS=${PEERS:-$here/../shared/peers/lammps}
 [ -d "$PEERS" ] || PEERS=/work/shared/peers/lammps
 NS=${NS:-"400 4000"}
-NSTEPS=${NSTEPS:-20000}
+NSTEPS=${NSTEPS:-auto}
+BENCH_ARGS=${BENCH_ARGS---sort}
+steps_for() {  # the steps of one run at N = $1
+  if [ "$NSTEPS" = auto ]; then echo $(( 16000000 / $1 > 200 ? 16000000 / $1 : 200 )); else echo "$NSTEPS"; fi
+}
 CONFIGS=${CONFIGS:-""}
 THREADS=${THREADS:-1}
 ROUNDS=${ROUNDS:-3}
@@ -40,9 +47,10 @@ fi
 
 # One LAMMPS run: prints "<particle-steps per s wall> <per CPU s>" or nothing.
 lammps_rate() {
-  local n=$1 tag=$2 log
+  local n=$1 tag=$2 log steps
+  steps=$(steps_for "$n")
   log="$work/logs/bench_${n}_$tag.log"
-  (cd "$work" && lmp -in in.bench.lmp -var N "$n" -var nsteps "$NSTEPS" -log "$log" -echo none \
+  (cd "$work" && lmp -in in.bench.lmp -var N "$n" -var nsteps "$steps" -log "$log" -echo none \
       > /dev/null 2>&1) || return 0
   awk -v n="$n" '/^Loop time of/ {t = $4; s = $9} /% CPU use/ {c = $1}
     END {if (t > 0) {c = (c > 0 ? c : 100); printf "%.4g %.4g\n", n * s / t, n * s / t / (c / 100)}}' "$log"
@@ -55,7 +63,7 @@ for n in $NS; do
     echo "note: N = $n: no pack_$n.data (make it with in.pack.lmp, bench/README.md): skipped"
     continue
   fi
-  args=(--n "$n" --steps "$NSTEPS" --threads "$THREADS")
+  args=(--n "$n" --steps "$(steps_for "$n")" --threads "$THREADS")
   [ -n "${BENCH_ARGS:-}" ] && read -r -a extra <<< "$BENCH_ARGS" && args+=("${extra[@]}")
   [ $have_lammps = 1 ] && args+=(--data-dir "$work/data")
   ours="$work/ours_$n" peer="$work/lammps_$n"
@@ -91,4 +99,4 @@ for n in $NS; do
       if (lw != "") printf "%-28s %7s %12.4g %12.4g %12s %12s %8.2fx %8.2fx  %s, %s\n", x, n, w[x], c[x], lw, lc, w[x] / lw, c[x] / lc, range, lr;
       else printf "%-28s %7s %12.4g %12.4g %12s %12s %9s %9s  %s\n", x, n, w[x], c[x], "-", "-", "-", "-", range}}' "$ours"
 done
-echo "load average: $(cut -d' ' -f1-3 /proc/loadavg); threads=$THREADS, $NSTEPS timed steps, best of $ROUNDS rounds"
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg); threads=$THREADS, NSTEPS=$NSTEPS timed steps, dem_bench ${BENCH_ARGS:-(no options)}, best of $ROUNDS rounds"
