@@ -31,10 +31,13 @@ namespace {
 namespace fs = std::filesystem;
 using models::kNaN;
 
-// Cost model of a run before it has run [s per particle-step]: Gear-5, overlap-area law and
-// friction at N = 400 on these 2-core machines, one run per core (bench/README.md; measured
-// 0.45 us with the machine shared). Replaced by the measured figure once runs have finished.
-constexpr double kSecondsPerParticleStep = 5e-7;
+// Cost model of a run before it has run [CPU s per particle-step]: Gear-5, overlap-area law and
+// friction at N = 400 on these 2-core machines, one run per core, beside other work: 1.7e-7
+// measured with the scalar kernel (a 300-cycle fig7 run, 1226 s), 1.2e-7 with the AVX2 kernel
+// (a 1000-cycle tangential-law member, 2802 s with three studies on the two cores),
+// docs/reproduction.md. Rounded up, so that a budget is not overspent on a busy machine. (Before
+// the ninth session 5e-7, which asked for 3-5 times the CPU-hours a sweep takes.)
+constexpr double kSecondsPerParticleStep = 2e-7;
 // A compression to equilibrium takes about this long [t_s] (the Fig. 7-15 scenes: 4000-6000).
 constexpr double kCompressionTime = 6000.0;
 
