@@ -157,6 +157,20 @@ void WritesTheErrorOfEveryResultBesideItsStatisticalError(const Study& s) {
   EXPECT_EQ(compression("dt-gear5-0.2"), base);
   // The dt rungs are the fractions of the stability limit, in the cyclic stage.
   const biaxial::BiaxialDef scene = ReadScene(s.scene);
+  // index.csv has the study's knobs as its axes: the compression's numerics, and the cyclic
+  // stage's period, dt and integrator, each as the member ran it (StudySweep).
+  const rio::CsvTable index = rio::ReadCsv(s.dir + "/index.csv");
+  ASSERT_EQ(index.rows.size(), 7u);
+  for (std::size_t r = 0; r < index.rows.size(); ++r) {
+    const std::string& id = Text(index, r, "id");
+    const biaxial::BiaxialDef ran = ReadScene(s.dir + "/members/" + id + "/scene.resolved.yaml");
+    EXPECT_EQ(Text(index, r, "numerics.integrator"), "gear5") << id;
+    EXPECT_EQ(Text(index, r, "loading.stages[1].integrator"), "gear5") << id;
+    EXPECT_EQ(Cell(index, r, "numerics.dt"), ran.numerics.dt) << id;
+    EXPECT_EQ(Cell(index, r, "loading.stages[1].dt"), ran.StageDt(1)) << id;
+    EXPECT_EQ(Cell(index, r, "loading.stages[1].period"), ran.stages[1].period) << id;
+    EXPECT_EQ(Cell(index, r, "sample.particles"), ran.sample.particles) << id;
+  }
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     if (Text(t, r, "knob") == "dt") {
       EXPECT_DOUBLE_EQ(Cell(t, r, "dt"), Cell(t, r, "setting") * scene.DtLimit());
