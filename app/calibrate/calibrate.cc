@@ -1,10 +1,14 @@
 #include "app/calibrate/calibrate.h"
 
+#include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <string_view>
 
 #include "app/calibrate/fitted.h"
 #include "app/calibrate/polynomial.h"
@@ -116,13 +120,7 @@ Fitted Fit(const CalibrateOptions& a, bool runs) {
 material::Provenance ProvenanceOf(const CalibrateOptions& a) {
   material::Provenance prov;
   prov.version = Version();
-  prov.command = "ratchet calibrate";
-  for (const std::string& in : a.inputs) prov.command += " " + in;
-  prov.command += " --model " + a.model;
-  if (!a.space.empty()) prov.command += " --space " + a.space;
-  if (!a.units.empty()) prov.command += " --units " + a.units;
-  if (a.force) prov.command += " --force";
-  prov.command += " --out " + a.out;
+  prov.command = CalibrateCommandLine(a);
   prov.inputs = a.inputs;
   prov.created = UtcNow();
   return prov;
@@ -213,6 +211,61 @@ void Calibrate(const CalibrateOptions& given) {
   const material::ModelEntry entry = WriteEntry(a, f);
   const std::string png = WritePlots(a, f);
   if (!a.quiet) Report(a, f, entry, png);
+}
+
+namespace {
+// One shell word: as it is when it needs no quoting, else in single quotes.
+std::string ShellWord(const std::string& w) {
+  const bool plain = !w.empty() && std::all_of(w.begin(), w.end(), [](unsigned char c) {
+    return std::isalnum(c) || std::string_view("_./:=,+-").find(static_cast<char>(c)) !=
+                                  std::string_view::npos;
+  });
+  if (plain) return w;
+  std::string q = "'";
+  for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+// The shortest text that reads back as x.
+std::string ExactNumber(double x) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+}  // namespace
+
+std::string CalibrateCommandLine(const CalibrateOptions& a) {
+  const CalibrateOptions d;  // the defaults
+  std::string c = "ratchet calibrate";
+  const auto word = [&c](const std::string& w) { c += " " + ShellWord(w); };
+  const auto option = [&](const char* flag, const std::string& v) {
+    c += std::string(" ") + flag;
+    word(v);
+  };
+  const auto list = [](const auto& items, const auto& text) {
+    std::string s;
+    for (const auto& x : items) s += (s.empty() ? "" : ",") + text(x);
+    return s;
+  };
+  for (const std::string& in : a.inputs) word(in);
+  option("--model", a.model);
+  if (!a.space.empty()) option("--space", a.space);
+  if (!a.units.empty()) option("--units", a.units);
+  if (!a.delimiter.empty()) option("--delimiter", a.delimiter);
+  if (!a.decimal.empty()) option("--decimal", a.decimal);
+  if (a.loss != d.loss) option("--loss", a.loss);
+  if (a.loss_scale != d.loss_scale) option("--loss-scale", ExactNumber(a.loss_scale));
+  if (!a.name.empty()) option("--name", a.name);
+  if (!a.include_regimes.empty()) {
+    option("--include-regimes", list(a.include_regimes, [](const std::string& r) { return r; }));
+  }
+  if (a.pool_trend) c += " --pool-trend";
+  if (a.shakedown_rate) option("--shakedown-rate", ExactNumber(*a.shakedown_rate));
+  if (!a.result.empty()) option("--result", a.result);
+  if (!a.factor.empty()) option("--factor", a.factor);
+  if (!a.factor_range.empty()) option("--factor-range", list(a.factor_range, ExactNumber));
+  if (a.force) c += " --force";
+  option("--out", a.out);
+  return c;
 }
 
 }  // namespace app

@@ -9,9 +9,17 @@
 // Bad input throws rio::InputError naming file, line and key.
 #pragma once
 
+#include <string>
+
 #include "app/calibrate/options.h"
 
 namespace app {
+
+// The command line that repeats this fit, as the material file's provenance records it: the
+// inputs and every option that is not at its default, numbers in their shortest exact form, an
+// argument with a character outside [A-Za-z0-9_./:=,+-] in single quotes. (--quiet is left out:
+// it changes nothing written.)
+std::string CalibrateCommandLine(const CalibrateOptions& options);
 
 // Runs the job: refuses --out over an input, holds the material file's lock while it reads,
 // adds or replaces this model and writes it back, writes the plots, reports on stdout.

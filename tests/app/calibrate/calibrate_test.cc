@@ -199,4 +199,36 @@ TEST(WithOrigin, NamesTheFileAndLineOfTheRefusedPoint) {
   EXPECT_EQ(app::WithOrigin("too few points", origins), "too few points");
 }
 
+// The provenance's command line repeats the fit: every option away from its default is in it,
+// numbers exactly, and a word the shell would split or expand is quoted.
+TEST(CalibrateCommandLine, NamesEveryOptionThatIsNotAtItsDefault) {
+  app::CalibrateOptions a;
+  a.inputs = {"runs/m0000", "my runs/m0001"};
+  a.model = "run-law";
+  a.out = "rate.yaml";
+  EXPECT_EQ(app::CalibrateCommandLine(a),
+            "ratchet calibrate runs/m0000 'my runs/m0001' --model run-law --out rate.yaml");
+  a.space = "linear";
+  a.units = "kPa";
+  a.delimiter = ";";
+  a.decimal = ",";
+  a.loss = "huber";
+  a.loss_scale = 0.1;
+  a.name = "base's";
+  a.include_regimes = {"decaying", "undetermined"};
+  a.pool_trend = true;
+  a.shakedown_rate = 0.0;
+  a.result = "strain_rate";
+  a.factor = "dsigma";
+  a.factor_range = {0.05, 1.0 / 3.0};
+  a.force = true;
+  a.quiet = true;
+  EXPECT_EQ(app::CalibrateCommandLine(a),
+            "ratchet calibrate runs/m0000 'my runs/m0001' --model run-law --space linear "
+            "--units kPa --delimiter ';' --decimal , --loss huber --loss-scale 0.1 "
+            "--name 'base'\\''s' --include-regimes decaying,undetermined --pool-trend "
+            "--shakedown-rate 0 --result strain_rate --factor dsigma "
+            "--factor-range 0.05,0.3333333333333333 --force --out rate.yaml");
+}
+
 }  // namespace
