@@ -1,6 +1,8 @@
 #include "app/calibrate/run_law_model.h"
 
 #include <cmath>
+#include <string>
+#include <utility>
 #include <iostream>
 
 #include "app/calibrate/run_laws.h"
@@ -54,9 +56,11 @@ void AddPlot(const CalibrateOptions& a, const RunLawFit& law, Fitted* f) {
     fitted.x.push_back(x);
     fitted.y.push_back(f->fit.parameters[0] * std::pow(x, f->fit.parameters[1]));
   }
-  f->plot.title = a.result + " against " + a.factor + ": power law";
-  f->plot.x_label = a.factor;
-  f->plot.y_label = a.result;
+  const auto [result_word, result_axis] = RunNamePlotLabel(a.result);
+  const auto [factor_word, factor_axis] = RunNamePlotLabel(a.factor);
+  f->plot.title = result_word + " against " + factor_word + ": power law";
+  f->plot.x_label = factor_axis;
+  f->plot.y_label = result_axis;
   f->plot.log_x = f->plot.log_y = true;
   f->plot.series = {data, fitted};
 }

@@ -318,4 +318,26 @@ RunLawFit FitRunLaw(const std::vector<std::string>& run_dirs,
   return out;
 }
 
+std::pair<std::string, std::string> RunNamePlotLabel(const std::string& key) {
+  static const std::pair<const char*, std::pair<const char*, const char*>> kNames[] = {
+      {"strain_rate", {"strain rate", "strain rate [1/cycle]"}},
+      {"M_R", {"M_R", "M_R [P0]"}},
+      {"M_R_kPa", {"M_R", "M_R [kPa]"}},
+      {"zeta", {"ζ", "ζ"}},
+      {"A_H", {"A_H", "A_H (loop area / P0)"}},
+      {"B_L", {"B_L", "B_L"}},
+      {"B_U", {"B_U", "B_U"}},
+      {"dsigma", {"Δσ", "Δσ [P0]"}},
+      {"P0_over_kn", {"P0/k_n", "P0/k_n"}},
+      {"mu", {"μ", "μ"}},
+      {"kt_over_kn", {"k_t/k_n", "k_t/k_n"}},
+      {"kn", {"k_n", "k_n [N/m]"}},
+      {"solid_fraction", {"solid fraction", "solid fraction at the start of cycling"}},
+      {"t0", {"t_0", "t_0 [t_s]"}}};
+  for (const auto& [name, label] : kNames) {
+    if (key == name) return {label.first, label.second};
+  }
+  return {key, key};
+}
+
 }  // namespace app

@@ -16,6 +16,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "calibration/power_law.h"
@@ -32,6 +33,10 @@ enum class RunFactor { kDsigma, kP0OverKn, kMu, kKtOverKn, kKn, kSolidFraction, 
 // is ResultKey / FactorKey (e.g. "permanent.strain_rate", "loading.solid_fraction_start").
 const std::vector<std::string>& RunResultNames();
 const std::vector<std::string>& RunFactorNames();
+// How a name of RunResultNames() or RunFactorNames() reads on a plot (gnuplot's enhanced text,
+// where "_x" is a subscript: strain_rate or P0_over_kn as they are would print with their words
+// subscripted): {the word for a title, the axis label with its unit}; any other name as it is.
+std::pair<std::string, std::string> RunNamePlotLabel(const std::string& name);
 std::optional<RunResult> RunResultFromString(const std::string& s);
 std::optional<RunFactor> RunFactorFromString(const std::string& s);
 std::string ToString(RunResult r);

@@ -403,8 +403,8 @@ void PlotFigure(const std::string& figure, const std::vector<const LawDef*>& law
       paper.x.push_back(x);
       paper.y.push_back(std::exp(mean_ln) * std::pow(x, laws[k]->paper));
     }
-    spec.x_label = laws[k]->factor;
-    (right ? spec.y2_label : spec.y_label) = laws[k]->result;
+    spec.x_label = RunNamePlotLabel(laws[k]->factor).second;
+    (right ? spec.y2_label : spec.y_label) = RunNamePlotLabel(laws[k]->result).second;
     spec.y_errors.resize(spec.series.size());
     spec.y_errors.push_back(yerr);
     spec.series.push_back(pts);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -233,6 +234,26 @@ TEST(RunLawNames, TheCatalogueHasAFormForEveryResultAndFactor) {
   }
   EXPECT_EQ(models::FormNames(models::Model::kRunLaw).size(), forms);
   EXPECT_FALSE(RunResultFromString("strain rate"));
+}
+
+// On a plot (gnuplot's enhanced text) "_x" is a subscript: no label may subscript a whole word,
+// as strain_rate or P0_over_kn did before they had labels of their own.
+TEST(RunLawNames, EveryResultAndFactorHasAPlotLabelWithoutSubscriptedWords) {
+  std::vector<std::string> names = RunResultNames();
+  names.insert(names.end(), RunFactorNames().begin(), RunFactorNames().end());
+  for (const std::string& n : names) {
+    const auto [word, axis] = RunNamePlotLabel(n);
+    for (const std::string& label : {word, axis}) {
+      ASSERT_FALSE(label.empty()) << n;
+      for (std::size_t k = 0; k + 2 < label.size(); ++k) {
+        EXPECT_FALSE(label[k] == '_' && std::isalpha(static_cast<unsigned char>(label[k + 1])) &&
+                     std::isalpha(static_cast<unsigned char>(label[k + 2])))
+            << n << " -> " << label;
+      }
+    }
+  }
+  EXPECT_EQ(RunNamePlotLabel("strain_rate").second, "strain rate [1/cycle]");
+  EXPECT_EQ(RunNamePlotLabel("not_a_name").first, "not_a_name");
 }
 
 }  // namespace
