@@ -23,7 +23,8 @@ namespace dem::internal {
 // One pair contact's slot: force f_c on disk i [N] (disk j receives -f_c), and the torque terms
 // l_i f_t, l_j f_t subtracted from disks i and j [N m] (Eq. 10). The four side by side: the
 // kernel writes a contact's slot with one store and the sums read it from one cache line (four
-// separate arrays cost the per-disk sums three lines per contact); aligned, a slot never straddles two.
+// separate arrays cost the per-disk sums three lines per contact); aligned to 32 bytes, a slot
+// never straddles two lines.
 struct alignas(32) PairSlot {
   double fx, fy, torque_i, torque_j;
 };

@@ -47,7 +47,7 @@ namespace {
 // every disk the same IEEE operations in the same order: GCC builds them for AVX-512, AVX2 and
 // the baseline and picks one per CPU at load time (target_clones), bit-identical to each other
 // (-ffp-contract=off on dem/: no FMA). Gear-5's 18 arrays made its predictor and corrector ~17 %
-// of a step at N = 4000 (bench/README.md, "Integrator loops").
+// of a step at N = 4000 (bench/README.md, "Ninth session").
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define RATCHET_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else

@@ -1,9 +1,9 @@
 #include "app/calibrate/run_law_model.h"
 
 #include <cmath>
+#include <iostream>
 #include <string>
 #include <utility>
-#include <iostream>
 
 #include "app/calibrate/run_laws.h"
 #include "app/io/command_error.h"
