@@ -69,7 +69,7 @@ for n in $NS; do
   ours="$work/ours_$n" peer="$work/lammps_$n"
   : > "$ours"
   : > "$peer"
-  # Each round: LAMMPS, ours (every config), and LAMMPS again after the last round.
+  # LAMMPS once, then each round: ours (every config), LAMMPS.
   [ $have_lammps = 1 ] && lammps_rate "$n" r0 >> "$peer"
   for r in $(seq "$ROUNDS"); do
     out=$(mktemp -p "$work")
@@ -86,7 +86,7 @@ for n in $NS; do
             print c[2], w[2], cc[1]}' >> "$ours"
     [ $have_lammps = 1 ] && lammps_rate "$n" "r$r" >> "$peer"
   done
-  # The best round of each program (the fastest wall rate; its per-CPU rate likewise).
+  # Each program's best: the fastest wall rate of its rounds, and the fastest per-CPU rate.
   read -r lw lc lcmin lcmax <<< "$(awk 'NF == 2 {if ($1 > w) w = $1; if ($2 > c) c = $2;
       if (mn == "" || $2 < mn) mn = $2; if ($2 > mx) mx = $2}
     END {if (w > 0) printf "%.4g %.4g %.3g %.3g\n", w, c, mn, mx}' "$peer")"
