@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "app/run/checkpoint_file.h"
 #include "app/run/compression_cache.h"
@@ -384,11 +386,18 @@ SimulateOutcome Simulate(const biaxial::BiaxialDef& def, const SimulateOptions& 
   biaxial::BiaxialDef run_def = def;
   run_def.numerics.threads = 0;
   const std::uint64_t scene_hash = SceneHash(ResolvedSceneYaml(run_def));
-  // `auto` is one thread until a speed-up of more is measured (docs/engine.md, "Threads": on a
-  // busy machine the threads' hand-overs made a 16-disk run 50x and a 4000-disk run 10x slower).
-  run_def.numerics.threads = def.numerics.threads > 0   ? def.numerics.threads
-                             : opt.auto_threads > 0 ? opt.auto_threads
-                                                    : 1;
+  // `auto`: every core for a generated sample of at least kAutoThreadsFrom disks, one thread
+  // below (and for a particle file), where a second thread was measured not to pay
+  // (docs/engine.md, "Threads": on a quiet machine 2 threads ran the default 400-disk scene in
+  // twice the time of one, broke even at 4000 disks with Verlet + Hooke and gave 1.5-1.7x at
+  // 10,000); a sweep's members take one each (opt.auto_threads).
+  constexpr int kAutoThreadsFrom = 10000;
+  const bool large = def.sample.particle_file.empty() && def.sample.particles >= kAutoThreadsFrom;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run_def.numerics.threads = def.numerics.threads > 0 ? def.numerics.threads
+                             : opt.auto_threads > 0   ? opt.auto_threads
+                             : large                  ? cores
+                                                      : 1;
   const std::string ckpt_path = (dir / "checkpoint.bin").string();
   outcome.summary_path = (dir / "summary.yaml").string();
 
