@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -225,12 +224,6 @@ std::string ShellWord(const std::string& w) {
   for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
 }
-// The shortest text that reads back as x.
-std::string ExactNumber(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
 }  // namespace
 
 std::string CalibrateCommandLine(const CalibrateOptions& a) {
@@ -253,16 +246,16 @@ std::string CalibrateCommandLine(const CalibrateOptions& a) {
   if (!a.delimiter.empty()) option("--delimiter", a.delimiter);
   if (!a.decimal.empty()) option("--decimal", a.decimal);
   if (a.loss != d.loss) option("--loss", a.loss);
-  if (a.loss_scale != d.loss_scale) option("--loss-scale", ExactNumber(a.loss_scale));
+  if (a.loss_scale != d.loss_scale) option("--loss-scale", rio::FormatDouble(a.loss_scale));
   if (!a.name.empty()) option("--name", a.name);
   if (!a.include_regimes.empty()) {
     option("--include-regimes", list(a.include_regimes, [](const std::string& r) { return r; }));
   }
   if (a.pool_trend) c += " --pool-trend";
-  if (a.shakedown_rate) option("--shakedown-rate", ExactNumber(*a.shakedown_rate));
+  if (a.shakedown_rate) option("--shakedown-rate", rio::FormatDouble(*a.shakedown_rate));
   if (!a.result.empty()) option("--result", a.result);
   if (!a.factor.empty()) option("--factor", a.factor);
-  if (!a.factor_range.empty()) option("--factor-range", list(a.factor_range, ExactNumber));
+  if (!a.factor_range.empty()) option("--factor-range", list(a.factor_range, [](double x) { return rio::FormatDouble(x); }));
   if (a.force) c += " --force";
   option("--out", a.out);
   return c;
