@@ -235,6 +235,19 @@ TEST(BiaxialTest, SameSceneSameNumbersAndRestoreContinuesBitForBit) {
   EXPECT_NE(other.StateHash(), straight.StateHash());
 }
 
+// Two runs whose stage 0 (the compression) must be the same run, sample for sample.
+void ExpectTheSameCompression(const Recorder& a, const Recorder& b) {
+  std::vector<SampleRow> ac, bc;
+  for (const SampleRow& r : a.rows) if (r.stage == 0) ac.push_back(r);
+  for (const SampleRow& r : b.rows) if (r.stage == 0) bc.push_back(r);
+  ASSERT_EQ(ac.size(), bc.size());
+  for (std::size_t k = 0; k < ac.size(); ++k) {
+    EXPECT_EQ(ac[k].t, bc[k].t);
+    EXPECT_EQ(ac[k].eps1, bc[k].eps1);
+    EXPECT_EQ(ac[k].kinetic_energy, bc[k].kinetic_energy);
+  }
+}
+
 // A checkpoint saved where `ratchet simulate` saves it, in OnCheckpoint at the compression's
 // end (the stage boundary, where a stage's own dt or integrator takes over), and one saved
 // after stopping inside cycles 1 and 2, each restored into a fresh test: the run `straight`
@@ -281,15 +294,7 @@ TEST(BiaxialTest, AStageWithItsOwnTimeStepCyclesTheSameCompressedPacking) {
   BiaxialTest p(plain), f(fine);
   ASSERT_TRUE(p.Run(&a));
   ASSERT_TRUE(f.Run(&b));
-  std::vector<SampleRow> pc, fc;
-  for (const SampleRow& r : a.rows) if (r.stage == 0) pc.push_back(r);
-  for (const SampleRow& r : b.rows) if (r.stage == 0) fc.push_back(r);
-  ASSERT_EQ(pc.size(), fc.size());
-  for (std::size_t k = 0; k < pc.size(); ++k) {
-    EXPECT_EQ(pc[k].t, fc[k].t);
-    EXPECT_EQ(pc[k].eps1, fc[k].eps1);
-    EXPECT_EQ(pc[k].kinetic_energy, fc[k].kinetic_energy);
-  }
+  ExpectTheSameCompression(a, b);
   const double t_compressed = p.stage_ends()[0].t_end;
   EXPECT_EQ(f.stage_ends()[0].t_end, t_compressed);
   const std::int64_t compression_steps = std::llround(t_compressed / 0.05);
@@ -336,14 +341,7 @@ TEST(BiaxialTest, AStageWithItsOwnIntegratorCyclesTheSameCompressedPacking) {
   BiaxialTest p(plain), s(switched);
   ASSERT_TRUE(p.Run(&a));
   ASSERT_TRUE(s.Run(&b));
-  std::vector<SampleRow> pc, sc;
-  for (const SampleRow& r : a.rows) if (r.stage == 0) pc.push_back(r);
-  for (const SampleRow& r : b.rows) if (r.stage == 0) sc.push_back(r);
-  ASSERT_EQ(pc.size(), sc.size());
-  for (std::size_t k = 0; k < pc.size(); ++k) {
-    EXPECT_EQ(pc[k].eps1, sc[k].eps1);
-    EXPECT_EQ(pc[k].kinetic_energy, sc[k].kinetic_energy);
-  }
+  ExpectTheSameCompression(a, b);
   const double t_compressed = p.stage_ends()[0].t_end;
   EXPECT_EQ(s.stage_ends()[0].t_end, t_compressed);
   EXPECT_EQ(s.steps_done(), std::llround(t_compressed / 0.05) + std::llround(3 * 400 / 0.2));
