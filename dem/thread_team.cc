@@ -36,7 +36,7 @@ void Await(const std::atomic<T>& value, T old) {
 }
 }  // namespace
 
-ThreadTeam::ThreadTeam(int threads) : cursors_(static_cast<std::size_t>(threads > 1 ? threads : 1)) {
+ThreadTeam::ThreadTeam(int threads) {
   const int workers = threads > 1 ? threads - 1 : 0;
   workers_.reserve(static_cast<std::size_t>(workers));
   for (int t = 1; t <= workers; ++t) workers_.emplace_back([this, t] { Work(t); });

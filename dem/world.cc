@@ -258,8 +258,6 @@ namespace {
 // threads, fix the order of the additions). Each thread takes whole blocks.
 constexpr std::size_t kContactBlock = 512;  // pair contacts per block
 constexpr std::size_t kDiskBlock = 512;     // disks per block (drag power)
-// Disks per block of the predictor (a maximum of displacements only: any blocks give the same).
-constexpr std::size_t kPredictBlock = 256;
 
 std::size_t BlockCount(std::size_t n, std::size_t block) { return (n + block - 1) / block; }
 
@@ -323,52 +321,57 @@ void World::EvaluateForces() {
 }
 
 // The same arithmetic in the same order as EvaluateForces (force_gather.h), shared by the team:
-// the kernels write the contacts' slots (the pair blocks and, as one more block, the wall
-// contacts, shared out by ThreadTeam::ForBlocks), then the disk blocks are summed and, with
-// `correct`, each corrected at once (Integrator::CorrectDisks; the walls are corrected by the
-// caller).
+// the kernels write the contacts' slots (pair blocks split among the members, the wall kernel on
+// the last member), then each member sums the forces of its disks and, with `correct`, corrects
+// them at once (Integrator::CorrectDisks; the walls are corrected by the caller).
 void World::EvaluateForcesThreaded(bool correct) {
   const std::size_t n = particles_.size(), nc = pairs_.size();
   if (gather_.stale) gather_.Build(pairs_, wall_contacts_, n, &slots_);
+  const int members = team_->size();
   const std::size_t nb = BlockCount(nc, kContactBlock), nd = BlockCount(n, kDiskBlock);
   block_visc_.resize(nb);
   block_fric_.resize(nb);
   block_drag_.resize(nd);
   double visc_walls = 0, fric_walls = 0;
-  auto kernels = [&](int, std::size_t b) {  // blocks 0 .. nb - 1 of pairs, then the walls
-    if (b == nb) {
-      wall_kernel_(this, true, &visc_walls, &fric_walls);
-      return;
+  auto kernels = [&](int t) {
+    const auto [b0, b1] = ThreadTeam::Share(nb, t, members);
+    for (std::size_t b = b0; b < b1; ++b) {
+      pair_kernel_(this,
+                   b * kContactBlock,
+                   std::min(nc, (b + 1) * kContactBlock),
+                   true,
+                   &block_visc_[b],
+                   &block_fric_[b]);
     }
-    pair_kernel_(this,
-                 b * kContactBlock,
-                 std::min(nc, (b + 1) * kContactBlock),
-                 true,
-                 &block_visc_[b],
-                 &block_fric_[b]);
+    if (t == members - 1) wall_kernel_(this, true, &visc_walls, &fric_walls);
   };
-  team_->ForBlocks(nb + 1, kernels);
+  team_->Run(kernels);
 
   Particles& p = particles_;
   const BodyForce body{def_.gravity.x, def_.gravity.y, def_.global_damping};
   const bool contacts_only =
       body.gx == 0.0 && body.gy == 0.0 && body.drag == 0.0 && !has_external_;
   const double dt = def_.time_step;
-  auto sums = [&](int, std::size_t b) {
-    const std::size_t k0 = b * kDiskBlock, k1 = std::min(n, (b + 1) * kDiskBlock);
-    double part = 0.0;
-    for (std::size_t k = k0; k < k1; ++k) {
-      double fx = 0.0, fy = 0.0, torque = 0.0;
-      if (!contacts_only) part += body.Apply(p, k, &fx, &fy);
-      internal::SumContactForces(gather_, slots_, k, &fx, &fy, &torque);
-      p.fx[k] = fx;
-      p.fy[k] = fy;
-      p.torque[k] = torque;
+  auto sums = [&](int t) {
+    const auto [b0, b1] = ThreadTeam::Share(nd, t, members);
+    for (std::size_t b = b0; b < b1; ++b) {
+      double part = 0.0;
+      for (std::size_t k = b * kDiskBlock; k < std::min(n, (b + 1) * kDiskBlock); ++k) {
+        double fx = 0.0, fy = 0.0, torque = 0.0;
+        if (!contacts_only) part += body.Apply(p, k, &fx, &fy);
+        internal::SumContactForces(gather_, slots_, k, &fx, &fy, &torque);
+        p.fx[k] = fx;
+        p.fy[k] = fy;
+        p.torque[k] = torque;
+      }
+      block_drag_[b] = part;
     }
-    block_drag_[b] = part;
-    if (correct) integrator_.CorrectDisks(dt, &p, k0, k1);
+    if (correct) {
+      integrator_.CorrectDisks(
+          dt, &p, std::min(n, b0 * kDiskBlock), std::min(n, b1 * kDiskBlock));
+    }
   };
-  team_->ForBlocks(nd, sums);
+  team_->Run(sums);
   double drag_power = 0.0;
   if (!contacts_only) {
     for (double part : block_drag_) drag_power += part;
@@ -476,14 +479,12 @@ void World::Step() {
   if (team_) {
     const int members = team_->size();
     member_max2_.assign(static_cast<std::size_t>(members), 0.0);
-    const std::size_t n = particles_.size();
-    auto predict = [&](int t, std::size_t b) {
-      const std::size_t k0 = b * kPredictBlock, k1 = std::min(n, (b + 1) * kPredictBlock);
+    auto predict = [&](int t) {
+      const auto [k0, k1] = ThreadTeam::Share(particles_.size(), t, members);
       integrator_.PredictDisks(dt, &particles_, k0, k1);
-      double& m = member_max2_[static_cast<std::size_t>(t)];
-      m = std::max(m, neighbors_.MaxDisplacement2(particles_, k0, k1));
+      member_max2_[static_cast<std::size_t>(t)] = neighbors_.MaxDisplacement2(particles_, k0, k1);
     };
-    team_->ForBlocks(BlockCount(n, kPredictBlock), predict);
+    team_->Run(predict);
     for (double m : member_max2_) max2 = std::max(max2, m);  // a maximum: exact in any order
   } else {
     integrator_.PredictDisks(dt, &particles_, 0, particles_.size());

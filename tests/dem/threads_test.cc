@@ -5,9 +5,7 @@
 // checkpoint into a threaded world change nothing either.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <set>
-#include <thread>
 #include <sstream>
 
 #include "dem/input_error.h"
@@ -126,37 +124,6 @@ TEST(ThreadTeam, EveryMemberRunsOnceAndTheSharesTileTheRange) {
         next = e;
       }
       EXPECT_EQ(next, n);
-    }
-  }
-}
-
-TEST(ThreadTeam, ForBlocksRunsEveryBlockOnceAndASlowMemberIsHelped) {
-  for (int size : {1, 2, 3}) {
-    ThreadTeam team(size);
-    for (std::size_t blocks : {0u, 1u, 5u, 64u}) {
-      for (int round = 0; round < 20; ++round) {
-        std::vector<int> runs(blocks, 0);
-        std::vector<int> by(blocks, -1);
-        auto job = [&](int t, std::size_t b) {
-          // In the first round member 0 dawdles over its first block, so that the others
-          // finish their shares and take over the rest of its share (a ThreadTeam of 1 just
-          // runs them all).
-          if (round == 0 && t == 0 && b == 0 && size > 1) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
-          }
-          ++runs[b];  // each block by one member only: no two members touch the same entry
-          by[b] = t;
-        };
-        team.ForBlocks(blocks, job);
-        for (std::size_t b = 0; b < blocks; ++b) ASSERT_EQ(runs[b], 1) << "block " << b;
-        if (size > 1 && blocks == 64 && round == 0) {
-          // Member 0's share is blocks [0, 64 / size); while it sleeps over block 0 the others
-          // run the rest of it.
-          int helped = 0;
-          for (std::size_t b = 1; b < 64 / static_cast<std::size_t>(size); ++b) helped += by[b] != 0;
-          EXPECT_GT(helped, 0);
-        }
-      }
     }
   }
 }
