@@ -126,7 +126,10 @@ material::Provenance ProvenanceOf(const CalibrateOptions& a) {
 }
 
 // --out with the entry of `f` added, or replacing the entry of the same model (the others are
-// kept); returns the entry.
+// kept); returns the entry. The file's provenance becomes this fit's; an entry kept from before
+// without a provenance of its own first takes the file's old one, and in a file of several
+// models the new entry carries its own too, so that no model loses the command that made it (a
+// file of one model says it once, at the top).
 material::ModelEntry WriteEntry(const CalibrateOptions& a, const Fitted& f) {
   material::MaterialFile m;
   if (fs::exists(a.out)) {
@@ -138,8 +141,17 @@ material::ModelEntry WriteEntry(const CalibrateOptions& a, const Fitted& f) {
     m.source = source;
   }
   if (!a.name.empty()) m.name = a.name;
+  if (m.provenance) {
+    for (material::ModelEntry& e : m.models) {
+      if (!e.provenance) e.provenance = m.provenance;
+    }
+  }
   m.provenance = ProvenanceOf(a);
-  const material::ModelEntry entry = MaterialEntry(f);
+  material::ModelEntry entry = MaterialEntry(f);
+  const bool others = std::any_of(m.models.begin(), m.models.end(), [&](const auto& e) {
+    return e.model() != entry.model();
+  });
+  if (others) entry.provenance = m.provenance;
   bool replaced = false;
   for (material::ModelEntry& e : m.models) {
     if (e.model() == entry.model()) {

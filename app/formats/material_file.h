@@ -6,7 +6,7 @@
 //     name: crushed limestone base
 //     source: data/lab/base_t307.csv          # lab records, scene or run directories
 //     poisson_ratio: {value: 0.35, stderr: 0.01}   # optional; kenlayer/design-modulus use it
-//   provenance:                                # optional when hand-written
+//   provenance:                                # optional when hand-written; the last write
 //     program: ratchet
 //     version: 0.1.0
 //     command: ratchet calibrate ... --model mepdg --units kPa --out m.yaml
@@ -37,6 +37,8 @@
 //         theta: [80.7, 662.0]
 //         tau_oct: [8.8, 117.0]
 //       covariance: [[...], [...], [...]]      # optional, coefficient order, row-major rows
+//       provenance: {program: ratchet, ...}    # optional: the fit that made this entry, when it
+//                                              # is not the file's (keys as the file's)
 //   shakedown:                                 # optional (ratchet lab)
 //     range: A                                 # A | B | C
 //     eps_p_3000: 1.1e-3
@@ -99,6 +101,14 @@ inline constexpr const char* kDefaultThetaDefinition =
     "theta = sigma_d + 3 sigma3 (triaxial bulk stress, compression positive)";
 inline constexpr const char* kDefaultShearDefinition = "tau_oct = sqrt(2)/3 sigma_d";
 
+struct Provenance {
+  std::string program = "ratchet";
+  std::string version;   // app::Version() of the writer
+  std::string command;   // command line that produced the file
+  std::vector<std::string> inputs;
+  std::string created;   // UTC, ISO 8601
+};
+
 // One fitted (or hand-entered) model.
 struct ModelEntry {
   // The catalogue form (models/catalog.h): which model, which of its forms, the coefficient
@@ -122,6 +132,9 @@ struct ModelEntry {
   std::string stress_mapping;  // the mapping applied to a biaxial-2d law ("" = none)
   StressRange stress_range;
   std::vector<std::vector<double>> covariance;  // empty or p x p
+  // The fit that made this entry (ratchet calibrate writes it; a file of several models keeps
+  // each one's command). Absent: the file's own provenance tells (a lab file, a hand entry).
+  std::optional<Provenance> provenance;
 
   // The coefficient values in parameter-block order (for models/ functions).
   std::vector<double> Values() const;
@@ -143,13 +156,6 @@ struct ModelEntry {
 // or when n <= k + 1.
 std::optional<double> RelativeAicc(const ModelEntry& e);
 
-struct Provenance {
-  std::string program = "ratchet";
-  std::string version;   // app::Version() of the writer
-  std::string command;   // command line that produced the file
-  std::vector<std::string> inputs;
-  std::string created;   // UTC, ISO 8601
-};
 
 struct Shakedown {
   std::string range;  // "A", "B" or "C"

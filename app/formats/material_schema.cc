@@ -425,6 +425,16 @@ const std::vector<Key<ModelEntry>>& ModelKeys() {
        },
        "what the data covered, in `units`"},
       {"covariance", ReadCovariance, WriteCovariance, "p x p rows in coefficient order (optional)"},
+      {"provenance",
+       [](N n, const char* key, E* e) {
+         if (rio::YamlNode p = n.Child(key); p.IsDefined()) e->provenance = ReadProvenance(p);
+       },
+       [](const E& e, const char* key, S indent, std::string* out) {
+         if (!e.provenance) return;
+         OpenBlock(indent, key, out);
+         WriteKeys(*e.provenance, ProvenanceKeys(), indent + "  ", out);
+       },
+       "the fit that made this entry, when not the file's (optional)"},
   };
   return k;
 }

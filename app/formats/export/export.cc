@@ -788,6 +788,17 @@ CardNode StringList(const std::vector<std::string>& v) {
   return n;
 }
 
+// A provenance block of the card: program, version, command, inputs, created.
+CardNode ProvenanceNode(const material::Provenance& p) {
+  CardNode n = CardNode::Map();
+  n.Add("program", CardNode::String(p.program));
+  n.Add("version", CardNode::String(p.version));
+  n.Add("command", CardNode::String(p.command));
+  n.Add("inputs", StringList(p.inputs));
+  n.Add("created", CardNode::String(p.created));
+  return n;
+}
+
 CardNode ModelNode(const material::ModelEntry& e) {
   const models::FormInfo& info = e.Info();
   const ModelCoefficients c = ToCoefficients(e);
@@ -849,6 +860,7 @@ CardNode ModelNode(const material::ModelEntry& e) {
     n.Add("covariance", cov);
   }
   n.Add("warnings", StringList(e.warnings));
+  if (e.provenance) n.Add("provenance", ProvenanceNode(*e.provenance));
   return n;
 }
 
@@ -867,15 +879,7 @@ CardNode CardTree(const material::MaterialFile& m, const ExportOptions& o,
   mat.Add("source", CardNode::String(m.source));
   mat.Add("poisson_ratio", m.poisson_ratio ? EstimateNode(*m.poisson_ratio) : CardNode::Null());
   root.Add("material", mat);
-  CardNode prov = CardNode::Map();
-  if (m.provenance) {
-    prov.Add("program", CardNode::String(m.provenance->program));
-    prov.Add("version", CardNode::String(m.provenance->version));
-    prov.Add("command", CardNode::String(m.provenance->command));
-    prov.Add("inputs", StringList(m.provenance->inputs));
-    prov.Add("created", CardNode::String(m.provenance->created));
-  }
-  root.Add("provenance", prov);
+  root.Add("provenance", m.provenance ? ProvenanceNode(*m.provenance) : CardNode::Map());
   CardNode list = CardNode::List();
   for (const auto& e : m.models) {
     if (o.units && (!e.units || e.units->dimensionless) && e.Info().needs_units) {

@@ -198,7 +198,7 @@ void ReadCardCoefficients(const rio::YamlNode& n,
   }
 }
 
-// stress_definitions, fit, stress_range, covariance and warnings of a card model.
+// stress_definitions, fit, stress_range, covariance, warnings and provenance of a card model.
 void ReadCardFitBlocks(const rio::YamlNode& n, material::ModelEntry* e) {
   if (rio::YamlNode d = n.Child("stress_definitions"); d.IsDefined()) {
     material::ReadStressDefinitions(d, e);
@@ -215,6 +215,9 @@ void ReadCardFitBlocks(const rio::YamlNode& n, material::ModelEntry* e) {
   }
   for (const auto& row : n.Child("covariance").Items()) e->covariance.push_back(row.AsDoubleList());
   e->warnings = material::ReadStringList(n.Child("warnings"));
+  if (rio::YamlNode p = n.Child("provenance"); p.IsDefined()) {
+    e->provenance = material::ReadProvenance(p);
+  }
 }
 
 // One model of the card's models list; nullopt (with the error on n) for a non-catalogue form.

@@ -24,6 +24,12 @@ namespace {
 namespace fs = std::filesystem;
 
 class CalibrateTest : public ::testing::Test {
+ public:
+  std::string P(const std::string& name) const { return (dir_ / name).string(); }
+  void Write(const std::string& name, const std::string& text) const {
+    std::ofstream(P(name)) << text;
+  }
+
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
@@ -34,10 +40,6 @@ class CalibrateTest : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
-  std::string P(const std::string& name) const { return (dir_ / name).string(); }
-  void Write(const std::string& name, const std::string& text) const {
-    std::ofstream(P(name)) << text;
-  }
   fs::path dir_;
 };
 
@@ -79,13 +81,19 @@ TEST_F(CalibrateTest, KThetaOnExactDataRecoversTheCoefficients) {
   EXPECT_EQ(m.name, "t");  // the first input's stem
 }
 
-TEST_F(CalibrateTest, ASecondModelIsAddedAndTheSameModelReplaced) {
-  Write("t.csv", KThetaTable());
+// The k-theta table in t.csv, and the options that fit it into m.yaml, quietly.
+app::CalibrateOptions KThetaJob(const CalibrateTest& t) {
+  t.Write("t.csv", KThetaTable());
   app::CalibrateOptions o;
-  o.inputs = {P("t.csv")};
-  o.out = P("m.yaml");
+  o.inputs = {t.P("t.csv")};
+  o.out = t.P("m.yaml");
   o.quiet = true;
   o.model = "k-theta";
+  return o;
+}
+
+TEST_F(CalibrateTest, ASecondModelIsAddedAndTheSameModelReplaced) {
+  app::CalibrateOptions o = KThetaJob(*this);
   app::Calibrate(o);
   o.model = "uzan";
   app::Calibrate(o);
@@ -97,6 +105,42 @@ TEST_F(CalibrateTest, ASecondModelIsAddedAndTheSameModelReplaced) {
   EXPECT_EQ(m.models[1].model(), models::Model::kUzan);
   // Uzan on k-theta data: the deviator exponent is 0.
   EXPECT_NEAR(m.models[1].Coefficient("m").value, 0.0, 1e-6);
+  // Each model keeps the command that made it; the file's is the last fit's.
+  ASSERT_TRUE(m.provenance.has_value());
+  EXPECT_NE(m.provenance->command.find("--model k-theta"), std::string::npos)
+      << m.provenance->command;
+  ASSERT_TRUE(m.models[0].provenance.has_value());
+  EXPECT_EQ(m.models[0].provenance->command, m.provenance->command);
+  ASSERT_TRUE(m.models[1].provenance.has_value());
+  EXPECT_NE(m.models[1].provenance->command.find("--model uzan"), std::string::npos)
+      << m.models[1].provenance->command;
+}
+
+// A file of one model says its provenance once; a model added to a file written by another
+// command (here a hand-written one standing for `ratchet lab`) leaves the older entry the
+// file's old provenance, so that neither loses its origin.
+TEST_F(CalibrateTest, AModelAddedToAnotherCommandsFileLeavesTheOlderEntryItsProvenance) {
+  app::CalibrateOptions o = KThetaJob(*this);
+  app::Calibrate(o);
+  {
+    const material::MaterialFile one = material::ReadMaterialFile(P("m.yaml"));
+    ASSERT_TRUE(one.provenance.has_value());
+    EXPECT_FALSE(one.models[0].provenance.has_value());
+  }
+  material::MaterialFile lab = material::ReadMaterialFile(P("m.yaml"));
+  lab.provenance->command = "ratchet lab t.csv --out m.yaml";
+  lab.provenance->created = "2026-12-01T00:00:00Z";
+  material::WriteMaterialFile(P("m.yaml"), lab);
+  o.model = "uzan";
+  app::Calibrate(o);
+  const material::MaterialFile m = material::ReadMaterialFile(P("m.yaml"));
+  ASSERT_EQ(m.models.size(), 2u);
+  ASSERT_TRUE(m.models[0].provenance.has_value());
+  EXPECT_EQ(m.models[0].provenance->command, "ratchet lab t.csv --out m.yaml");
+  EXPECT_EQ(m.models[0].provenance->created, "2026-12-01T00:00:00Z");
+  ASSERT_TRUE(m.models[1].provenance.has_value());
+  EXPECT_EQ(m.models[1].provenance->command, m.provenance->command);
+  EXPECT_NE(m.provenance->command.find("--model uzan"), std::string::npos);
 }
 
 TEST_F(CalibrateTest, TheSameInputTwiceIsRefused) {

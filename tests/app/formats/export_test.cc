@@ -38,6 +38,7 @@ models:
     m: {value: -0.12, stderr: 0.02}
     units: kPa
     eta: 101.325
+    provenance: {program: ratchet, version: 0.1.0, command: ratchet calibrate --model uzan, inputs: [lab.csv], created: earlier}
   mepdg:
     k1: {value: 1100, stderr: 20}
     k2: {value: 0.62, stderr: 0.02}
@@ -262,6 +263,12 @@ TEST(ExportCard, YamlAndJsonReadBackToTheSameMaterial) {
     EXPECT_EQ(back.provenance->inputs, m.provenance->inputs);
     ASSERT_EQ(back.models.size(), m.models.size());
     for (std::size_t i = 0; i < m.models.size(); ++i) {
+      // A model's own provenance (uzan's here) comes back; the others have none.
+      ASSERT_EQ(back.models[i].provenance.has_value(), m.models[i].provenance.has_value()) << i;
+      if (m.models[i].provenance) {
+        EXPECT_EQ(back.models[i].provenance->command, m.models[i].provenance->command);
+        EXPECT_EQ(back.models[i].provenance->created, m.models[i].provenance->created);
+      }
       EXPECT_EQ(back.models[i].form, m.models[i].form);
       EXPECT_EQ(back.models[i].Values(), m.models[i].Values());  // bit-identical
       EXPECT_EQ(back.models[i].constants, m.models[i].constants);

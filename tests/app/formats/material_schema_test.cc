@@ -52,6 +52,8 @@ material::MaterialFile FullMaterial() {
                     material::Interval{8, 117},
                     material::Interval{0.1, 0.4}};
   e.covariance = {{1, 0, 0}, {0, 2, 0}, {0, 0, 3}};
+  e.provenance =
+      material::Provenance{"ratchet", "0.1.0", "ratchet calibrate lab.csv", {"lab.csv"}, "t0"};
   m.models.push_back(e);
   ModelEntry rate;
   rate.form = &models::FormOf(Model::kStrainRate, Form::kDsigma);
@@ -133,6 +135,12 @@ TEST(MaterialSchema, EveryKeyTheWriterWritesIsListedAndReadBack) {
                    name + ".stress_range",
                    &seen["stress_range"]);
     }
+    if (entry["provenance"]) {
+      ExpectKeysIn(entry["provenance"],
+                   Fixed(schema::ProvenanceKeys()),
+                   name + ".provenance",
+                   &seen["model provenance"]);
+    }
   }
   // No dead rows: the full material writes every listed key.
   EXPECT_EQ(seen["root"], Fixed(schema::RootKeys()));
@@ -142,6 +150,7 @@ TEST(MaterialSchema, EveryKeyTheWriterWritesIsListedAndReadBack) {
   EXPECT_EQ(seen["estimate"], estimate);
   EXPECT_EQ(seen["stress_definitions"], Fixed(schema::StressDefinitionKeys()));
   EXPECT_EQ(seen["stress_range"], Fixed(schema::StressRangeKeys()));
+  EXPECT_EQ(seen["model provenance"], Fixed(schema::ProvenanceKeys()));
   for (const std::string& k : Fixed(schema::ModelKeys())) EXPECT_TRUE(seen["model"].count(k)) << k;
   // The reader accepts all of it and gives back the same file.
   const material::MaterialFile back = material::ParseMaterialFile(text, "m.yaml");
@@ -150,6 +159,9 @@ TEST(MaterialSchema, EveryKeyTheWriterWritesIsListedAndReadBack) {
   EXPECT_EQ(back.models[0].stress_mapping, "plane strain, nu = 0.3");
   EXPECT_EQ(back.models[1].theta_definition, "dsigma in units of P0");
   EXPECT_EQ(back.models[2].Constant("eps_r"), 2e-4);
+  ASSERT_TRUE(back.models[0].provenance.has_value());
+  EXPECT_EQ(back.models[0].provenance->command, "ratchet calibrate lab.csv");
+  EXPECT_FALSE(back.models[1].provenance.has_value());
 }
 
 std::string ErrorOf(const std::string& text) {
@@ -183,6 +195,7 @@ TEST(MaterialSchema, AKeyNotInAListIsRefusedWithTheFileAndTheKey) {
       {"models", "mepdg", "k1"},
       {"models", "mepdg", "stress_definitions"},
       {"models", "mepdg", "stress_range"},
+      {"models", "mepdg", "provenance"},
       {"models", "strain-rate"},
       {"models", "tseng-lytton"},
       {"shakedown"},
