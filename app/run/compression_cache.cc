@@ -238,6 +238,8 @@ std::optional<CompressionKey> SharedCompressionKey(const biaxial::BiaxialDef& de
   std::string text = "# the packing at the start of the first loading stage depends on\n";
   text += "program: ratchet " + std::string(Version()) + "\n";
   text += "first_loading_stage: " + std::to_string(first) + "\n";
+  // The entry holds rows of timeseries.csv: a change of its columns is a new entry.
+  text += "timeseries_columns: " + TimeseriesHeader();
   if (!def.sample.particle_file.empty()) {
     text += "sample_file_fnv1a: " + Hex(Fnv(rio::ReadWholeFile(def.sample.particle_file))) + "\n";
   }

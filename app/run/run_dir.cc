@@ -55,6 +55,7 @@ std::string TimeseriesLine(const biaxial::SampleRow& r) {
   for (double x : {r.eps_a, r.eps_v, r.q, r.p, r.friction_angle, r.inertial_number}) {
     cells.push_back(r.monotonic ? FormatDouble(x) : std::string());
   }
+  cells.push_back(r.protocol ? std::to_string(r.sequence) : std::string());
   return rio::CsvLine(cells) + "\n";
 }
 

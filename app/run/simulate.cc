@@ -231,6 +231,19 @@ bool ReadCheckpoint(const std::string& path, std::uint64_t scene_hash, RunCheckp
   return true;
 }
 
+// A checkpoint continues DIR/timeseries.csv; one written with other columns (by a version of
+// ratchet before a column was added) is refused rather than continued with rows of another shape.
+void RefuseOtherTimeseriesColumns(const fs::path& dir) {
+  const fs::path path = dir / "timeseries.csv";
+  std::ifstream in(path);
+  std::string first;
+  if (!in || !std::getline(in, first)) return;  // nothing to continue: the run rewrites it
+  if (first + "\n" == TimeseriesHeader()) return;
+  throw CommandError(path.string() + ": written with other columns than this version writes (" +
+                         first + "); the run is not resumed",
+                     "rerun it in a new --out directory (docs/design.md §8 lists the columns)");
+}
+
 void RestoreOrRefuse(const RunCheckpoint& checkpoint, const std::string& path,
                      biaxial::BiaxialTest* test) {
   std::istringstream in(checkpoint.body, std::ios::binary);
@@ -422,7 +435,10 @@ SimulateOutcome Simulate(const biaxial::BiaxialDef& def, const SimulateOptions& 
 
   // The sample is built (and refused: particle file, placement) before anything is written.
   biaxial::BiaxialTest test(run_def);
-  if (have_checkpoint) RestoreOrRefuse(checkpoint, ckpt_path, &test);
+  if (have_checkpoint) {
+    RefuseOtherTimeseriesColumns(dir);
+    RestoreOrRefuse(checkpoint, ckpt_path, &test);
+  }
   else rio::WriteFileAtomically((dir / "scene.resolved.yaml").string(), resolved);
   std::optional<StopSignals> signals;
   if (opt.handle_signals && !StopSignalsInstalled()) signals.emplace();  // (a sweep has them)

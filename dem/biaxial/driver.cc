@@ -102,6 +102,29 @@ std::int64_t ProtocolTotalSteps(const ProtocolStageDef& p, double dt) {
   return n;
 }
 
+// Where a protocol stage stands after `done` of its steps: the sequence number of the row the
+// last step belongs to and the 1-based cycle of that row under way (0 in the ramp to the row's
+// rest state, and before the first step).
+struct ProtocolPosition {
+  int sequence = 0;
+  int cycle = 0;
+};
+ProtocolPosition ProtocolPositionAt(const ProtocolStageDef& p,
+                                    const ProtocolSteps& st,
+                                    std::int64_t done) {
+  std::int64_t offset = 0;
+  for (std::size_t r = 0; r < p.rows.size(); ++r) {
+    const std::int64_t length = st.Ramp() + p.CyclesRun(p.rows[r]) * st.Cycle();
+    if (done <= offset + length || r + 1 == p.rows.size()) {
+      const std::int64_t k = done - offset - 1;  // the row's step just done (-1: none yet)
+      return {p.rows[r].sequence,
+              k < st.Ramp() ? 0 : static_cast<int>((k - st.Ramp()) / st.Cycle()) + 1};
+    }
+    offset += length;
+  }
+  return {};
+}
+
 template <typename T>
 void Put(std::ostream& out, const T& v) {
   static_assert(std::is_trivially_copyable_v<T>);
@@ -351,6 +374,13 @@ void BiaxialTest::TakeSample(BiaxialObserver* obs) {
     r.cycle = static_cast<int>((stage_step_ - 1) / spc) + 1;
     acc_->sliding_sum += r.sliding_fraction;
     acc_->sliding_count += 1;
+  }
+  if (s.kind == StageKind::kProtocol) {
+    const ProtocolPosition at =
+        ProtocolPositionAt(s.protocol, ProtocolStepsOf(s.protocol, StageDt()), stage_step_);
+    r.protocol = true;
+    r.sequence = at.sequence;
+    r.cycle = at.cycle;
   }
   obs->OnSample(r);
 }

@@ -9,7 +9,8 @@ namespace biaxial {
 struct SampleRow {
   double t = 0;                 // time since the start of the run [t_s]
   int stage = 0;                // index into BiaxialDef::stages
-  int cycle = 0;                // 1-based cycle of a cyclic stage (the one under way); 0 otherwise
+  int cycle = 0;                // 1-based cycle of a cyclic stage (the one under way), or of the
+                                // protocol stage's sequence (0 in its ramp); 0 otherwise
   double sigma1 = 0;            // horizontal wall stress [P0]
   double sigma2 = 0;            // vertical wall stress [P0]
   double eps1 = 0;              // compression-positive strains since the start of cyclic loading
@@ -28,6 +29,10 @@ struct SampleRow {
   double p = 0;                 // (sigma1 + sigma2) / 2 [P0]
   double friction_angle = 0;    // mobilised friction angle, sin phi = q / (2 p) [deg]
   double inertial_number = 0;   // I = eps_a' d sqrt(rho / P) [-]
+  // The protocol stage's column: the table's sequence number (0: conditioning) the row belongs
+  // to; written empty in the rows of other stages (protocol = false).
+  bool protocol = false;
+  int sequence = 0;
 };
 
 // Column names in the order of SampleRow's fields.
@@ -35,7 +40,7 @@ inline const std::vector<std::string>& SampleRowColumns() {
   static const std::vector<std::string> kColumns = {
       "t", "stage", "cycle", "sigma1", "sigma2", "eps1", "eps2", "gamma", "sliding_fraction",
       "kinetic_energy", "coordination", "solid_fraction", "eps_a", "eps_v", "q", "p",
-      "friction_angle", "inertial_number"};
+      "friction_angle", "inertial_number", "sequence"};
   return kColumns;
 }
 

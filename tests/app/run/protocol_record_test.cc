@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "app/formats/scene_file.h"
@@ -100,6 +101,28 @@ TEST(ProtocolRecord, TheRecordRoundTripsThroughRatchetLab) {
   // The servo's errors in the stated tolerances: sigma3 within 1 %, the pulse within the table's 5 %.
   EXPECT_LT(p["sigma3_error_max"].as<double>(), 1e-2);
   EXPECT_LT(p["sigma_d_error_max"].as<double>(), 0.05);
+
+  // timeseries.csv places each row of the protocol stage: its sequence and the cycle of it
+  // under way (0 in the ramp to the sequence's rest state), so that every sequence of the table
+  // appears, in order, each with cycles 0 (its ramp) .. 5; the compression's rows leave the
+  // column empty.
+  const auto ts = Columns(Read(o.out_dir + "/timeseries.csv"), "t");
+  ASSERT_TRUE(ts.count("sequence"));
+  std::map<int, std::set<int>> cycles_of;
+  std::vector<int> order;
+  for (std::size_t k = 0; k < ts.at("stage").size(); ++k) {
+    if (ts.at("stage")[k] == "0") {
+      EXPECT_EQ(ts.at("sequence")[k], "") << "row " << k;
+      continue;
+    }
+    const int seq = std::stoi(ts.at("sequence")[k]), cyc = std::stoi(ts.at("cycle")[k]);
+    if (order.empty() || order.back() != seq) order.push_back(seq);
+    cycles_of[seq].insert(cyc);
+  }
+  EXPECT_EQ(order, (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
+  for (const auto& [seq, cycles] : cycles_of) {
+    EXPECT_EQ(cycles, (std::set<int>{0, 1, 2, 3, 4, 5})) << "sequence " << seq;
+  }
 
   // `ratchet lab` on the record, against the table as run.
   records::LabOptions lab;

@@ -158,10 +158,13 @@ TEST(Simulate, AMonotonicRunWritesItsColumnsAndSummaryAndResumesIdentically) {
   std::getline(ts, header);
   std::getline(ts, first);
   while (std::getline(ts, line)) last = line;
-  EXPECT_THAT(header, HasSubstr("solid_fraction,eps_a,eps_v,q,p,friction_angle,inertial_number"));
-  EXPECT_THAT(first, ::testing::EndsWith(",,,,,,"));  // a compression row
-  EXPECT_EQ(std::count(last.begin(), last.end(), ','), 17);
-  EXPECT_THAT(last, ::testing::Not(::testing::EndsWith(",")));
+  EXPECT_THAT(header,
+              HasSubstr("solid_fraction,eps_a,eps_v,q,p,friction_angle,inertial_number,sequence"));
+  EXPECT_THAT(first, ::testing::EndsWith(",,,,,,,"));  // a compression row
+  // A monotonic row: its six cells written, the protocol stage's sequence empty.
+  EXPECT_EQ(std::count(last.begin(), last.end(), ','), 18);
+  EXPECT_THAT(last, ::testing::EndsWith(","));
+  EXPECT_THAT(last, ::testing::Not(::testing::EndsWith(",,")));
   const std::string summary = Read(o.out_dir + "/summary.yaml");
   const YAML::Node root = YAML::Load(summary);
   const YAML::Node m = root["monotonic"];
@@ -216,6 +219,34 @@ TEST(Simulate, ResumeRefusesADifferentScene) {
   o.resume = true;
   o.stop_after_checkpoints = 0;
   EXPECT_THROW(Simulate(other, o), CommandError);
+}
+
+// A run interrupted by a version of ratchet that wrote other timeseries.csv columns (here: the
+// header of before the protocol stage's `sequence` column) is refused, naming the file, and
+// left as it was, rather than continued with rows of another shape.
+TEST(Simulate, ResumeRefusesATimeseriesWithOtherColumns) {
+  const std::string d = Dir("old_columns");
+  SimulateOptions o;
+  o.out_dir = d;
+  o.quiet = true;
+  o.stop_after_checkpoints = 2;
+  Simulate(ParseScene(kScene, "scene"), o);
+  std::string text = Read(d + "/timeseries.csv");
+  const std::size_t eol = text.find('\n');
+  ASSERT_EQ(text.substr(eol - 9, 9), ",sequence");
+  text.erase(eol - 9, 9);
+  { std::ofstream(d + "/timeseries.csv", std::ios::binary) << text; }
+  o.resume = true;
+  o.stop_after_checkpoints = 0;
+  try {
+    Simulate(ParseScene(kScene, "scene"), o);
+    ADD_FAILURE() << "resumed a timeseries.csv of other columns";
+  } catch (const CommandError& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr(d + "/timeseries.csv"));
+    EXPECT_THAT(std::string(e.what()), HasSubstr("other columns"));
+  }
+  EXPECT_EQ(Read(d + "/timeseries.csv"), text);
+  EXPECT_TRUE(fs::exists(d + "/checkpoint.bin"));
 }
 
 int RunBinary(const std::vector<std::string>& args, std::string* err) {
