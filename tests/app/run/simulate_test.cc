@@ -207,17 +207,23 @@ TEST(Simulate, AMonotonicRunWritesItsColumnsAndSummaryAndResumesIdentically) {
   ExpectSameResults(o.out_dir, r.out_dir);
 }
 
-TEST(Simulate, ResumeRefusesADifferentScene) {
-  const std::string d = Dir("other_scene");
+// The default scene run into `d` and stopped after its second checkpoint; returns the options
+// that resume it.
+SimulateOptions InterruptedRun(const std::string& d) {
   SimulateOptions o;
   o.out_dir = d;
   o.quiet = true;
   o.stop_after_checkpoints = 2;
   Simulate(ParseScene(kScene, "scene"), o);
-  biaxial::BiaxialDef other = ParseScene(kScene, "scene");
-  other.material.friction = 0.2;
   o.resume = true;
   o.stop_after_checkpoints = 0;
+  return o;
+}
+
+TEST(Simulate, ResumeRefusesADifferentScene) {
+  const SimulateOptions o = InterruptedRun(Dir("other_scene"));
+  biaxial::BiaxialDef other = ParseScene(kScene, "scene");
+  other.material.friction = 0.2;
   EXPECT_THROW(Simulate(other, o), CommandError);
 }
 
@@ -226,18 +232,12 @@ TEST(Simulate, ResumeRefusesADifferentScene) {
 // left as it was, rather than continued with rows of another shape.
 TEST(Simulate, ResumeRefusesATimeseriesWithOtherColumns) {
   const std::string d = Dir("old_columns");
-  SimulateOptions o;
-  o.out_dir = d;
-  o.quiet = true;
-  o.stop_after_checkpoints = 2;
-  Simulate(ParseScene(kScene, "scene"), o);
+  const SimulateOptions o = InterruptedRun(d);
   std::string text = Read(d + "/timeseries.csv");
   const std::size_t eol = text.find('\n');
   ASSERT_EQ(text.substr(eol - 9, 9), ",sequence");
   text.erase(eol - 9, 9);
   { std::ofstream(d + "/timeseries.csv", std::ios::binary) << text; }
-  o.resume = true;
-  o.stop_after_checkpoints = 0;
   try {
     Simulate(ParseScene(kScene, "scene"), o);
     ADD_FAILURE() << "resumed a timeseries.csv of other columns";
