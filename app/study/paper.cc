@@ -380,7 +380,9 @@ void PlotFigure(const std::string& figure, const std::vector<const LawDef*>& law
     const RunLawFit& f = fits[k];
     if (f.used.empty()) continue;
     const bool right = k == 1;
-    rio::PlotSeries pts{laws[k]->result + " (runs)", {}, {}, "yerrorbars", right};
+    // The result's word in the key (strain_rate would set "r" as a subscript).
+    const std::string word = RunNamePlotLabel(laws[k]->result).first;
+    rio::PlotSeries pts{word + " (runs)", {}, {}, "yerrorbars", right};
     std::vector<double> yerr;
     double lo = 1e300, hi = 0.0, mean_ln = 0.0;
     for (const RunLawPoint& p : f.used) {
@@ -391,8 +393,8 @@ void PlotFigure(const std::string& figure, const std::vector<const LawDef*>& law
       hi = std::max(hi, p.factor);
       mean_ln += (std::log(p.value) - laws[k]->paper * std::log(p.factor)) / f.used.size();
     }
-    rio::PlotSeries ours{laws[k]->result + " fit", {}, {}, "lines", right};
-    rio::PlotSeries paper{laws[k]->result + " paper: exponent " + Num(laws[k]->paper), {}, {},
+    rio::PlotSeries ours{word + " fit", {}, {}, "lines", right};
+    rio::PlotSeries paper{word + " paper: exponent " + Num(laws[k]->paper), {}, {},
                           "lines dashtype 2", right};
     for (int i = 0; i <= 20 && hi > 0; ++i) {
       const double x = lo * std::pow(hi / lo, i / 20.0);
