@@ -156,7 +156,6 @@ struct ModelEntry {
 // or when n <= k + 1.
 std::optional<double> RelativeAicc(const ModelEntry& e);
 
-
 struct Shakedown {
   std::string range;  // "A", "B" or "C"
   double eps_p_3000 = 0.0;

@@ -438,8 +438,9 @@ SimulateOutcome Simulate(const biaxial::BiaxialDef& def, const SimulateOptions& 
   if (have_checkpoint) {
     RefuseOtherTimeseriesColumns(dir);
     RestoreOrRefuse(checkpoint, ckpt_path, &test);
+  } else {
+    rio::WriteFileAtomically((dir / "scene.resolved.yaml").string(), resolved);
   }
-  else rio::WriteFileAtomically((dir / "scene.resolved.yaml").string(), resolved);
   std::optional<StopSignals> signals;
   if (opt.handle_signals && !StopSignalsInstalled()) signals.emplace();  // (a sweep has them)
   // A fresh run may start at its first loading stage from a shared compression.
