@@ -37,8 +37,8 @@
 //         theta: [80.7, 662.0]
 //         tau_oct: [8.8, 117.0]
 //       covariance: [[...], [...], [...]]      # optional, coefficient order, row-major rows
-//       provenance: {program: ratchet, ...}    # optional: the fit that made this entry, when it
-//                                              # is not the file's (keys as the file's)
+//       provenance: {program: ratchet, ...}    # optional: the fit that made this entry, in a
+//                                              # file of several models (keys as the file's)
 //   shakedown:                                 # optional (ratchet lab)
 //     range: A                                 # A | B | C
 //     eps_p_3000: 1.1e-3

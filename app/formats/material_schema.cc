@@ -434,7 +434,7 @@ const std::vector<Key<ModelEntry>>& ModelKeys() {
          OpenBlock(indent, key, out);
          WriteKeys(*e.provenance, ProvenanceKeys(), indent + "  ", out);
        },
-       "the fit that made this entry, when not the file's (optional)"},
+       "the fit that made this entry, in a file of several models (optional)"},
   };
   return k;
 }
