@@ -267,7 +267,9 @@ std::string CalibrateCommandLine(const CalibrateOptions& a) {
   if (a.shakedown_rate) option("--shakedown-rate", rio::FormatDouble(*a.shakedown_rate));
   if (!a.result.empty()) option("--result", a.result);
   if (!a.factor.empty()) option("--factor", a.factor);
-  if (!a.factor_range.empty()) option("--factor-range", list(a.factor_range, [](double x) { return rio::FormatDouble(x); }));
+  if (!a.factor_range.empty()) {
+    option("--factor-range", list(a.factor_range, [](double x) { return rio::FormatDouble(x); }));
+  }
   if (a.force) c += " --force";
   option("--out", a.out);
   return c;

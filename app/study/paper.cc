@@ -380,8 +380,8 @@ void PlotFigure(const std::string& figure, const std::vector<const LawDef*>& law
     const RunLawFit& f = fits[k];
     if (f.used.empty()) continue;
     const bool right = k == 1;
-    // The result's word in the key (strain_rate would set "r" as a subscript).
-    const std::string word = RunNamePlotLabel(laws[k]->result).first;
+    // The result's word in the key and its axis label (strain_rate would set "r" as a subscript).
+    const auto [word, axis] = RunNamePlotLabel(laws[k]->result);
     rio::PlotSeries pts{word + " (runs)", {}, {}, "yerrorbars", right};
     std::vector<double> yerr;
     double lo = 1e300, hi = 0.0, mean_ln = 0.0;
@@ -406,7 +406,7 @@ void PlotFigure(const std::string& figure, const std::vector<const LawDef*>& law
       paper.y.push_back(std::exp(mean_ln) * std::pow(x, laws[k]->paper));
     }
     spec.x_label = RunNamePlotLabel(laws[k]->factor).second;
-    (right ? spec.y2_label : spec.y_label) = RunNamePlotLabel(laws[k]->result).second;
+    (right ? spec.y2_label : spec.y_label) = axis;
     spec.y_errors.resize(spec.series.size());
     spec.y_errors.push_back(yerr);
     spec.series.push_back(pts);
