@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Carries the long studies' finished runs from one machine to the next through the repository.
 #
-# A development machine does not outlive its session, and the paper study and the tangential-law
-# study take more CPU-hours than one session has. This keeps, for every finished run under a run
-# directory (a directory with summary.yaml and no checkpoint.bin), the small files the fits read:
-# summary.yaml, cycles.csv, stages.csv, scene.resolved.yaml; and for every sweep its index.csv and
-# sweep.resolved.yaml, for a study its study.yaml, reproduction.csv and report.md. Not kept:
-# timeseries.csv (tens of MB per 1000-cycle run; the fits do not read it), checkpoints, the
-# shared-compression cache, plots. A run still in progress is not kept: it restarts.
+# A development machine does not outlive its session, and the paper, tangential-law and integrator
+# studies take more CPU-hours than one session has. This keeps the tables (*.csv, *.yaml, *.md)
+# under a run directory: of every finished run (summary.yaml and no checkpoint.bin) all but
+# timeseries.csv (tens of MB per 1000-cycle run; no fit reads it), and those of the sweeps and
+# studies around them (index.csv, sweep.resolved.yaml, study.yaml, convergence.csv, ...). Not
+# kept: timeseries.csv, checkpoints, the shared-compression cache, plots, and any run still in
+# progress (it restarts).
 #
 #   bash docs/runs/runs.sh save    RUN_DIR docs/runs/NAME   # after a session's runs
 #   bash docs/runs/runs.sh restore docs/runs/NAME RUN_DIR   # before resuming them elsewhere
@@ -25,26 +25,26 @@ mode=$1 from=${2%/} to=${3%/}
 case "$mode" in
   save)
     mkdir -p "$to"
-    saved=0
-    # Finished runs: summary.yaml and no checkpoint.bin beside it.
-    while IFS= read -r -d '' summary; do
-      run=$(dirname "$summary")
-      [ -e "$run/checkpoint.bin" ] && continue
-      rel=${run#"$from"}
-      mkdir -p "$to$rel"
-      for f in summary.yaml cycles.csv stages.csv scene.resolved.yaml; do
-        [ -e "$run/$f" ] && cp -p "$run/$f" "$to$rel/$f"
-      done
-      saved=$((saved + 1))
-    done < <(find "$from" -name summary.yaml -print0 | sort -z)
-    # The sweeps' and the study's own tables.
+    saved=0 skipped=0
+    # A run directory is finished when it has summary.yaml and no checkpoint.bin, in progress
+    # when it has a checkpoint or a timeseries.csv without summary.yaml.
+    finished() { [ -e "$1/summary.yaml" ] && [ ! -e "$1/checkpoint.bin" ]; }
+    running() { [ -e "$1/checkpoint.bin" ] || { [ -e "$1/timeseries.csv" ] && [ ! -e "$1/summary.yaml" ]; }; }
     while IFS= read -r -d '' f; do
-      rel=${f#"$from"}
+      d=$(dirname "$f") rel=${f#"$from"}
+      case "$rel" in */compressions/*) continue ;; esac
+      if running "$d"; then continue; fi
+      if finished "$d" && [ "$(basename "$f")" = timeseries.csv ]; then continue; fi
       mkdir -p "$to$(dirname "$rel")"
       cp -p "$f" "$to$rel"
-    done < <(find "$from" \( -name index.csv -o -name sweep.resolved.yaml -o -name study.yaml \
-               -o -name reproduction.csv -o -name report.md \) -print0 | sort -z)
-    echo "$0: $saved finished runs of $from kept in $to"
+    done < <(find "$from" -type f \( -name '*.csv' -o -name '*.yaml' -o -name '*.md' \) -print0 | sort -z)
+    while IFS= read -r -d '' s; do
+      if finished "$(dirname "$s")"; then saved=$((saved + 1)); fi
+    done < <(find "$from" -name summary.yaml -print0)
+    while IFS= read -r -d '' d; do
+      if running "$d"; then skipped=$((skipped + 1)); fi
+    done < <(find "$from" -type d -print0)
+    echo "$0: $saved finished runs of $from kept in $to ($skipped in progress left out)"
     ;;
   restore)
     mkdir -p "$to"
