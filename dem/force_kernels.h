@@ -31,6 +31,7 @@
 #include "dem/force_gather.h"
 #include "dem/kernel_input.h"
 #include "dem/rolling_law.h"
+#include "dem/simd.h"
 #include "dem/simd_pair_kernel.h"
 #include "dem/tangential_law.h"
 #include "dem/walls.h"
@@ -153,11 +154,12 @@ std::size_t TouchingCandidates(const KernelInput& in,
 }
 
 // The forces of the candidates TouchingCandidates lists; *visc and *fric are running sums.
-// kSimd: one pass, the candidates four at a time through PairForcesAvx2 (simd_pair_kernel.h;
-// the caller has checked the CPU, simd.h), the last < 4 through the loop below; without the
-// list of touching candidates, which the vector kernel does not need (bench/README.md).
-template <typename Law, typename TLaw, bool kFriction, bool kDamping, bool kRolling, bool kSimd,
-          typename Sink>
+// kSimd (not kScalar): one pass, the candidates four (AVX2) or eight (AVX-512) at a time through
+// PairForcesSimd (simd_pair_kernel.h; the caller has checked the CPU, simd.h), the rest of the
+// chunk through the loop below; without the list of touching candidates, which the vector
+// kernel does not need (bench/README.md).
+template <typename Law, typename TLaw, bool kFriction, bool kDamping, bool kRolling,
+          SimdPath kSimd, typename Sink>
 void PairForcesChunk(const KernelInput& in,
                      ContactList* cl,
                      std::size_t begin,
@@ -165,19 +167,22 @@ void PairForcesChunk(const KernelInput& in,
                      const Sink& sink,
                      double* visc_sum,
                      double* fric_sum) {
-  constexpr bool kList = kListTouchingFirst<Law> && !kSimd;
+  constexpr bool kList = kListTouchingFirst<Law> && kSimd == SimdPath::kScalar;
   std::uint32_t todo[kList ? kPairChunk : 1];
   const std::size_t n_todo =
       kList ? TouchingCandidates<kFriction, kRolling>(in, cl, begin, end, sink, todo)
             : end - begin;
   std::size_t q_first = 0;  // the candidates [0, q_first) are done by the vector kernel
 #if RATCHET_HAVE_AVX2_KERNEL
-  if constexpr (kSimd && !kRolling) {
-    q_first = PairForcesAvx2<Law, TLaw, kFriction, kDamping>(in, cl, begin, n_todo, sink,
-                                                              visc_sum, fric_sum);
+  if constexpr (kSimd == SimdPath::kAvx2 && !kRolling) {
+    q_first = avx2::PairForcesSimd<Law, TLaw, kFriction, kDamping>(in, cl, begin, n_todo, sink,
+                                                                    visc_sum, fric_sum);
+  } else if constexpr (kSimd == SimdPath::kAvx512 && !kRolling) {
+    q_first = avx512::PairForcesSimd<Law, TLaw, kFriction, kDamping>(in, cl, begin, n_todo, sink,
+                                                                      visc_sum, fric_sum);
   }
 #else
-  static_assert(!kSimd, "the AVX2 kernel is not built for this target");
+  static_assert(kSimd == SimdPath::kScalar, "the vector kernels are not built for this target");
 #endif
   // Everything in locals so that the compiler keeps pointers in registers (stores of doubles
   // through fx could otherwise be assumed to alias the KernelInput fields).
@@ -289,7 +294,7 @@ void PairForcesChunk(const KernelInput& in,
 // TouchingCandidates then the force of each listed one; else one). The energy terms are one running sum over the range, in list order,
 // then added to *out: the same additions as a single pass.
 template <typename Law, typename TLaw, bool kFriction, bool kDamping, bool kRolling = false,
-          bool kSimd = false, typename Sink>
+          SimdPath kSimd = SimdPath::kScalar, typename Sink>
 void PairForces(const KernelInput& in,
                 ContactList* cl,
                 std::size_t begin,

@@ -35,19 +35,35 @@ bool NeighborSearch::NeedsRebuild(const Particles& p, const std::vector<Wall>& w
   return NeedsRebuild(MaxDisplacement2(p, 0, p.size()), walls);
 }
 
+// The largest squared displacement is a maximum, exact in any order: kLanes running maxima (one
+// per residue of k) are independent chains the CPU overlaps, where one running maximum was a
+// chain of dependent compares (3.5 % of a serial step at N = 4000; 2 % faster step,
+// bench/README.md). Each lane keeps the std::max(m, d2) of the one-chain loop (m < d2 ? d2 : m:
+// a NaN d2 is passed over the same way), so the result is the same bit for bit.
 double NeighborSearch::MaxDisplacement2(const Particles& p,
                                         std::size_t begin,
                                         std::size_t end) const {
   if (x_ref_.size() != p.size()) return std::numeric_limits<double>::infinity();
-  const double* x = p.x.data();
-  const double* y = p.y.data();
-  const double* xr = x_ref_.data();
-  const double* yr = y_ref_.data();
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict xr = x_ref_.data();
+  const double* __restrict yr = y_ref_.data();
+  constexpr std::size_t kLanes = 8;
+  double lane[kLanes] = {};
+  std::size_t k = begin;
+  for (; k + kLanes <= end; k += kLanes) {
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const double dx = x[k + l] - xr[k + l], dy = y[k + l] - yr[k + l];
+      const double d2 = dx * dx + dy * dy;
+      lane[l] = lane[l] < d2 ? d2 : lane[l];
+    }
+  }
   double max2 = 0.0;
-  for (std::size_t k = begin; k < end; ++k) {
+  for (; k < end; ++k) {
     const double dx = x[k] - xr[k], dy = y[k] - yr[k];
     max2 = std::max(max2, dx * dx + dy * dy);
   }
+  for (const double m : lane) max2 = std::max(max2, m);
   return max2;
 }
 

@@ -141,11 +141,11 @@ World::World(const WorldDef& def,
   // damping.
   // Rolling resistance (rolling_law.h) adds one instantiation with friction, per damping flag.
   const ContactModel& c = def_.contact;
-  // The AVX2 pair kernel where the CPU has it (simd.h; not with rolling resistance): one more
-  // instantiation per flag pair.
+  // The vector pair kernel where the CPU has it (simd.h; not with rolling resistance): two more
+  // instantiations per flag pair, AVX2 and AVX-512.
   const bool fr = c.HasFriction(), dm = c.HasDamping();
   simd_path_ = c.HasRolling() ? SimdPath::kScalar : SelectedSimdPath();
-  const bool simd = simd_path_ == SimdPath::kAvx2;
+  const SimdPath simd = simd_path_;
   pair_kernel_ = WithNormalLaw(c.normal_law, [&](auto law) {
     return WithTangentialLaw(c.tangential_law, [&](auto tlaw) {
       using L = decltype(law);
@@ -155,12 +155,14 @@ World::World(const WorldDef& def,
                   : PairKernel{&PairKernelImpl<L, T, true, false, true>};
       }
       return internal::WithFlags(fr, dm, [simd](auto f, auto d) -> PairKernel {
+        constexpr bool kF = decltype(f)::value, kD = decltype(d)::value;
 #if RATCHET_HAVE_AVX2_KERNEL
-        if (simd) return &PairKernelImpl<L, T, decltype(f)::value, decltype(d)::value, false, true>;
+        if (simd == SimdPath::kAvx512) return &PairKernelImpl<L, T, kF, kD, false, SimdPath::kAvx512>;
+        if (simd == SimdPath::kAvx2) return &PairKernelImpl<L, T, kF, kD, false, SimdPath::kAvx2>;
 #else
         (void)simd;
 #endif
-        return &PairKernelImpl<L, T, decltype(f)::value, decltype(d)::value>;
+        return &PairKernelImpl<L, T, kF, kD>;
       });
     });
   });
@@ -218,7 +220,7 @@ internal::KernelInput MakeKernelInput(const WorldDef& def, Particles* p, const I
 }
 }  // namespace
 
-template <typename Law, typename TLaw, bool F, bool D, bool R, bool S>
+template <typename Law, typename TLaw, bool F, bool D, bool R, SimdPath S>
 void World::PairKernelImpl(
     World* w, std::size_t begin, std::size_t end, bool to_slots, double* visc, double* fric) {
   const internal::KernelInput in = MakeKernelInput(w->def_, &w->particles_, w->integrator_);

@@ -182,7 +182,7 @@ class World {
   std::vector<ContactInfo> Contacts() const;
   const ContactList& pair_candidates() const { return pairs_; }
   std::int64_t neighbor_rebuilds() const { return neighbors_.rebuild_count(); }
-  // The pair kernel this World runs (simd.h): AVX2 or scalar, the same numbers either way.
+  // The pair kernel this World runs (simd.h): AVX-512, AVX2 or scalar, the same numbers each way.
   SimdPath simd_path() const { return simd_path_; }
   // Memory held by the engine's arrays (disks, integrator, neighbour search, contact lists and
   // the threaded step's slots; capacities, not sizes) [bytes].
@@ -241,8 +241,9 @@ class World {
   WallKernel wall_kernel_ = nullptr;
   // Law: a normal law of contact_law.h; TLaw: a tangential law of tangential_law.h; R: with
   // rolling resistance (rolling_law.h).
-  // S: the AVX2 kernel (simd.h), chosen at construction.
-  template <typename Law, typename TLaw, bool F, bool D, bool R = false, bool S = false>
+  // S: the pair kernel's instruction set (simd.h), chosen at construction.
+  template <typename Law, typename TLaw, bool F, bool D, bool R = false,
+            SimdPath S = SimdPath::kScalar>
   static void PairKernelImpl(World* w, std::size_t begin, std::size_t end, bool to_slots,
                              double* visc, double* fric);
   template <typename TLaw, bool F, bool D, bool R = false>

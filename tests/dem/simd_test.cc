@@ -1,17 +1,19 @@
 // tests/dem/simd_test.cc
-// The AVX2 pair kernel (dem/simd_pair_kernel.h, issue 14) against the scalar one: a World that
-// runs it and one forced to the scalar kernel (ForceScalarKernels) end a run of busy steps in the
-// same state bit for bit (equal StateHash: one lane that computed one ulp differently anywhere
-// would change it), for both integrators, both normal laws, both tangential laws, with and
-// without friction and damping, one and two threads (the serial and the slot sinks), and
-// overlaps large enough to reach every tier of the area law's series and its closed form. Also:
-// RATCHET_SIMD=off selects the scalar kernel, an unknown value is refused, rolling resistance
-// keeps the scalar kernel.
+// The vector pair kernels (dem/simd_pair_kernel.h, issue 14: AVX2, four lanes, and AVX-512,
+// eight) against the scalar one: a World that runs a vector kernel and one forced to the scalar
+// kernel end a run of busy steps in the same state bit for bit (equal StateHash: one lane that
+// computed one ulp differently anywhere would change it), for both integrators, both normal laws,
+// both tangential laws, with and without friction and damping, one and two threads (the serial
+// and the slot sinks), and overlaps large enough to reach every tier of the area law's series and
+// its closed form. Each vector kernel the CPU runs is checked (RATCHET_SIMD=avx2, avx512). Also:
+// RATCHET_SIMD=off selects the scalar kernel, auto the widest, a kernel the CPU lacks or an
+// unknown value is refused, rolling resistance keeps the scalar kernel.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "dem/input_error.h"
 #include "dem/simd.h"
@@ -28,6 +30,28 @@ struct ScalarOff {
   ~ScalarOff() { ForceScalarKernels(false); }
 };
 
+// Sets RATCHET_SIMD for one scope and restores it (or its absence) however the scope ends.
+class SimdVariable {
+ public:
+  explicit SimdVariable(const std::string& value) {
+    if (const char* v = std::getenv("RATCHET_SIMD")) saved_ = v, had_ = true;
+    setenv("RATCHET_SIMD", value.c_str(), 1);
+  }
+  ~SimdVariable() {
+    if (had_) {
+      setenv("RATCHET_SIMD", saved_.c_str(), 1);
+    } else {
+      unsetenv("RATCHET_SIMD");
+    }
+  }
+  SimdVariable(const SimdVariable&) = delete;
+  SimdVariable& operator=(const SimdVariable&) = delete;
+
+ private:
+  std::string saved_;
+  bool had_ = false;
+};
+
 struct Outcome {
   std::uint64_t hash;
   SimdPath path;
@@ -36,9 +60,9 @@ struct Outcome {
   int sliding;
 };
 
-Outcome RunScene(const Scene& sc, bool scalar, int steps) {
-  ScalarOff restore;
-  ForceScalarKernels(scalar);
+// The scene run with the kernel `path` (RATCHET_SIMD: off, avx2 or avx512).
+Outcome RunScene(const Scene& sc, SimdPath path, int steps) {
+  const SimdVariable simd(path == SimdPath::kScalar ? "off" : std::string(ToString(path)));
   World w(sc.def, sc.s.particles, sc.s.walls);
   w.SetExternalForce(7, {0.5, -0.2});
   testing::DriveAtStress(&w, steps);
@@ -84,8 +108,8 @@ Scene MakeScene(const Case& c) {
   return sc;
 }
 
-TEST(Simd, Avx2KernelIsBitIdenticalToTheScalarKernel) {
-  if (!CpuHasAvx2()) GTEST_SKIP() << "this CPU has no AVX2: only the scalar kernel runs";
+// Every case once with the scalar kernel and once with `path`.
+void ExpectBitIdenticalToTheScalarKernel(SimdPath path) {
   const auto kG = IntegratorType::kGear5;
   const auto kV = IntegratorType::kVelocityVerlet;
   const auto kA = NormalLaw::kOverlapArea;
@@ -103,9 +127,9 @@ TEST(Simd, Avx2KernelIsBitIdenticalToTheScalarKernel) {
   };
   for (const Case& c : cases) {
     const Scene sc = MakeScene(c);
-    const Outcome vec = RunScene(sc, false, 300);
-    const Outcome sca = RunScene(sc, true, 300);
-    ASSERT_EQ(vec.path, SimdPath::kAvx2) << Name(c);
+    const Outcome vec = RunScene(sc, path, 300);
+    const Outcome sca = RunScene(sc, SimdPath::kScalar, 300);
+    ASSERT_EQ(vec.path, path) << Name(c);
     ASSERT_EQ(sca.path, SimdPath::kScalar) << Name(c);
     EXPECT_EQ(vec.hash, sca.hash) << Name(c);
     // The scene is busy: many contacts, some sliding (with friction), deep enough overlaps.
@@ -118,12 +142,27 @@ TEST(Simd, Avx2KernelIsBitIdenticalToTheScalarKernel) {
   }
 }
 
+TEST(Simd, Avx2KernelIsBitIdenticalToTheScalarKernel) {
+  if (!CpuHasAvx2()) GTEST_SKIP() << "this CPU has no AVX2: only the scalar kernel runs";
+  ExpectBitIdenticalToTheScalarKernel(SimdPath::kAvx2);
+}
+
+TEST(Simd, Avx512KernelIsBitIdenticalToTheScalarKernel) {
+  if (!CpuHasAvx512()) GTEST_SKIP() << "this CPU has no AVX-512 (F and DQ)";
+  ExpectBitIdenticalToTheScalarKernel(SimdPath::kAvx512);
+}
+
 // A run of the frictional Gear-5 area scene, once per kernel, differs from a run with one more
 // step (the hashes do see the state): the equality above is not vacuous.
 TEST(Simd, StateHashSeesOneStep) {
   const Scene sc = MakeScene({IntegratorType::kGear5, NormalLaw::kOverlapArea,
                               TangentialLaw::kCundallStrack, true, true, 1, 1.15});
-  EXPECT_NE(RunScene(sc, false, 300).hash, RunScene(sc, false, 301).hash);
+  for (SimdPath p : {SimdPath::kScalar, SimdPath::kAvx2, SimdPath::kAvx512}) {
+    if ((p == SimdPath::kAvx2 && !CpuHasAvx2()) || (p == SimdPath::kAvx512 && !CpuHasAvx512())) {
+      continue;
+    }
+    EXPECT_NE(RunScene(sc, p, 300).hash, RunScene(sc, p, 301).hash) << ToString(p);
+  }
 }
 
 class SimdEnv : public ::testing::Test {
@@ -142,10 +181,12 @@ class SimdEnv : public ::testing::Test {
   bool had_ = false;
 };
 
-TEST_F(SimdEnv, OffSelectsTheScalarKernelAndAutoTheCpus) {
+TEST_F(SimdEnv, OffSelectsTheScalarKernelAndAutoTheCpusWidest) {
   setenv("RATCHET_SIMD", "off", 1);
   EXPECT_EQ(SelectedSimdPath(), SimdPath::kScalar);
-  const SimdPath cpu = CpuHasAvx2() ? SimdPath::kAvx2 : SimdPath::kScalar;
+  const SimdPath cpu = CpuHasAvx512() ? SimdPath::kAvx512
+                       : CpuHasAvx2() ? SimdPath::kAvx2
+                                      : SimdPath::kScalar;
   setenv("RATCHET_SIMD", "auto", 1);
   EXPECT_EQ(SelectedSimdPath(), cpu);
   unsetenv("RATCHET_SIMD");
@@ -158,15 +199,36 @@ TEST_F(SimdEnv, OffSelectsTheScalarKernelAndAutoTheCpus) {
   EXPECT_EQ(SelectedSimdPath(), cpu);
 }
 
-TEST_F(SimdEnv, AnUnknownValueIsRefusedNamingTheVariable) {
+TEST_F(SimdEnv, AvxTwoOrFiveTwelveSelectsThatKernelWhereTheCpuHasIt) {
+  setenv("RATCHET_SIMD", "avx2", 1);
+  if (CpuHasAvx2()) {
+    EXPECT_EQ(SelectedSimdPath(), SimdPath::kAvx2);
+  } else {
+    EXPECT_THROW(SelectedSimdPath(), InputError);
+  }
   setenv("RATCHET_SIMD", "avx512", 1);
+  if (CpuHasAvx512()) {
+    EXPECT_EQ(SelectedSimdPath(), SimdPath::kAvx512);
+  } else {
+    EXPECT_THROW(SelectedSimdPath(), InputError);
+  }
+}
+
+// A value the program does not know, and a kernel this CPU cannot run, are refused by name.
+TEST_F(SimdEnv, AnUnknownValueIsRefusedNamingTheVariable) {
   const Scene sc = testing::MakeMovingWallScene(IntegratorType::kGear5, 20, 3);
-  try {
-    World w(sc.def, sc.s.particles, sc.s.walls);
-    FAIL() << "RATCHET_SIMD=avx512 was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("RATCHET_SIMD"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("avx512"), std::string::npos) << e.what();
+  std::vector<std::string> refused{"sse9"};
+  if (!CpuHasAvx512()) refused.push_back("avx512");
+  if (!CpuHasAvx2()) refused.push_back("avx2");
+  for (const std::string& v : refused) {
+    setenv("RATCHET_SIMD", v.c_str(), 1);
+    try {
+      World w(sc.def, sc.s.particles, sc.s.walls);
+      FAIL() << "RATCHET_SIMD=" << v << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("RATCHET_SIMD"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(v), std::string::npos) << e.what();
+    }
   }
 }
 
