@@ -9,6 +9,7 @@
 
 #include "app/io/atomic_file.h"
 #include "app/io/csv.h"
+#include "app/io/plot.h"
 #include "tests/app/process_util.h"
 
 namespace {
@@ -111,6 +112,28 @@ TEST_F(StudyPaper, ABudgetTooSmallRunsNothingAndSaysWhatItNeeds) {
   const rio::CsvTable t = rio::ReadCsv((root_ / "out/reproduction.csv").string());
   ASSERT_EQ(t.rows.size(), 1u);
   EXPECT_EQ(t.rows[0][7], "unresolved");
+}
+
+// The figure's key and axis name a result in words: the raw key strain_rate would make gnuplot
+// set its "r" as a subscript (the gnuplot script beside the PNG is what is drawn). Every regime
+// counts here, so that the 8-cycle runs give the rate law points to draw.
+TEST_F(StudyPaper, TheRateFigureNamesTheStrainRateInWords) {
+  if (!rio::GnuplotAvailable()) GTEST_SKIP() << "no gnuplot: the study draws no figure";
+  rio::WriteFileAtomically(
+      (root_ / "def/laws.yaml").string(),
+      "max_stderr: 0.1\nlaws:\n  - {name: \"rate ~ dsigma^a\", figure: 9b, sweep: ds.yaml, "
+      "result: strain_rate, factor: dsigma, paper: 3, band: 0.3, pool_trend: false, "
+      "regimes: [ratcheting, decaying, undetermined, shakedown]}\n");
+  std::string err;
+  ASSERT_EQ(Study({}, &err), 0) << err;
+  const fs::path gp = root_ / "out/fig9b.png.gp";
+  ASSERT_TRUE(fs::exists(gp)) << "no figure: the rate law had no points to draw";
+  const std::string script = rio::ReadWholeFile(gp.string());
+  EXPECT_NE(script.find("strain rate (runs)"), std::string::npos) << script;
+  EXPECT_NE(script.find("strain rate fit"), std::string::npos) << script;
+  EXPECT_NE(script.find("strain rate [1/cycle]"), std::string::npos) << script;
+  EXPECT_NE(script.find("Δσ [P0]"), std::string::npos) << script;
+  EXPECT_EQ(script.find("strain_rate"), std::string::npos) << script;
 }
 
 }  // namespace
