@@ -1,0 +1,7 @@
+# The packing at the start of the first loading stage came from a shared compression
+# (docs/sweeps.md, "Shared compressions"): the results are those of the run done alone.
+key: 24ae2f717fb7fe4c
+entry: /work/runs/integrator-study/large_dsigma/compressions/24ae2f717fb7fe4c.bin
+shared_stages: 1
+computed: true  # true: computed for this run; false: read from the cache
+wall_time_s: 3.482550847  # the compression's own, counted in summary.yaml run.wall_time_s
