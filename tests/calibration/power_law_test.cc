@@ -76,7 +76,7 @@ TEST(FitStrainRateLaw, LeavesOutAConstantPredictorAndSaysSo) {
 
 TEST(FitPowerLaw, FitsASinglePredictorLaw) {
   // d gamma / dN ~ dsigma^3 (Fig. 9b).
-  PowerLawPredictor ds{"dsigma", {0.1, 0.15, 0.2, 0.25, 0.3}};
+  PowerLawPredictor ds{"dsigma", {0.1, 0.15, 0.2, 0.25, 0.3}, ""};
   std::vector<double> y;
   for (double x : ds.values) y.push_back(2e-3 * std::pow(x, 3.0));
   const CurveFitResult r = FitPowerLaw({ds}, y, {});
@@ -85,7 +85,7 @@ TEST(FitPowerLaw, FitsASinglePredictorLaw) {
 }
 
 TEST(FitPowerLaw, RefusesANonPositiveRate) {
-  PowerLawPredictor ds{"dsigma", {0.1, 0.15, 0.2, 0.25}};
+  PowerLawPredictor ds{"dsigma", {0.1, 0.15, 0.2, 0.25}, ""};
   const CurveFitResult r = FitPowerLaw({ds}, {1e-6, 0.0, 2e-6, 3e-6}, {});
   EXPECT_FALSE(r.accepted);
   EXPECT_THAT(r.refusal, HasSubstr("point 2: the response must be > 0, got 0"));
