@@ -23,8 +23,7 @@ RATCHET_SIMD_TARGET __attribute__((always_inline)) inline V SegmentArea(V e) {
   const M t6 = Lt(e, Set1(2e-3));
   const M t9 = Lt(e, Set1(2e-2));
   const M t14 = Lt(e, Set1(kSegmentSeriesLimit));
-  const int m6 = Bits(t6), m9 = Bits(t9),
-            m14 = Bits(t14);
+  const int m6 = Bits(t6), m9 = Bits(t9), m14 = Bits(t14);
   V p = SeriesPolynomial<6>(e);
   if (m6 != kAllLanes) {
     if (m9 & ~m6) p = Select(t6, p, SeriesPolynomial<9>(e));
