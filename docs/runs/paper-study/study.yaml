@@ -1,0 +1,2 @@
+study: paper
+definition: /work/main/data/sweeps/paper
