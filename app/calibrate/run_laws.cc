@@ -224,6 +224,11 @@ void FitUsed(const RunLawOptions& options, RunLawFit* out) {
 }  // namespace
 
 std::string Describe(const biaxial::PooledTrend& g) {
+  // Fewer than two usable exponents: no test was made (its figures would all be nan).
+  if (g.runs < 2 || g.dof < 1) {
+    return "group trend test not made: " + std::to_string(g.runs) + " run" +
+           (g.runs == 1 ? "" : "s") + " with a measured decay exponent, it needs two or more";
+  }
   return "group trend test over " + std::to_string(g.runs) + " runs: decay exponent " +
          models::FormatSignificant(g.decay_exponent.value) + " +- " +
          models::FormatSignificant(g.decay_exponent.stderr_) + ", chi2 " +

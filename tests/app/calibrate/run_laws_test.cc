@@ -168,6 +168,15 @@ TEST_F(RunLawsTest, UnresolvedTrendsCountWhenTheGroupIsSteady) {
   ASSERT_EQ(no.left_out.size(), 3u);
   EXPECT_NE(no.left_out[0].find("group test does not show a steady rate"), std::string::npos)
       << no.left_out[0];
+  // One candidate alone: no group test is made, and the reason says so (not a line of nan).
+  const RunLawFit one = FitRunLaw({Run("k", 0.1, 0.33, 2e-7, "undetermined", 300, flat)},
+                                  RunResult::kStrainRate, RunFactor::kDsigma, o);
+  ASSERT_TRUE(one.pooled);
+  EXPECT_FALSE(one.pooled->steady);
+  ASSERT_EQ(one.left_out.size(), 1u);
+  EXPECT_NE(one.left_out[0].find("group trend test not made: 1 run"), std::string::npos)
+      << one.left_out[0];
+  EXPECT_EQ(one.left_out[0].find("nan"), std::string::npos) << one.left_out[0];
 }
 
 // RunLawOptions::shakedown_rate: each run's regime re-derived from its summary by the lab's own
