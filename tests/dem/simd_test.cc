@@ -30,11 +30,14 @@ struct ScalarOff {
   ~ScalarOff() { ForceScalarKernels(false); }
 };
 
-// Sets RATCHET_SIMD for one scope and restores it (or its absence) however the scope ends.
+// Restores RATCHET_SIMD (or its absence) however the scope ends; with a value, sets it for the
+// scope.
 class SimdVariable {
  public:
-  explicit SimdVariable(const std::string& value) {
+  SimdVariable() {
     if (const char* v = std::getenv("RATCHET_SIMD")) saved_ = v, had_ = true;
+  }
+  explicit SimdVariable(const std::string& value) : SimdVariable() {
     setenv("RATCHET_SIMD", value.c_str(), 1);
   }
   ~SimdVariable() {
@@ -165,20 +168,10 @@ TEST(Simd, StateHashSeesOneStep) {
   }
 }
 
+// Each test may set RATCHET_SIMD; the variable is as it was afterwards.
 class SimdEnv : public ::testing::Test {
  protected:
-  void SetUp() override {
-    if (const char* v = std::getenv("RATCHET_SIMD")) saved_ = v, had_ = true;
-  }
-  void TearDown() override {
-    if (had_) {
-      setenv("RATCHET_SIMD", saved_.c_str(), 1);
-    } else {
-      unsetenv("RATCHET_SIMD");
-    }
-  }
-  std::string saved_;
-  bool had_ = false;
+  SimdVariable restore_;
 };
 
 TEST_F(SimdEnv, OffSelectsTheScalarKernelAndAutoTheCpusWidest) {
