@@ -5,7 +5,6 @@ add_library(dem STATIC
   contact_geometry.cc
   contact_list.cc
   contact_model.cc
-  force_gather.cc
   integrator.cc
   measurements.cc
   neighbor_search.cc
@@ -13,6 +12,7 @@ add_library(dem STATIC
   simd.cc
   spatial_sort.cc
   stability.cc
+  team_plan.cc
   thread_team.cc
   world.cc)
 target_include_directories(dem PUBLIC ${PROJECT_SOURCE_DIR})

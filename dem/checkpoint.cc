@@ -237,7 +237,7 @@ void World::Restore(std::istream& in) {
     if (j >= n) throw InputError({"checkpoint: contact refers to a missing particle"});
   }
   FillPairConstants(particles_, &pairs_);  // derived from the scene, not stored
-  gather_.stale = true;                    // the lists were replaced
+  plan_.stale = true;                      // the lists were replaced
   for (std::uint32_t j : wall_contacts_.j) {
     if (j >= walls_.size()) throw InputError({"checkpoint: contact refers to a missing wall"});
   }

@@ -11,8 +11,9 @@
 // deterministic, and independent of how many non-touching candidates the skin admits (adding
 // nothing to a sum changes nothing). A kernel runs over a range [begin, end) of its list and
 // hands each contact's force to a sink: ScatterForces adds it to the disks at once (a serial
-// step), SlotForces writes it to the contact's slot for the per-disk sums of a threaded step
-// (force_gather.h), which add them up in the same order. The energy terms of KernelOutput are
+// step, and a member's own contacts in a threaded one), SlotForces writes it to the contact's
+// slot, for the contacts that a threaded step shares among its members (team_plan.h), which add
+// them up in the same order. The energy terms of KernelOutput are
 // summed over the range; world.cc runs the kernels over fixed blocks of contacts and adds the
 // blocks' sums in order, so that they too do not depend on the number of threads.
 #pragma once
@@ -28,12 +29,12 @@
 #include "dem/contact_law.h"
 #include "dem/contact_list.h"
 #include "dem/contact_model.h"
-#include "dem/force_gather.h"
 #include "dem/kernel_input.h"
 #include "dem/rolling_law.h"
 #include "dem/simd.h"
 #include "dem/simd_pair_kernel.h"
 #include "dem/tangential_law.h"
+#include "dem/team_plan.h"
 #include "dem/walls.h"
 
 namespace dem::internal {
@@ -53,7 +54,12 @@ auto WithFlags(bool a, bool b, F&& f) {
 // and disk j by minus that, and subtracts t_i, t_j from their torques (when `torque`: friction
 // or tangential damping). Wall(c, i, f_x, f_y, t, torque): contact c pushes disk i by (f_x, f_y)
 // and subtracts t from its torque. Open(c) / OpenWall(c): contact c does not touch.
+// kDeferWallSums: the wall kernel adds nothing up itself but hands each disk-wall contact's normal
+// force and energy terms to WallSums(c, f_n, visc, fric_a, fric_b), to be added in list order
+// later (AddWallSums), so that a member of a threaded step can compute its own disks' wall
+// contacts.
 struct ScatterForces {
+  static constexpr bool kDeferWallSums = false;
   double* __restrict fx;
   double* __restrict fy;
   double* __restrict torque;
@@ -75,19 +81,34 @@ struct ScatterForces {
     fy[i] += f_y;
   }
   void OpenWall(std::size_t) const {}
+  void WallSums(std::size_t, double, double, double, double) const {}
 };
 
+// Pair contact c goes to slot c + shift (modulo 2^64: the shift of a block whose slots begin
+// below its contacts' index wraps), a disk-wall contact c to wall slot c.
 struct SlotForces {
+  static constexpr bool kDeferWallSums = true;
   ForceSlots* slots;
+  std::size_t shift = 0;
   void Pair(std::size_t c, std::uint32_t, std::uint32_t, double f_x, double f_y, double t_i,
             double t_j, bool) const {
-    slots->pair[c] = PairSlot{f_x, f_y, t_i, t_j};
+    slots->pair[c + shift] = PairSlot{f_x, f_y, t_i, t_j};
   }
   void Open(std::size_t c) const { Pair(c, 0, 0, 0.0, 0.0, 0.0, 0.0, false); }
   void Wall(std::size_t c, std::uint32_t, double f_x, double f_y, double t, bool) const {
-    slots->wall[c] = WallSlot{f_x, f_y, t};
+    WallSlot& w = slots->wall[c];
+    w.fx = f_x;
+    w.fy = f_y;
+    w.torque = t;
   }
   void OpenWall(std::size_t c) const { Wall(c, 0, 0.0, 0.0, 0.0, false); }
+  void WallSums(std::size_t c, double f_n, double visc, double fric_a, double fric_b) const {
+    WallSlot& w = slots->wall[c];
+    w.normal = f_n;
+    w.viscous = visc;
+    w.friction_a = fric_a;
+    w.friction_b = fric_b;
+  }
 };
 
 // alpha x for a law that scales the relative translation (tangential_law.h), x otherwise.
@@ -310,17 +331,29 @@ void PairForces(const KernelInput& in,
   out->friction += fric;
 }
 
-// Disk-wall contacts, Eq. 9 (+ optional wall friction). Adds each wall's F_particles.
+// Disk-wall contacts [begin, end) of the list, Eq. 9 (+ optional wall friction). Sets each
+// wall's F_particles (over the whole list), unless the sink defers the sums (then each contact's
+// terms go to the sink, and AddWallSums adds them up in the same order).
 template <typename TLaw, bool kFriction, bool kDamping, bool kRolling = false, typename Sink>
 void WallForces(const KernelInput& in,
                 std::vector<Wall>* walls,
                 ContactList* cl,
+                std::size_t begin,
+                std::size_t end,
                 const Sink& sink,
                 KernelOutput* out) {
-  const std::size_t nc = cl->size();
+  constexpr bool kDefer = Sink::kDeferWallSums;
   double visc = 0.0, fric = 0.0;
-  for (Wall& w : *walls) w.particle_force = 0.0;
-  for (std::size_t c = 0; c < nc; ++c) {
+  if constexpr (!kDefer) {
+    for (Wall& w : *walls) w.particle_force = 0.0;
+  }
+  for (std::size_t c = begin; c < end; ++c) {
+    // The contact's energy terms: into the running sums, or (deferred) into its own, the
+    // spring's and the rolling spring's apart, so that they can be added later in this order.
+    double visc_c = 0.0, fric_a = 0.0, fric_b = 0.0;
+    double& visc_to = kDefer ? visc_c : visc;
+    double& fric_spring = kDefer ? fric_a : fric;
+    double& fric_rolling = kDefer ? fric_b : fric;
     const std::uint32_t i = cl->i[c];
     Wall& w = (*walls)[cl->j[c]];
     const double nx = w.normal.x, ny = w.normal.y;
@@ -328,11 +361,11 @@ void WallForces(const KernelInput& in,
     const double delta = in.radius[i] - gap;
     if (delta <= 0.0) {
       if constexpr (kFriction) {
-        fric += SpringEnergy(in.k_t, cl->xi[c]);
+        fric_spring += SpringEnergy(in.k_t, cl->xi[c]);
         cl->xi[c] = 0.0;
       }
       if constexpr (kRolling) {  // R_r = R_i on a wall (rolling_law.h)
-        fric += RollingResistance::Energy(
+        fric_rolling += RollingResistance::Energy(
             RollingResistance::Stiffness(in.k_t, in.radius[i]), cl->rolling[c]);
         cl->rolling[c] = 0.0;
       }
@@ -340,6 +373,7 @@ void WallForces(const KernelInput& in,
       cl->tangential_force[c] = 0.0;
       cl->sliding[c] = 0;
       sink.OpenWall(c);
+      if constexpr (kDefer) sink.WallSums(c, 0.0, 0.0, fric_a, fric_b);
       continue;
     }
     const double f_el = LinearSpring::Force(in.k_n, delta);  // Eq. 9
@@ -348,7 +382,7 @@ void WallForces(const KernelInput& in,
       const double ddelta = w.v - (in.vx[i] * nx + in.vy[i] * ny);  // penetration rate
       f_n = f_el + in.gamma_wall * in.mass[i] * ddelta;
       if (f_n < 0.0) f_n = 0.0;
-      visc += (f_n - f_el) * ddelta;
+      visc_to += (f_n - f_el) * ddelta;
     }
     std::uint8_t sliding = 0;
     const double tx = -ny, ty = nx;
@@ -356,7 +390,7 @@ void WallForces(const KernelInput& in,
     if constexpr (kFriction) {  // walls move along n only: no tangential wall displacement
       const double arm = TLaw::WallArm(in.radius[i], gap);  // tangential_law.h
       const double du = in.u_scale * (in.ux[i] * tx + in.uy[i] * ty - arm * in.uphi[i]);
-      f_t = CundallStrack(du, in.mu_wall * f_el, in.k_t, &cl->xi[c], &fric, &sliding);
+      f_t = CundallStrack(du, in.mu_wall * f_el, in.k_t, &cl->xi[c], &fric_spring, &sliding);
       wall_torque = arm * f_t;
     }
     if constexpr (kRolling) {  // the wall does not turn: d theta_r = d phi_i, R_r = R_i
@@ -366,10 +400,14 @@ void WallForces(const KernelInput& in,
       wall_torque -= RollingResistance::Torque(in.u_scale * in.uphi[i],
                                                RollingResistance::Limit(in.mu_r, r_r, f_el),
                                                RollingResistance::Stiffness(in.k_t, r_r),
-                                               &cl->rolling[c], &fric, &at_limit);
+                                               &cl->rolling[c], &fric_rolling, &at_limit);
     }
     sink.Wall(c, i, f_n * nx + f_t * tx, f_n * ny + f_t * ty, wall_torque, kFriction);
-    w.particle_force += f_n;
+    if constexpr (kDefer) {
+      sink.WallSums(c, f_n, visc_c, fric_a, fric_b);
+    } else {
+      w.particle_force += f_n;
+    }
     cl->normal_force[c] = f_n;
     cl->tangential_force[c] = f_t;
     cl->sliding[c] = sliding;

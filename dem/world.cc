@@ -222,11 +222,11 @@ internal::KernelInput MakeKernelInput(const WorldDef& def, Particles* p, const I
 
 template <typename Law, typename TLaw, bool F, bool D, bool R, SimdPath S>
 void World::PairKernelImpl(
-    World* w, std::size_t begin, std::size_t end, bool to_slots, double* visc, double* fric) {
+    World* w, std::size_t begin, std::size_t end, std::size_t slot, double* visc, double* fric) {
   const internal::KernelInput in = MakeKernelInput(w->def_, &w->particles_, w->integrator_);
   internal::KernelOutput out;
-  if (to_slots) {
-    const internal::SlotForces sink{&w->slots_};
+  if (slot != kScatter) {
+    const internal::SlotForces sink{&w->slots_, slot - begin};
     internal::PairForces<Law, TLaw, F, D, R, S>(in, &w->pairs_, begin, end, sink, &out);
   } else {
     const internal::ScatterForces sink{in.fx, in.fy, in.torque};
@@ -237,16 +237,19 @@ void World::PairKernelImpl(
 }
 
 template <typename TLaw, bool F, bool D, bool R>
-void World::WallKernelImpl(World* w, bool to_slots, double* visc, double* fric) {
+void World::WallKernelImpl(
+    World* w, std::size_t begin, std::size_t end, bool to_slots, double* visc, double* fric) {
   const internal::KernelInput in = MakeKernelInput(w->def_, &w->particles_, w->integrator_);
   internal::KernelOutput out;
   if (to_slots) {
     internal::WallForces<TLaw, F, D, R>(
-        in, &w->walls_, &w->wall_contacts_, internal::SlotForces{&w->slots_}, &out);
+        in, &w->walls_, &w->wall_contacts_, begin, end, internal::SlotForces{&w->slots_}, &out);
   } else {
     internal::WallForces<TLaw, F, D, R>(in,
                                      &w->walls_,
                                      &w->wall_contacts_,
+                                     begin,
+                                     end,
                                      internal::ScatterForces{in.fx, in.fy, in.torque},
                                      &out);
   }
@@ -260,6 +263,9 @@ namespace {
 // threads, fix the order of the additions). Each thread takes whole blocks.
 constexpr std::size_t kContactBlock = 512;  // pair contacts per block
 constexpr std::size_t kDiskBlock = 512;     // disks per block (drag power)
+// What a disk-wall candidate costs in pair candidates, for the balance of a threaded step's first
+// phase (team_plan.h; the wall kernel is scalar, the pair kernel vector): bench/README.md.
+constexpr double kWallCandidateCost = 2.5;
 
 std::size_t BlockCount(std::size_t n, std::size_t block) { return (n + block - 1) / block; }
 
@@ -279,7 +285,7 @@ void World::SetThreads(int threads) {
   threads = std::max(1, threads);
   if (threads == this->threads()) return;
   team_ = threads > 1 ? std::make_unique<ThreadTeam>(threads) : nullptr;
-  gather_.stale = true;
+  plan_.stale = true;
 }
 
 // ClearForces + body forces + ContactForces; updates the "power of this evaluation" members and
@@ -309,76 +315,109 @@ void World::EvaluateForces() {
   const std::size_t nc = pairs_.size(), nb = BlockCount(nc, kContactBlock);
   block_visc_.resize(nb);
   block_fric_.resize(nb);
-  for (std::size_t b = 0; b < nb; ++b) {
-    pair_kernel_(this,
-                 b * kContactBlock,
-                 std::min(nc, (b + 1) * kContactBlock),
-                 false,
-                 &block_visc_[b],
-                 &block_fric_[b]);
-  }
+  PairBlocks(0, nb, kScatter);
   double visc_walls = 0, fric_walls = 0;
-  wall_kernel_(this, false, &visc_walls, &fric_walls);
+  wall_kernel_(this, 0, wall_contacts_.size(), false, &visc_walls, &fric_walls);
   FinishEvaluation(drag_power, visc_walls, fric_walls);
 }
 
-// The same arithmetic in the same order as EvaluateForces (force_gather.h), shared by the team:
-// the kernels write the contacts' slots (pair blocks split among the members, the wall kernel on
-// the last member), then each member sums the forces of its disks and, with `correct`, corrects
-// them at once (Integrator::CorrectDisks; the walls are corrected by the caller).
+// The same arithmetic in the same order as EvaluateForces, shared by the team in two phases
+// (team_plan.h): first each member sets its disks' body forces and computes its part of the
+// shared contact blocks and its disks' wall contacts into slots; then each member adds the
+// shared slots of its disks, computes its body of contacts straight into its disks' forces, adds
+// its disks' wall slots in list order and, with `correct`, corrects its disks at once
+// (Integrator::CorrectDisks; the walls are corrected by the caller), and the last member adds up
+// the walls' forces and energy terms in list order.
 void World::EvaluateForcesThreaded(bool correct) {
   const std::size_t n = particles_.size(), nc = pairs_.size();
-  if (gather_.stale) gather_.Build(pairs_, wall_contacts_, n, &slots_);
   const int members = team_->size();
+  if (!plan_.Fits(n, members)) {
+    plan_.Build(pairs_, wall_contacts_, n, members, kContactBlock, kWallCandidateCost);
+    slots_.pair.resize(plan_.slot_count);
+    slots_.wall.resize(wall_contacts_.size());
+  }
   const std::size_t nb = BlockCount(nc, kContactBlock), nd = BlockCount(n, kDiskBlock);
   block_visc_.resize(nb);
   block_fric_.resize(nb);
   block_drag_.resize(nd);
-  double visc_walls = 0, fric_walls = 0;
-  auto kernels = [&](int t) {
-    const auto [b0, b1] = ThreadTeam::Share(nb, t, members);
-    for (std::size_t b = b0; b < b1; ++b) {
-      pair_kernel_(this,
-                   b * kContactBlock,
-                   std::min(nc, (b + 1) * kContactBlock),
-                   true,
-                   &block_visc_[b],
-                   &block_fric_[b]);
-    }
-    if (t == members - 1) wall_kernel_(this, true, &visc_walls, &fric_walls);
-  };
-  team_->Run(kernels);
-
   Particles& p = particles_;
   const BodyForce body{def_.gravity.x, def_.gravity.y, def_.global_damping};
   const bool contacts_only =
       body.gx == 0.0 && body.gy == 0.0 && body.drag == 0.0 && !has_external_;
-  const double dt = def_.time_step;
-  auto sums = [&](int t) {
-    const auto [b0, b1] = ThreadTeam::Share(nd, t, members);
-    for (std::size_t b = b0; b < b1; ++b) {
-      double part = 0.0;
-      for (std::size_t k = b * kDiskBlock; k < std::min(n, (b + 1) * kDiskBlock); ++k) {
-        double fx = 0.0, fy = 0.0, torque = 0.0;
-        if (!contacts_only) part += body.Apply(p, k, &fx, &fy);
-        internal::SumContactForces(gather_, slots_, k, &fx, &fy, &torque);
-        p.fx[k] = fx;
-        p.fy[k] = fy;
-        p.torque[k] = torque;
+  double visc_walls = 0, fric_walls = 0;
+  auto first = [&](int t) {
+    const std::size_t d0 = plan_.disk_bound[t], d1 = plan_.disk_bound[t + 1];
+    std::fill(p.torque.begin() + d0, p.torque.begin() + d1, 0.0);
+    if (contacts_only) {
+      std::fill(p.fx.begin() + d0, p.fx.begin() + d1, 0.0);
+      std::fill(p.fy.begin() + d0, p.fy.begin() + d1, 0.0);
+    } else {
+      // The drag power of each disk block is summed, in order, by the member owning the block's
+      // first disk; a member's disks in a block begun below them are set here all the same.
+      const std::size_t b0 = BlockCount(d0, kDiskBlock), b1 = BlockCount(d1, kDiskBlock);
+      for (std::size_t k = d0; k < std::min(d1, b0 * kDiskBlock); ++k) {
+        body.Apply(p, k, &p.fx[k], &p.fy[k]);
       }
-      block_drag_[b] = part;
+      for (std::size_t b = b0; b < b1; ++b) {
+        double part = 0.0, fx_other, fy_other;
+        for (std::size_t k = b * kDiskBlock; k < std::min(n, (b + 1) * kDiskBlock); ++k) {
+          part += k < d1 ? body.Apply(p, k, &p.fx[k], &p.fy[k])
+                         : body.Apply(p, k, &fx_other, &fy_other);
+        }
+        block_drag_[b] = part;
+      }
     }
-    if (correct) {
-      integrator_.CorrectDisks(
-          dt, &p, std::min(n, b0 * kDiskBlock), std::min(n, b1 * kDiskBlock));
+    for (std::size_t q = plan_.first_bound[t]; q < plan_.first_bound[t + 1]; ++q) {
+      const auto [b, slot] = plan_.shared_blocks[q];
+      PairBlocks(b, b + 1, slot);
+    }
+    const auto [w0, w1] = plan_.wall_compute[t];
+    double deferred_visc = 0, deferred_fric = 0;  // stay 0: the sums go to the slots
+    wall_kernel_(this, w0, w1, true, &deferred_visc, &deferred_fric);
+  };
+  team_->Run(first);
+
+  const double dt = def_.time_step;
+  auto second = [&](int t) {
+    const std::size_t d0 = plan_.disk_bound[t], d1 = plan_.disk_bound[t + 1];
+    const internal::BlockRange own = plan_.body[t];
+    const auto run_body = [&] { PairBlocks(own.begin, own.end, kScatter); };
+    bool body_done = own.empty();
+    for (std::size_t r = 0; r < plan_.shared.size(); ++r) {
+      const std::size_t c0 = plan_.shared[r].begin * kContactBlock,
+                        c1 = std::min(nc, plan_.shared[r].end * kContactBlock);
+      if (!body_done && plan_.shared[r].begin >= own.end) {
+        run_body();
+        body_done = true;
+      }
+      if (pairs_.i[c0] >= d1) break;  // from here on i >= d1 and j > i: none of ours
+      internal::AddPairSlots(pairs_, slots_.pair.data(), c0, c1, plan_.shared_slot[r], d0, d1,
+                             p.fx.data(), p.fy.data(), p.torque.data());
+    }
+    if (!body_done) run_body();
+    const auto [w0, w1] = plan_.wall_range[t];
+    internal::AddWallSlots(wall_contacts_, slots_.wall.data(), w0, w1, d0, d1, p.fx.data(),
+                           p.fy.data(), p.torque.data());
+    if (correct) integrator_.CorrectDisks(dt, &p, d0, d1);
+    if (t == members - 1) {
+      internal::AddWallSums(wall_contacts_, slots_.wall.data(), &walls_, &visc_walls, &fric_walls);
     }
   };
-  team_->Run(sums);
+  team_->Run(second);
   double drag_power = 0.0;
   if (!contacts_only) {
     for (double part : block_drag_) drag_power += part;
   }
   FinishEvaluation(drag_power, visc_walls, fric_walls);
+}
+
+void World::PairBlocks(std::size_t b0, std::size_t b1, std::size_t slot) {
+  const std::size_t nc = pairs_.size();
+  for (std::size_t b = b0; b < b1; ++b) {
+    const std::size_t c0 = b * kContactBlock, c1 = std::min(nc, (b + 1) * kContactBlock);
+    pair_kernel_(this, c0, c1, slot == kScatter ? kScatter : slot + (c0 - b0 * kContactBlock),
+                 &block_visc_[b], &block_fric_[b]);
+  }
 }
 
 void World::FinishEvaluation(double drag_power, double visc_walls, double fric_walls) {
@@ -415,7 +454,7 @@ void World::SortSpatially() {
   for (std::size_t k = 0; k < order.size(); ++k) new_of_old[order[k]] = static_cast<std::uint32_t>(k);
   internal::RelabelContacts(new_of_old, true, &pairs_);
   internal::RelabelContacts(new_of_old, false, &wall_contacts_);
-  gather_.stale = true;
+  plan_.stale = true;
 }
 
 void World::SetTimeStep(double dt) {
@@ -481,8 +520,12 @@ void World::Step() {
   if (team_) {
     const int members = team_->size();
     member_max2_.assign(static_cast<std::size_t>(members), 0.0);
+    const bool planned = plan_.Fits(particles_.size(), members);
     auto predict = [&](int t) {
-      const auto [k0, k1] = ThreadTeam::Share(particles_.size(), t, members);
+      // Each member's own disks (the plan of the last evaluation; any split before the first).
+      const auto [k0, k1] =
+          planned ? std::pair{plan_.disk_bound[t], plan_.disk_bound[t + 1]}
+                  : ThreadTeam::Share(particles_.size(), t, members);
       integrator_.PredictDisks(dt, &particles_, k0, k1);
       member_max2_[static_cast<std::size_t>(t)] = neighbors_.MaxDisplacement2(particles_, k0, k1);
     };
@@ -497,7 +540,7 @@ void World::Step() {
   if (neighbors_.NeedsRebuild(max2, walls_)) {
     if (def_.spatial_sort) SortSpatially();
     RebuildNeighbours();
-    gather_.stale = true;
+    plan_.stale = true;
   }
   // 3-5. Forces at the predicted state (tangential springs advance here, once), then correct
   // disks and mobile walls (a team corrects each disk as soon as its force is summed).
@@ -769,7 +812,7 @@ std::size_t World::MemoryBytes() const {
   b += neighbors_.Bytes() + ListBytes(pairs_) + ListBytes(wall_contacts_);
   b += Capacities(x_old_, y_old_, block_visc_, block_fric_, block_drag_, member_max2_);
   b += Capacities(slots_.pair, slots_.wall);
-  return b + gather_.Bytes();
+  return b + plan_.Bytes();
 }
 
 std::vector<ContactInfo> World::Contacts() const {

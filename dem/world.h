@@ -21,7 +21,7 @@
 //   external) -> ContactForces (pairs, walls; tangential history advances exactly once) ->
 //   Correct (disks and mobile walls) -> energy ledger -> time += dt.
 // With WorldDef::threads > 1 the loops over disks and contacts are shared by a ThreadTeam, with
-// the same arithmetic in the same order (force_gather.h): the state after any number of steps is
+// the same arithmetic in the same order (team_plan.h): the state after any number of steps is
 // bit-identical for any number of threads.
 //
 // Forces, wall forces and contact records reported between steps are those of the last force
@@ -38,11 +38,11 @@
 #include "dem/contact_list.h"
 #include "dem/contact_model.h"
 #include "dem/energy.h"
-#include "dem/force_gather.h"
 #include "dem/integrator.h"
 #include "dem/neighbor_search.h"
 #include "dem/particles.h"
 #include "dem/simd.h"
+#include "dem/team_plan.h"
 #include "dem/thread_team.h"
 #include "dem/vec2.h"
 #include "dem/walls.h"
@@ -181,6 +181,7 @@ class World {
   void ForEachContact(const std::function<void(const ContactInfo&)>& visit) const;
   std::vector<ContactInfo> Contacts() const;
   const ContactList& pair_candidates() const { return pairs_; }
+  const ContactList& wall_candidates() const { return wall_contacts_; }
   std::int64_t neighbor_rebuilds() const { return neighbors_.rebuild_count(); }
   // The pair kernel this World runs (simd.h): AVX-512, AVX2 or scalar, the same numbers each way.
   SimdPath simd_path() const { return simd_path_; }
@@ -206,6 +207,9 @@ class World {
   void EvaluateForcesThreaded(bool correct);
   // The powers and the friction of this evaluation (the blocks' sums, in block order).
   void FinishEvaluation(double drag_power, double visc_walls, double fric_walls);
+  // The pair kernel over contact blocks [b0, b1), each block's energy terms into its own sums:
+  // into the disks (slot == kScatter) or into the pair slots from `slot` on.
+  void PairBlocks(std::size_t b0, std::size_t b1, std::size_t slot);
   std::uint64_t ConfigFingerprint() const;
 
   WorldDef def_;
@@ -226,16 +230,20 @@ class World {
   // Per-block energy sums of one evaluation (viscous power and friction of the pair blocks,
   // drag power of the disk blocks), added in block order; per-member maxima of the displacement.
   std::vector<double> block_visc_, block_fric_, block_drag_, member_max2_;
-  // Threaded steps: the team (null for one thread), the contact forces' slots and their order.
+  // Threaded steps: the team (null for one thread), who does what, and the shared contacts'
+  // forces.
   std::unique_ptr<ThreadTeam> team_;
   internal::ForceSlots slots_;
-  internal::ForceGather gather_;
+  internal::TeamPlan plan_;
 
-  // The kernels over contacts [begin, end) of the list: into the disks' sums, or (to_slots)
-  // into slots_; visc and fric receive the range's viscous power and friction.
-  using PairKernel = void (*)(World*, std::size_t begin, std::size_t end, bool to_slots,
+  // The kernels over contacts [begin, end) of the list: into the disks' sums (slot ==
+  // kScatter), or into slots_ from pair slot `slot` on (the wall kernel: to_slots, its sums
+  // deferred to the slots); visc and fric receive the range's viscous power and friction.
+  static constexpr std::size_t kScatter = static_cast<std::size_t>(-1);
+  using PairKernel = void (*)(World*, std::size_t begin, std::size_t end, std::size_t slot,
                               double* visc, double* fric);
-  using WallKernel = void (*)(World*, bool to_slots, double* visc, double* fric);
+  using WallKernel = void (*)(World*, std::size_t begin, std::size_t end, bool to_slots,
+                              double* visc, double* fric);
   PairKernel pair_kernel_ = nullptr;
   SimdPath simd_path_ = SimdPath::kScalar;
   WallKernel wall_kernel_ = nullptr;
@@ -244,10 +252,11 @@ class World {
   // S: the pair kernel's instruction set (simd.h), chosen at construction.
   template <typename Law, typename TLaw, bool F, bool D, bool R = false,
             SimdPath S = SimdPath::kScalar>
-  static void PairKernelImpl(World* w, std::size_t begin, std::size_t end, bool to_slots,
+  static void PairKernelImpl(World* w, std::size_t begin, std::size_t end, std::size_t slot,
                              double* visc, double* fric);
   template <typename TLaw, bool F, bool D, bool R = false>
-  static void WallKernelImpl(World* w, bool to_slots, double* visc, double* fric);
+  static void WallKernelImpl(World* w, std::size_t begin, std::size_t end, bool to_slots,
+                             double* visc, double* fric);
   // Rebuilds the neighbour lists and carries the rolling springs over (the tangential ones are
   // carried by NeighborSearch::Rebuild).
   void RebuildNeighbours();

@@ -15,6 +15,7 @@ ratchet_add_test(NAME dem_measurements_test SOURCES measurements_test.cc LIBS de
 ratchet_add_test(NAME dem_tangential_law_test SOURCES tangential_law_test.cc LIBS dem
                  LABELS unit verification)
 ratchet_add_test(NAME dem_threads_test SOURCES threads_test.cc LIBS dem LABELS unit)
+ratchet_add_test(NAME dem_team_plan_test SOURCES team_plan_test.cc LIBS dem LABELS unit)
 ratchet_add_test(NAME dem_spatial_sort_test SOURCES spatial_sort_test.cc LIBS dem LABELS unit)
 ratchet_add_test(NAME dem_rolling_law_test SOURCES rolling_law_test.cc LIBS dem
                  LABELS unit verification)

@@ -88,7 +88,8 @@ class Rig {
   void Kernels(const internal::KernelInput& in, internal::KernelOutput* out) {
     const internal::ScatterForces sink{in.fx, in.fy, in.torque};
     if (!walls_.empty()) {
-      internal::WallForces<CundallStrackLaw, true, false, kRolling>(in, &walls_, &cl_, sink, out);
+      internal::WallForces<CundallStrackLaw, true, false, kRolling>(
+          in, &walls_, &cl_, 0, cl_.size(), sink, out);
     } else {
       internal::PairForces<HookeLaw, CundallStrackLaw, true, false, kRolling>(
           in, &cl_, 0, cl_.size(), sink, out);

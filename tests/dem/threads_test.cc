@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "dem/input_error.h"
+#include "dem/team_plan.h"
 #include "dem/thread_team.h"
 #include "dem/world.h"
 #include "tests/dem/dem_test_util.h"
@@ -71,6 +72,29 @@ TEST(Threads, StateHashIsTheSameForOneTwoAndThreeThreads) {
                                      << (c.body ? " with body forces" : "") << ": " << threads
                                      << " threads";
       EXPECT_EQ(many.rebuilds, one.rebuilds);
+    }
+  }
+}
+
+// At 4000 disks each member has a body of contacts of its own disks, which it adds up at once,
+// beside the shared blocks (team_plan.h); the 700-disk scene above has few blocks, all shared.
+TEST(Threads, ALargeSceneWithBodiesIsTheSameForOneTwoAndThreeThreads) {
+  for (const bool body : {false, true}) {
+    const IntegratorType it = body ? IntegratorType::kVelocityVerlet : IntegratorType::kGear5;
+    Scene sc = testing::MakeMovingWallScene(it, 4000, 5, 1.15);
+    if (body) {
+      sc.def.gravity = {0.05, -0.2};
+      sc.def.global_damping = 0.3;
+    }
+    const Outcome one = RunWith(sc, 1, 200);
+    World probe(sc.def, sc.s.particles, sc.s.walls);
+    for (int threads : {2, 3}) {
+      internal::TeamPlan plan;
+      plan.Build(probe.pair_candidates(), probe.wall_candidates(), 4000, threads, 512, 2.5);
+      for (const internal::BlockRange& r : plan.body) EXPECT_FALSE(r.empty()) << threads;
+      const Outcome many = RunWith(sc, threads, 200);
+      EXPECT_EQ(many.hash, one.hash) << (body ? "Verlet with body forces" : "Gear-5") << ", "
+                                     << threads << " threads";
     }
   }
 }
