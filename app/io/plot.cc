@@ -54,6 +54,10 @@ void WritePlot(const PlotSpec& spec, const std::string& png_path) {
   bool any_right = false;
   for (const auto& s : spec.series) any_right = any_right || s.right_axis;
   if (any_right) gp << "set y2label \"" << Escape(spec.y2_label) << "\"\nset y2tics\nset ytics nomirror\n";
+  if (spec.x_margin > 0) {
+    gp << "set offsets graph " << FormatDouble(spec.x_margin) << ", graph "
+       << FormatDouble(spec.x_margin) << ", 0, 0\n";
+  }
   gp << "plot ";
   for (std::size_t i = 0; i < spec.series.size(); ++i) {
     const PlotSeries& s = spec.series[i];

@@ -22,6 +22,9 @@ struct PlotSpec {
   std::string y2_label;  // used when a series has right_axis
   bool log_x = false;
   bool log_y = false;
+  // Space beside the data at the left and right ends of the x axis, as a fraction of the axis
+  // (gnuplot `set offsets graph`): points at the axis range's ends are not drawn on the border.
+  double x_margin = 0.0;
   int width = 900;   // [px]
   int height = 600;  // [px]
   std::vector<PlotSeries> series;

@@ -8,6 +8,7 @@
 #include "app/io/atomic_file.h"
 #include "app/io/csv.h"
 #include "app/io/number.h"
+#include "app/io/plot.h"
 #include "app/io/yaml_reader.h"
 
 namespace rio {
@@ -144,6 +145,22 @@ TEST(AtomicFile, WritesAndReplaces) {
   EXPECT_EQ(ReadWholeFile(path), "second");
   std::remove(path.c_str());
   EXPECT_THROW(WriteFileAtomically("/nonexistent-dir/x.txt", "x"), std::runtime_error);
+}
+
+// A margin at the ends of the x axis goes into the gnuplot script (so that a ladder's end point on
+// a decade is not drawn on the border); without one the script sets no offsets.
+TEST(Plot, AnXMarginSetsGraphOffsetsAndNoneSetsNothing) {
+  if (!GnuplotAvailable()) GTEST_SKIP() << "no gnuplot";
+  PlotSpec spec;
+  spec.log_x = spec.log_y = true;
+  spec.series.push_back({"points", {1e-4, 1e-2}, {1e-8, 1e-6}, "points", false});
+  const std::string png = ::testing::TempDir() + "/plot_margin_test.png";
+  WritePlot(spec, png);
+  EXPECT_THAT(ReadWholeFile(png + ".gp"), Not(HasSubstr("set offsets")));
+  spec.x_margin = 0.03;
+  WritePlot(spec, png);
+  EXPECT_THAT(ReadWholeFile(png + ".gp"), HasSubstr("set offsets graph 0.03, graph 0.03, 0, 0"));
+  for (const char* ext : {"", ".gp", ".dat"}) std::remove((png + ext).c_str());
 }
 
 // ---- the one numeric conversion (app/io/number.h) ----

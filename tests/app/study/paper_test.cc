@@ -134,6 +134,8 @@ TEST_F(StudyPaper, TheRateFigureNamesTheStrainRateInWords) {
   EXPECT_NE(script.find("strain rate [1/cycle]"), std::string::npos) << script;
   EXPECT_NE(script.find("Δσ [P0]"), std::string::npos) << script;
   EXPECT_EQ(script.find("strain_rate"), std::string::npos) << script;
+  // The ladder's ends are not drawn on the border.
+  EXPECT_NE(script.find("set offsets graph"), std::string::npos) << script;
 }
 
 }  // namespace
