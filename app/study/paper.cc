@@ -31,7 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 using models::kNaN;
 
-// Cost model of a run before it has run [CPU s per particle-step]: Gear-5, overlap-area law and
+// Cost model of a run before any has run [CPU s per particle-step]: Gear-5, overlap-area law and
 // friction at N = 400 on these 2-core machines, one run per core, beside other work: 1.7e-7
 // measured with the scalar kernel (a 300-cycle fig7 run, 1226 s), 1.2e-7 with the AVX2 kernel
 // (a 1000-cycle tangential-law member, 2802 s with three studies on the two cores),
@@ -127,6 +127,40 @@ std::vector<std::string> FinishedRuns(const std::string& out_dir, const std::str
   return dirs;
 }
 
+}  // namespace
+
+double CostPerParticleStep(const std::string& out_dir, int* runs) {
+  std::vector<double> cost;
+  if (fs::is_directory(out_dir)) {
+    for (const auto& sweep : fs::directory_iterator(out_dir)) {
+      if (!sweep.is_directory()) continue;
+      for (const std::string& dir : FinishedRuns(out_dir, sweep.path().filename().string())) {
+        try {
+          const YAML::Node s = YAML::LoadFile((fs::path(dir) / "summary.yaml").string());
+          const YAML::Node wall = SummaryNode(s, {"run", "wall_time_s"}),
+                           steps = SummaryNode(s, {"run", "steps"}),
+                           particles = SummaryNode(s, {"run", "particles"});
+          if (!wall.IsScalar() || !steps.IsScalar() || !particles.IsScalar()) continue;
+          const double c = wall.as<double>() / (steps.as<double>() * particles.as<double>());
+          if (std::isfinite(c) && c > 0) cost.push_back(c);
+        } catch (const YAML::Exception&) {
+          continue;  // a summary the study cannot read says nothing of the cost
+        }
+      }
+    }
+  }
+  *runs = static_cast<int>(cost.size());
+  if (cost.size() < 3) {
+    *runs = 0;
+    return kSecondsPerParticleStep;
+  }
+  std::sort(cost.begin(), cost.end());
+  const std::size_t m = cost.size() / 2;
+  return cost.size() % 2 ? cost[m] : 0.5 * (cost[m - 1] + cost[m]);
+}
+
+namespace {
+
 // Steps a member needs (a compression of about kCompressionTime, twice when prepared, and its
 // cyclic stages).
 double MemberSteps(const biaxial::BiaxialDef& d) {
@@ -152,6 +186,8 @@ struct SweepPlan {
   double preparation_friction = 0.0;  // 0: the sweep's scenes are not prepared by the study
   std::string preparation_note;
   double estimate_s = 0.0;  // CPU seconds its unfinished members need
+  double cost = 0.0;        // the CPU seconds per particle-step the estimate took
+  int cost_runs = 0;        // the finished runs it was measured on (0: the fixed figure)
   std::string status;       // "done", "run", "not run: ..."
 };
 
@@ -179,7 +215,7 @@ double PrepareOnce(const biaxial::BiaxialDef& base, const fs::path& dir, bool qu
 
 // The sweep as its file gives it, with the CPU time its unfinished members (and a preparation
 // search not yet done) need.
-SweepPlan PlanSweep(const std::string& file, const PaperStudyOptions& opt) {
+SweepPlan PlanSweep(const std::string& file, const PaperStudyOptions& opt, double cost) {
   SweepPlan p;
   p.file = file;
   p.stem = Stem(file);
@@ -190,14 +226,14 @@ SweepPlan PlanSweep(const std::string& file, const PaperStudyOptions& opt) {
   if (p.prepare && !fs::exists(fs::path(opt.out_dir) / p.stem / "preparation" / "summary.yaml")) {
     const double trials = base.stages.front().preparation.max_trials + 1.0;
     p.estimate_s += trials * 2.0 * kCompressionTime / base.StageDt(0) * base.sample.particles *
-                    kSecondsPerParticleStep;
+                    cost;
   }
   for (const SweepMember& m : p.def.members) {
     const fs::path dir = fs::path(opt.out_dir) / p.stem / "runs" / "members" / m.id;
     if (!m.def || (fs::exists(dir / "summary.yaml") && !fs::exists(dir / "checkpoint.bin"))) {
       continue;
     }
-    p.estimate_s += MemberSteps(*m.def) * m.def->sample.particles * kSecondsPerParticleStep;
+    p.estimate_s += MemberSteps(*m.def) * m.def->sample.particles * cost;
   }
   return p;
 }
@@ -461,6 +497,14 @@ std::string ReportMd(const PaperStudyOptions& opt, const std::vector<SweepPlan>&
       << (p.preparation_friction > 0 ? Num(p.preparation_friction) : "–") << " | "
       << Num(p.estimate_s / 3600.0) << " |\n";
   }
+  if (!plans.empty()) {
+    r << "\nEstimates at " << Num(plans.front().cost) << " CPU s per particle-step: "
+      << (plans.front().cost_runs > 0
+              ? "the median over the " + std::to_string(plans.front().cost_runs) +
+                    " runs finished in this directory before this invocation"
+              : std::string("a fixed figure (fewer than 3 runs finished in this directory)"))
+      << ".\n";
+  }
   for (const SweepPlan& p : plans) {
     if (!p.preparation_note.empty()) r << "\n* " << p.stem << " preparation: " << p.preparation_note << "\n";
   }
@@ -510,8 +554,12 @@ std::vector<SweepPlan> RunSweeps(const std::vector<std::string>& files,
                                  const PaperStudyOptions& opt) {
   std::vector<SweepPlan> plans;
   double budget_s = opt.budget_cpu_hours * 3600.0;
+  int measured = 0;
+  const double cost = CostPerParticleStep(opt.out_dir, &measured);
   for (const std::string& f : files) {
-    SweepPlan p = PlanSweep(f, opt);
+    SweepPlan p = PlanSweep(f, opt, cost);
+    p.cost = cost;
+    p.cost_runs = measured;
     if (p.estimate_s == 0.0) {
       p.status = "done";
     } else if (p.estimate_s > budget_s) {

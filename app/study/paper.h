@@ -56,6 +56,13 @@ struct PaperStudyResult {
 // The definition directory of the source tree (data/sweeps/paper).
 std::string DefaultPaperStudyDefinition();
 
+// What a particle-step of a run costs, for the budget [CPU s]: the median over the study's
+// finished runs in out_dir (DIR/<sweep>/runs/members/*/summary.yaml: run.wall_time_s /
+// (run.steps * run.particles); a member runs on one thread) when at least three have run, else a
+// fixed figure rounded up from this project's machines (2e-7 s). *runs: how many it measured (0
+// when the fixed figure is used).
+double CostPerParticleStep(const std::string& out_dir, int* runs);
+
 // Runs (or resumes) the study. Throws rio::InputError for a bad definition (file:line:col and
 // key) and app::CommandError when DIR holds another study or holds one without --resume.
 PaperStudyResult RunPaperStudy(const PaperStudyOptions& options);

@@ -45,6 +45,7 @@ ratchet_add_test(NAME convergence_analysis_test SOURCES study/convergence_analys
 ratchet_add_program_test(NAME convergence_test SOURCES study/convergence_test.cc LIBS ratchet_app
                          LABELS verification)
 ratchet_add_test(NAME demo_plot_test SOURCES study/demo_plot_test.cc LIBS ratchet_app LABELS unit)
+ratchet_add_test(NAME paper_cost_test SOURCES study/paper_cost_test.cc LIBS ratchet_app LABELS unit)
 ratchet_add_program_test(NAME paper_test SOURCES study/paper_test.cc LIBS ratchet_io LABELS slow)
 # app/cli: the program as a user calls it
 ratchet_add_program_test(NAME demo_test SOURCES cli/demo_test.cc LIBS ratchet_io LABELS verification)
