@@ -43,6 +43,7 @@ set(RATCHET_VERSION ${PROJECT_VERSION})
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
+find_package(glog CONFIG REQUIRED)  # Ceres logs through it; the program quiets it (app/cli/main.cc)
 find_package(yaml-cpp REQUIRED)
 find_package(GSL REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

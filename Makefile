@@ -18,9 +18,9 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
 # Debian packages the build, the tests and the plots need.
-PACKAGES := cmake ninja-build g++ make pkg-config libceres-dev libeigen3-dev libgsl-dev libyaml-cpp-dev \
-            libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev gnuplot-nox zlib1g-dev \
-            libopenmpi-dev openmpi-bin
+PACKAGES := cmake ninja-build g++ make pkg-config libceres-dev libgoogle-glog-dev libeigen3-dev \
+            libgsl-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev \
+            gnuplot-nox zlib1g-dev libopenmpi-dev openmpi-bin
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 

@@ -18,7 +18,7 @@ add_executable(ratchet
   cmd_lab.cc
   cmd_export.cc)
 target_link_libraries(ratchet PRIVATE ratchet_study ratchet_sweep ratchet_calibrate ratchet_records
-  ratchet_run ratchet_formats ratchet_io models calibration CLI11::CLI11)
+  ratchet_run ratchet_formats ratchet_io models calibration CLI11::CLI11 glog::glog)
 ratchet_warnings(ratchet)
 # Put the program at build/ratchet, where README and docs/design.md §9 say it is.
 set_target_properties(ratchet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,6 +1,9 @@
 // ratchet: calibrate constitutive models of unbound granular layers from cyclic loading, with a
 // 2D DEM virtual laboratory. One executable, one subcommand per job (docs/design.md §9).
+#include <glog/logging.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -20,6 +23,10 @@ int Fail(const std::string& reason, const std::string& details) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Ceres logs through glog to stderr what the program reports itself (a covariance that cannot
+  // be computed is a warning of the fit: calibration/curve_fit.cc); only a fatal message is
+  // printed, unless GLOG_minloglevel asks for more (a developer's setting).
+  if (std::getenv("GLOG_minloglevel") == nullptr) FLAGS_minloglevel = google::GLOG_FATAL;
   CLI::App cli{"ratchet " + std::string(app::Version()) +
                ": calibrate resilient and permanent-deformation models of unbound granular "
                "materials from cyclic loading (DEM virtual lab or laboratory records)"};

@@ -66,6 +66,21 @@ class CommandTest : public ::testing::Test {
   fs::path dir_;
 };
 
+// A fit whose covariance Ceres cannot compute (every point at one stress state: k-theta's two
+// parameters are not separable) is reported by the program, as a warning of the forced fit;
+// Ceres' own glog line about it ("Covariance matrix is near rank deficient", after "Logging
+// before InitGoogleLogging") does not reach the user's terminal.
+TEST_F(CommandTest, ACovarianceCeresCannotComputeIsOurWarningNotCeresLogLine) {
+  Write(dir_ / "same.csv",
+        "sigma3 [kPa],sigma_d [kPa],M_R [kPa]\n20,40,100\n20,40,110\n20,40,120\n20,40,125\n");
+  const Outcome o = Ratchet("calibrate " + (dir_ / "same.csv").string() +
+                            " --model k-theta --force --out " + (dir_ / "m.yaml").string());
+  EXPECT_EQ(o.status, 0) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("warning: covariance unavailable: the Jacobian is rank deficient"));
+  EXPECT_THAT(o.output, Not(HasSubstr("Covariance matrix is near rank deficient")));
+  EXPECT_THAT(o.output, Not(HasSubstr("InitGoogleLogging")));
+}
+
 // Loops from Eqs. 18-19 (Fig. 8 constants), as in hysteresis_fit_test.cc; stresses times `scale`.
 constexpr double kDsigma = 0.14, kBL = 0.04543, kBU = 0.05554, kMR = 300.0;
 
