@@ -48,7 +48,7 @@ void WritePlot(const PlotSpec& spec, const std::string& png_path) {
   gp << "set title \"" << Escape(spec.title) << "\"\n";
   gp << "set xlabel \"" << Escape(spec.x_label) << "\"\n";
   gp << "set ylabel \"" << Escape(spec.y_label) << "\"\n";
-  gp << "set grid\nset key top left\n";
+  gp << "set grid\n" << (spec.key_below ? "set key below\n" : "set key top left\n");
   if (spec.log_x) gp << "set logscale x\nset format x '10^{%T}'\n";
   if (spec.log_y) gp << "set logscale y\nset format y '10^{%T}'\n";
   bool any_right = false;

@@ -25,6 +25,9 @@ struct PlotSpec {
   // Space beside the data at the left and right ends of the x axis, as a fraction of the axis
   // (gnuplot `set offsets graph`): points at the axis range's ends are not drawn on the border.
   double x_margin = 0.0;
+  // Where the key goes (gnuplot `set key`): inside at the top left, or below the graph, where it
+  // hides no point.
+  bool key_below = false;
   int width = 900;   // [px]
   int height = 600;  // [px]
   std::vector<PlotSeries> series;

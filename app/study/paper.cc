@@ -413,6 +413,7 @@ void PlotFigure(const std::string& figure, const std::vector<const LawDef*>& law
   spec.title = "Fig. " + figure + ": ratchet runs (points, run standard errors), fit (line), paper (dashed)";
   spec.log_x = spec.log_y = true;
   spec.x_margin = 0.03;  // a ladder's end points sit on decades, where the axis would end
+  spec.key_below = true;  // six entries at the top left would cover the low-pressure points
   for (std::size_t k = 0; k < laws.size() && k < 2; ++k) {
     const RunLawFit& f = fits[k];
     if (f.used.empty()) continue;

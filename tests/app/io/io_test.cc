@@ -148,8 +148,9 @@ TEST(AtomicFile, WritesAndReplaces) {
 }
 
 // A margin at the ends of the x axis goes into the gnuplot script (so that a ladder's end point on
-// a decade is not drawn on the border); without one the script sets no offsets.
-TEST(Plot, AnXMarginSetsGraphOffsetsAndNoneSetsNothing) {
+// a decade is not drawn on the border), without one the script sets no offsets; the key goes
+// below the graph when asked, else at the top left.
+TEST(Plot, AnXMarginSetsGraphOffsetsAndTheKeyGoesWhereAsked) {
   if (!GnuplotAvailable()) GTEST_SKIP() << "no gnuplot";
   PlotSpec spec;
   spec.log_x = spec.log_y = true;
@@ -160,6 +161,10 @@ TEST(Plot, AnXMarginSetsGraphOffsetsAndNoneSetsNothing) {
   spec.x_margin = 0.03;
   WritePlot(spec, png);
   EXPECT_THAT(ReadWholeFile(png + ".gp"), HasSubstr("set offsets graph 0.03, graph 0.03, 0, 0"));
+  EXPECT_THAT(ReadWholeFile(png + ".gp"), HasSubstr("set key top left"));
+  spec.key_below = true;
+  WritePlot(spec, png);
+  EXPECT_THAT(ReadWholeFile(png + ".gp"), HasSubstr("set key below"));
   for (const char* ext : {"", ".gp", ".dat"}) std::remove((png + ext).c_str());
 }
 
