@@ -27,6 +27,10 @@ mode=$1 dir=${2%/}
 case "$mode" in
   assemble)
     bash "$here/runs.sh" restore "$here/paper-study" "$dir" > /dev/null
+    # A sweep's index.csv is derived from its members: the kept one is the newest (restore
+    # leaves an older copy from an earlier assembly in place).
+    (cd "$here/paper-study" && find . -name index.csv -print0) |
+      while IFS= read -r -d '' f; do cp -p "$here/paper-study/$f" "$dir/$f"; done
     tables=$here/../reproduction/study
     added=0
     for index in "$tables"/*_index.csv; do
