@@ -1,0 +1,7 @@
+# The packing at the start of the first loading stage came from a shared compression
+# (docs/sweeps.md, "Shared compressions"): the results are those of the run done alone.
+key: bb8738ab1615625e
+entry: /work/runs/paper-study/fig10/runs/compressions/bb8738ab1615625e.bin
+shared_stages: 1
+computed: true  # true: computed for this run; false: read from the cache
+wall_time_s: 3.159300286  # the compression's own, counted in summary.yaml run.wall_time_s
