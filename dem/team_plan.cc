@@ -50,10 +50,11 @@ void TeamPlan::Build(const ContactList& pairs,
       c_first[m] = static_cast<std::size_t>(
           std::lower_bound(pairs.i.begin(), pairs.i.end(), disk_bound[m]) - pairs.i.begin());
       cross[m] = c_first[m];
-    }
-    for (std::size_t c = 0; c < nc; ++c) {
-      for (std::size_t m = 1; m < m_count; ++m) {
-        if (cross[m] == c_first[m] && c < c_first[m] && pairs.j[c] >= disk_bound[m]) cross[m] = c;
+      for (std::size_t c = 0; c < c_first[m]; ++c) {
+        if (pairs.j[c] >= disk_bound[m]) {
+          cross[m] = c;
+          break;
+        }
       }
     }
     // Member m's body: from the block after its first pair's to the block of the next
@@ -79,11 +80,9 @@ void TeamPlan::Build(const ContactList& pairs,
     }
   }
 
-  shared_slot.clear();
   shared_blocks.clear();
   slot_count = 0;
   for (const BlockRange& r : shared) {
-    shared_slot.push_back(slot_count);
     for (std::size_t b = r.begin; b < r.end; ++b) {
       shared_blocks.push_back({b, slot_count});
       slot_count += std::min(nc, (b + 1) * block) - b * block;
@@ -132,7 +131,7 @@ void TeamPlan::Build(const ContactList& pairs,
 }
 
 std::size_t TeamPlan::Bytes() const {
-  return (disk_bound.capacity() + shared_slot.capacity() + first_bound.capacity()) *
+  return (disk_bound.capacity() + first_bound.capacity()) *
              sizeof(std::size_t) +
          (body.capacity() + shared.capacity()) * sizeof(BlockRange) +
          (shared_blocks.capacity() + wall_range.capacity() + wall_compute.capacity()) *

@@ -65,7 +65,6 @@ struct TeamPlan {
   std::vector<std::pair<std::size_t, std::size_t>> wall_range, wall_compute;
   std::vector<BlockRange> body;         // per member (may be empty)
   std::vector<BlockRange> shared;       // ascending, disjoint, not adjacent
-  std::vector<std::size_t> shared_slot;  // per shared range: the slot of its first contact
   // Every shared block in list order, with the slot of its first contact; member m computes
   // entries [first_bound[m], first_bound[m + 1]) in the first phase, beside its wall contacts.
   std::vector<std::pair<std::size_t, std::size_t>> shared_blocks;

@@ -296,22 +296,12 @@ void World::EvaluateForces() {
     return;
   }
   const std::size_t n = particles_.size();
-  Particles& p = particles_;
-  const BodyForce body{def_.gravity.x, def_.gravity.y, def_.global_damping};
+  block_drag_.resize(BlockCount(n, kDiskBlock));
+  InitDiskForces(0, n);
   double drag_power = 0.0;
-  if (body.gx == 0.0 && body.gy == 0.0 && body.drag == 0.0 && !has_external_) {
-    std::fill(p.fx.begin(), p.fx.end(), 0.0);  // nothing but contacts
-    std::fill(p.fy.begin(), p.fy.end(), 0.0);
-  } else {
-    for (std::size_t b = 0; b < BlockCount(n, kDiskBlock); ++b) {
-      double part = 0.0;
-      for (std::size_t k = b * kDiskBlock; k < std::min(n, (b + 1) * kDiskBlock); ++k) {
-        part += body.Apply(p, k, &p.fx[k], &p.fy[k]);
-      }
-      drag_power += part;
-    }
+  if (!ContactsOnly()) {
+    for (double part : block_drag_) drag_power += part;
   }
-  std::fill(p.torque.begin(), p.torque.end(), 0.0);
   const std::size_t nc = pairs_.size(), nb = BlockCount(nc, kContactBlock);
   block_visc_.resize(nb);
   block_fric_.resize(nb);
@@ -341,32 +331,11 @@ void World::EvaluateForcesThreaded(bool correct) {
   block_fric_.resize(nb);
   block_drag_.resize(nd);
   Particles& p = particles_;
-  const BodyForce body{def_.gravity.x, def_.gravity.y, def_.global_damping};
-  const bool contacts_only =
-      body.gx == 0.0 && body.gy == 0.0 && body.drag == 0.0 && !has_external_;
+  const bool contacts_only = ContactsOnly();
   double visc_walls = 0, fric_walls = 0;
   auto first = [&](int t) {
     const std::size_t d0 = plan_.disk_bound[t], d1 = plan_.disk_bound[t + 1];
-    std::fill(p.torque.begin() + d0, p.torque.begin() + d1, 0.0);
-    if (contacts_only) {
-      std::fill(p.fx.begin() + d0, p.fx.begin() + d1, 0.0);
-      std::fill(p.fy.begin() + d0, p.fy.begin() + d1, 0.0);
-    } else {
-      // The drag power of each disk block is summed, in order, by the member owning the block's
-      // first disk; a member's disks in a block begun below them are set here all the same.
-      const std::size_t b0 = BlockCount(d0, kDiskBlock), b1 = BlockCount(d1, kDiskBlock);
-      for (std::size_t k = d0; k < std::min(d1, b0 * kDiskBlock); ++k) {
-        body.Apply(p, k, &p.fx[k], &p.fy[k]);
-      }
-      for (std::size_t b = b0; b < b1; ++b) {
-        double part = 0.0, fx_other, fy_other;
-        for (std::size_t k = b * kDiskBlock; k < std::min(n, (b + 1) * kDiskBlock); ++k) {
-          part += k < d1 ? body.Apply(p, k, &p.fx[k], &p.fy[k])
-                         : body.Apply(p, k, &fx_other, &fy_other);
-        }
-        block_drag_[b] = part;
-      }
-    }
+    InitDiskForces(d0, d1);
     for (std::size_t q = plan_.first_bound[t]; q < plan_.first_bound[t + 1]; ++q) {
       const auto [b, slot] = plan_.shared_blocks[q];
       PairBlocks(b, b + 1, slot);
@@ -383,16 +352,15 @@ void World::EvaluateForcesThreaded(bool correct) {
     const internal::BlockRange own = plan_.body[t];
     const auto run_body = [&] { PairBlocks(own.begin, own.end, kScatter); };
     bool body_done = own.empty();
-    for (std::size_t r = 0; r < plan_.shared.size(); ++r) {
-      const std::size_t c0 = plan_.shared[r].begin * kContactBlock,
-                        c1 = std::min(nc, plan_.shared[r].end * kContactBlock);
-      if (!body_done && plan_.shared[r].begin >= own.end) {
+    for (const auto& [b, slot] : plan_.shared_blocks) {  // in list order
+      const std::size_t c0 = b * kContactBlock, c1 = std::min(nc, (b + 1) * kContactBlock);
+      if (!body_done && b >= own.end) {
         run_body();
         body_done = true;
       }
       if (pairs_.i[c0] >= d1) break;  // from here on i >= d1 and j > i: none of ours
-      internal::AddPairSlots(pairs_, slots_.pair.data(), c0, c1, plan_.shared_slot[r], d0, d1,
-                             p.fx.data(), p.fy.data(), p.torque.data());
+      internal::AddPairSlots(pairs_, slots_.pair.data(), c0, c1, slot, d0, d1, p.fx.data(),
+                             p.fy.data(), p.torque.data());
     }
     if (!body_done) run_body();
     const auto [w0, w1] = plan_.wall_range[t];
@@ -409,6 +377,38 @@ void World::EvaluateForcesThreaded(bool correct) {
     for (double part : block_drag_) drag_power += part;
   }
   FinishEvaluation(drag_power, visc_walls, fric_walls);
+}
+
+bool World::ContactsOnly() const {
+  return def_.gravity.x == 0.0 && def_.gravity.y == 0.0 && def_.global_damping == 0.0 &&
+         !has_external_;
+}
+
+// The drag power of each disk block is summed, in disk order, by the caller whose range holds the
+// block's first disk (reading the block's disks beyond d1); disks of [d0, d1) in a block begun
+// below d0 get their force all the same.
+void World::InitDiskForces(std::size_t d0, std::size_t d1) {
+  Particles& p = particles_;
+  std::fill(p.torque.begin() + d0, p.torque.begin() + d1, 0.0);
+  if (ContactsOnly()) {
+    std::fill(p.fx.begin() + d0, p.fx.begin() + d1, 0.0);
+    std::fill(p.fy.begin() + d0, p.fy.begin() + d1, 0.0);
+    return;
+  }
+  const BodyForce body{def_.gravity.x, def_.gravity.y, def_.global_damping};
+  const std::size_t n = p.size();
+  const std::size_t b0 = BlockCount(d0, kDiskBlock), b1 = BlockCount(d1, kDiskBlock);
+  for (std::size_t k = d0; k < std::min(d1, b0 * kDiskBlock); ++k) {
+    body.Apply(p, k, &p.fx[k], &p.fy[k]);
+  }
+  for (std::size_t b = b0; b < b1; ++b) {
+    double part = 0.0, fx_other, fy_other;
+    for (std::size_t k = b * kDiskBlock; k < std::min(n, (b + 1) * kDiskBlock); ++k) {
+      part += k < d1 ? body.Apply(p, k, &p.fx[k], &p.fy[k])
+                     : body.Apply(p, k, &fx_other, &fy_other);
+    }
+    block_drag_[b] = part;
+  }
 }
 
 void World::PairBlocks(std::size_t b0, std::size_t b1, std::size_t slot) {

@@ -210,6 +210,11 @@ class World {
   // The pair kernel over contact blocks [b0, b1), each block's energy terms into its own sums:
   // into the disks (slot == kScatter) or into the pair slots from `slot` on.
   void PairBlocks(std::size_t b0, std::size_t b1, std::size_t slot);
+  // No body force at all (gravity, drag, external force): the disks' forces start from 0.
+  bool ContactsOnly() const;
+  // Sets the body forces (or 0) and zero torques of disks [d0, d1) and the drag power of the disk
+  // blocks begun in [d0, d1) into block_drag_ (sized by the caller).
+  void InitDiskForces(std::size_t d0, std::size_t d1);
   std::uint64_t ConfigFingerprint() const;
 
   WorldDef def_;

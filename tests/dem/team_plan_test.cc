@@ -89,7 +89,6 @@ std::size_t CheckPlan(const TeamPlan& plan, const ContactList& pairs, const Cont
     if (r > 0) {
       EXPECT_GT(plan.shared[r].begin, plan.shared[r - 1].end);  // disjoint, apart
     }
-    EXPECT_EQ(plan.shared_slot[r], shared_contacts);
     for (std::size_t b = plan.shared[r].begin; b < plan.shared[r].end; ++b) {
       ++seen[b];
       shared_contacts += Contacts(nc, b);
